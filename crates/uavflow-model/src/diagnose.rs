@@ -1,0 +1,79 @@
+//! Sound necessary conditions for feasibility: when one fails, no plan exists, and the reason
+//! names the UAV or constraint in words.
+
+use crate::scenario::{Problem, Sensing};
+
+/// The least data (packets per interval) UAV `i` must put on its outgoing link of type `z` if it
+/// senses `z`: all of it when it is the only possible sensor of `z` (it cannot receive that type,
+/// every stream of `z` starts at a sensor) or when gamma_z = 1; otherwise gamma_z of it, since an
+/// aggregator sends gamma_z (own + received) >= gamma_z own.
+fn least_own_outflow(problem: &Problem, i: usize, z: usize) -> f64 {
+    let t = problem.data_types()[z];
+    let sole = (0..problem.n()).all(|j| j == i || !problem.may_sense(j, z));
+    if sole {
+        t.sensing_rate
+    } else {
+        t.gamma * t.sensing_rate
+    }
+}
+
+/// A reason why no plan can exist, if a sound necessary condition fails; `None` says nothing
+/// about feasibility.
+pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
+    let radio = problem.radio();
+    let l = radio.packet_bits;
+    let capacity = radio.capacity_bits();
+    match problem.sensing() {
+        Sensing::Choice(c) => {
+            let best: f64 = c
+                .info_gain
+                .iter()
+                .zip(&c.eligible)
+                .filter(|(g, &e)| e && **g > 0.0)
+                .map(|(g, _)| g)
+                .sum();
+            if best < c.min_info {
+                return Some(format!(
+                    "(infocon): even with every eligible UAV sensing with positive gain, the \
+                     information contribution is {best:.6}, below min_info = {}",
+                    c.min_info
+                ));
+            }
+            None
+        }
+        Sensing::Fixed(fixed) => {
+            for (i, types) in fixed.iter().enumerate() {
+                let mut bits = 0.0;
+                let mut energy = 0.0;
+                let cheapest_tx = problem
+                    .tx_row(i)
+                    .iter()
+                    .enumerate()
+                    .filter(|&(j, _)| j != i)
+                    .map(|(_, &c)| c)
+                    .fold(f64::INFINITY, f64::min);
+                for &z in types {
+                    let out = least_own_outflow(problem, i, z);
+                    bits += out * l;
+                    energy += radio.sense_j_per_bit * l * problem.data_types()[z].sensing_rate
+                        + cheapest_tx * l * out;
+                }
+                if bits > capacity * (1.0 + crate::check::REL_TOL) {
+                    return Some(format!(
+                        "(bw): UAV {i} cannot fit its own data into the bandwidth: it must send at \
+                         least {bits:.0} bit per interval, B*h = {capacity:.0} bit"
+                    ));
+                }
+                if let Some(b) = problem.uavs()[i].battery_j {
+                    if energy > b * (1.0 + crate::check::REL_TOL) {
+                        return Some(format!(
+                            "(eupdate): UAV {i} needs at least {energy:.6e} J to sense and send its \
+                             own data, its battery holds {b:.6e} J"
+                        ));
+                    }
+                }
+            }
+            None
+        }
+    }
+}

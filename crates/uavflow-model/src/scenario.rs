@@ -1,0 +1,346 @@
+//! The validated scenario of one decision interval: UAVs, base station, data types, sensing, radio.
+
+use crate::error::SnapshotError;
+use crate::radio::Radio;
+
+/// A node that can receive a link: another UAV (0-based index into the fleet) or the base station
+/// (the paper's node n+1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Node {
+    /// UAV with this 0-based index (the paper's node i + 1).
+    Uav(usize),
+    /// The base station, the sink of every stream (the paper's node n+1).
+    Base,
+}
+
+/// One UAV at the start of the interval.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Uav {
+    /// Position phi_i = (x_i, y_i), m.
+    pub position: [f64; 2],
+    /// Energy state e_i, J; `None` means no energy-state limit in this interval.
+    pub battery_j: Option<f64>,
+}
+
+/// One data type z: the unit of aggregation (only data of one type can be aggregated).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DataType {
+    /// Aggregation ratio gamma_z in [0, 1]: an aggregator's outflow over its inflow.
+    pub gamma: f64,
+    /// Sensing rate lambda_bar_z, packets per interval per sensor.
+    pub sensing_rate: f64,
+}
+
+/// Free sensor choice (tracking): which eligible UAVs sense data type 0 is decided by the solver.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorChoice {
+    /// Information contribution of UAV i as a sensor, tr(H_i^T log(R_i^-1) H_i) (dimensionless).
+    pub info_gain: Vec<f64>,
+    /// Minimum information contribution pi_min of (infocon) (dimensionless).
+    pub min_info: f64,
+    /// Whether UAV i may sense, i.e. is within the sensing range r_s of (srange).
+    pub eligible: Vec<bool>,
+}
+
+/// How sensors are determined: fixed c_0iz (mapping, (sensorAss)) or chosen (tracking, (infocon)).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Sensing {
+    /// `types[i]` lists the data types UAV i senses, sorted and without repeats.
+    Fixed(Vec<Vec<usize>>),
+    /// The solver picks sensors of data type 0 among eligible UAVs.
+    Choice(SensorChoice),
+}
+
+/// A validated decision-interval problem: only constructible through [`Problem::new`], so every
+/// value in it has passed validation. Distances and per-bit transmit costs are precomputed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    uavs: Vec<Uav>,
+    base: [f64; 2],
+    data_types: Vec<DataType>,
+    sensing: Sensing,
+    radio: Radio,
+    /// Row-major n x (n+1): distance d_ij in m, column n is the base station.
+    distance_m: Vec<f64>,
+    /// Row-major n x (n+1): eps_t + eps_rf * d_ij^beta in J/bit, column n is the base station.
+    tx_j_per_bit: Vec<f64>,
+}
+
+fn invalid(field: impl Into<String>, problem: impl Into<String>) -> SnapshotError {
+    SnapshotError::Invalid {
+        field: field.into(),
+        problem: problem.into(),
+    }
+}
+
+fn finite(field: &str, v: f64) -> Result<(), SnapshotError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(field, format!("must be a finite number, got {v}")))
+    }
+}
+
+fn non_negative(field: &str, v: f64, unit: &str) -> Result<(), SnapshotError> {
+    finite(field, v)?;
+    if v < 0.0 {
+        return Err(invalid(
+            field,
+            format!("must be zero or positive ({unit}), got {v}"),
+        ));
+    }
+    Ok(())
+}
+
+fn positive(field: &str, v: f64, unit: &str) -> Result<(), SnapshotError> {
+    finite(field, v)?;
+    if v <= 0.0 {
+        return Err(invalid(
+            field,
+            format!("must be greater than zero ({unit}), got {v}"),
+        ));
+    }
+    Ok(())
+}
+
+fn validate_radio(r: &Radio) -> Result<(), SnapshotError> {
+    positive("radio.packet_bits", r.packet_bits, "bits per packet")?;
+    positive("radio.bandwidth_bps", r.bandwidth_bps, "bit/s")?;
+    positive("radio.interval_s", r.interval_s, "s")?;
+    non_negative("radio.sense_j_per_bit", r.sense_j_per_bit, "J/bit")?;
+    non_negative("radio.process_j_per_bit", r.process_j_per_bit, "J/bit")?;
+    non_negative("radio.receive_j_per_bit", r.receive_j_per_bit, "J/bit")?;
+    non_negative("radio.transmit_j_per_bit", r.transmit_j_per_bit, "J/bit")?;
+    non_negative(
+        "radio.amplifier_j_per_bit_m_beta",
+        r.amplifier_j_per_bit_m_beta,
+        "J/bit/m^beta",
+    )?;
+    finite("radio.path_loss_exponent", r.path_loss_exponent)?;
+    if r.path_loss_exponent < 1.0 {
+        return Err(invalid(
+            "radio.path_loss_exponent",
+            format!(
+                "must be at least 1 (free space is 2, the paper uses beta >= 2), got {}",
+                r.path_loss_exponent
+            ),
+        ));
+    }
+    Ok(())
+}
+
+impl Problem {
+    /// Validates the parts of a decision interval and builds the problem; the error names the
+    /// offending field with the snapshot's spelling (for example `data_types[1].gamma`).
+    pub fn new(
+        uavs: Vec<Uav>,
+        base: [f64; 2],
+        data_types: Vec<DataType>,
+        sensing: Sensing,
+        radio: Radio,
+    ) -> Result<Problem, SnapshotError> {
+        let n = uavs.len();
+        let m = data_types.len();
+        if n == 0 {
+            return Err(invalid("uavs", "the fleet is empty: give at least one UAV"));
+        }
+        if m == 0 {
+            return Err(invalid(
+                "data_types",
+                "no data types: give at least one, such as {\"gamma\": 0.7, \"sensing_rate\": 5.0}",
+            ));
+        }
+        for (i, u) in uavs.iter().enumerate() {
+            finite(&format!("uavs[{i}].position[0]"), u.position[0])?;
+            finite(&format!("uavs[{i}].position[1]"), u.position[1])?;
+            if let Some(b) = u.battery_j {
+                non_negative(&format!("uavs[{i}].battery_j"), b, "J")?;
+            }
+        }
+        finite("base[0]", base[0])?;
+        finite("base[1]", base[1])?;
+        for (z, t) in data_types.iter().enumerate() {
+            let field = format!("data_types[{z}].gamma");
+            finite(&field, t.gamma)?;
+            if !(0.0..=1.0).contains(&t.gamma) {
+                return Err(invalid(
+                    field,
+                    format!(
+                        "the aggregation ratio must lie in [0, 1] (1 = no reduction), got {}",
+                        t.gamma
+                    ),
+                ));
+            }
+            positive(
+                &format!("data_types[{z}].sensing_rate"),
+                t.sensing_rate,
+                "packets per interval",
+            )?;
+        }
+        validate_radio(&radio)?;
+        let sensing = match sensing {
+            Sensing::Fixed(mut types) => {
+                if types.len() != n {
+                    return Err(invalid(
+                        "sensors",
+                        format!(
+                            "has {} entries but there are {n} UAVs: give one list per UAV",
+                            types.len()
+                        ),
+                    ));
+                }
+                for (i, list) in types.iter_mut().enumerate() {
+                    for (k, &z) in list.iter().enumerate() {
+                        if z >= m {
+                            return Err(invalid(
+                                format!("sensors[{i}][{k}]"),
+                                format!(
+                                    "data type {z} does not exist: there are {m} data types (indices 0..{})",
+                                    m - 1
+                                ),
+                            ));
+                        }
+                    }
+                    list.sort_unstable();
+                    if list.windows(2).any(|w| w[0] == w[1]) {
+                        return Err(invalid(
+                            format!("sensors[{i}]"),
+                            "lists a data type twice: list each sensed type once",
+                        ));
+                    }
+                }
+                for z in 0..m {
+                    if !types.iter().any(|l| l.contains(&z)) {
+                        return Err(invalid(
+                            "sensors",
+                            format!("no UAV senses data type {z}: (c1) needs at least one sensor per type"),
+                        ));
+                    }
+                }
+                Sensing::Fixed(types)
+            }
+            Sensing::Choice(choice) => {
+                if m != 1 {
+                    return Err(invalid(
+                        "sensor_choice",
+                        format!("sensor choice allows exactly one data type, the snapshot has {m}"),
+                    ));
+                }
+                if choice.info_gain.len() != n {
+                    return Err(invalid(
+                        "sensor_choice.info_gain",
+                        format!(
+                            "has {} entries but there are {n} UAVs: give one gain per UAV",
+                            choice.info_gain.len()
+                        ),
+                    ));
+                }
+                if choice.eligible.len() != n {
+                    return Err(invalid(
+                        "sensor_choice.eligible",
+                        format!(
+                            "has {} entries but there are {n} UAVs: give one flag per UAV",
+                            choice.eligible.len()
+                        ),
+                    ));
+                }
+                for (i, &g) in choice.info_gain.iter().enumerate() {
+                    finite(&format!("sensor_choice.info_gain[{i}]"), g)?;
+                }
+                finite("sensor_choice.min_info", choice.min_info)?;
+                Sensing::Choice(choice)
+            }
+        };
+        let mut distance_m = Vec::with_capacity(n * (n + 1));
+        for a in &uavs {
+            for b in uavs.iter().map(|u| u.position).chain(std::iter::once(base)) {
+                distance_m.push((a.position[0] - b[0]).hypot(a.position[1] - b[1]));
+            }
+        }
+        let tx_j_per_bit = distance_m
+            .iter()
+            .map(|&d| radio.transmit_j_per_bit_over(d))
+            .collect();
+        Ok(Problem {
+            uavs,
+            base,
+            data_types,
+            sensing,
+            radio,
+            distance_m,
+            tx_j_per_bit,
+        })
+    }
+
+    /// Number of UAVs n.
+    pub fn n(&self) -> usize {
+        self.uavs.len()
+    }
+
+    /// Number of data types m.
+    pub fn m(&self) -> usize {
+        self.data_types.len()
+    }
+
+    /// The fleet, indexed by 0-based UAV number.
+    pub fn uavs(&self) -> &[Uav] {
+        &self.uavs
+    }
+
+    /// Base-station position, m.
+    pub fn base(&self) -> [f64; 2] {
+        self.base
+    }
+
+    /// The data types, indexed by 0-based type number.
+    pub fn data_types(&self) -> &[DataType] {
+        &self.data_types
+    }
+
+    /// How sensors are determined in this interval.
+    pub fn sensing(&self) -> &Sensing {
+        &self.sensing
+    }
+
+    /// Radio and energy constants.
+    pub fn radio(&self) -> &Radio {
+        &self.radio
+    }
+
+    fn column(&self, to: Node) -> usize {
+        match to {
+            Node::Uav(j) => j,
+            Node::Base => self.n(),
+        }
+    }
+
+    /// Distance d_ij from UAV `from` to node `to`, m.
+    pub fn distance_m(&self, from: usize, to: Node) -> f64 {
+        self.distance_m[from * (self.n() + 1) + self.column(to)]
+    }
+
+    /// Transmitting energy per bit from UAV `from` to node `to`, eps_t + eps_rf d^beta (J/bit).
+    pub fn tx_j_per_bit(&self, from: usize, to: Node) -> f64 {
+        self.tx_j_per_bit[from * (self.n() + 1) + self.column(to)]
+    }
+
+    /// Row of per-bit transmit costs of UAV `from`: entries 0..n are UAVs, entry n the base (J/bit).
+    pub fn tx_row(&self, from: usize) -> &[f64] {
+        let w = self.n() + 1;
+        &self.tx_j_per_bit[from * w..(from + 1) * w]
+    }
+
+    /// Whether UAV `i` may sense data type `z`: fixed assignment, or eligibility in sensor choice.
+    pub fn may_sense(&self, i: usize, z: usize) -> bool {
+        match &self.sensing {
+            Sensing::Fixed(types) => types[i].contains(&z),
+            Sensing::Choice(c) => z == 0 && c.eligible[i],
+        }
+    }
+
+    /// The bound |G_z| of (c7): fixed sensors of type z, or the eligible UAVs in sensor choice
+    /// (model.md, point 2).
+    pub fn max_sensors(&self, z: usize) -> usize {
+        (0..self.n()).filter(|&i| self.may_sense(i, z)).count()
+    }
+}

@@ -1,0 +1,160 @@
+//! The snapshot file of `../shared/design/snapshot-format.md`: serde shape and conversion to a
+//! validated [`Problem`].
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::SnapshotError;
+use crate::radio::Radio;
+use crate::scenario::{DataType, Problem, SensorChoice, Sensing, Uav};
+
+/// One UAV as written in a snapshot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UavSpec {
+    /// Position (x, y), m.
+    pub position: [f64; 2],
+    /// Energy state e_i, J (optional: no limit when absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub battery_j: Option<f64>,
+}
+
+/// One data type as written in a snapshot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DataTypeSpec {
+    /// Aggregation ratio gamma_z in [0, 1].
+    pub gamma: f64,
+    /// Sensing rate lambda_bar_z, packets per interval.
+    pub sensing_rate: f64,
+}
+
+/// Free sensor choice as written in a snapshot.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorChoiceSpec {
+    /// Information contribution of each UAV as a sensor (dimensionless).
+    pub info_gain: Vec<f64>,
+    /// Minimum total information contribution pi_min (dimensionless).
+    pub min_info: f64,
+    /// Which UAVs may sense (within sensing range).
+    pub eligible: Vec<bool>,
+}
+
+/// A decision interval as a file: the public snapshot contract, SI units, 0-based indices.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Snapshot {
+    /// The fleet.
+    pub uavs: Vec<UavSpec>,
+    /// Base-station position (x, y), m.
+    pub base: [f64; 2],
+    /// Data types.
+    pub data_types: Vec<DataTypeSpec>,
+    /// Fixed sensing assignment: `sensors[i]` lists the types UAV i senses.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensors: Option<Vec<Vec<usize>>>,
+    /// Free sensor choice of data type 0 (exclusive with `sensors`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor_choice: Option<SensorChoiceSpec>,
+    /// Radio and energy constants.
+    pub radio: Radio,
+}
+
+impl Snapshot {
+    /// Parses snapshot JSON; unknown and missing fields are errors that name the field.
+    pub fn from_json(text: &str) -> Result<Snapshot, SnapshotError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            SnapshotError::Parse {
+                field: path,
+                message: e.into_inner().to_string(),
+            }
+        })
+    }
+
+    /// Parses and validates snapshot JSON in one step.
+    pub fn parse_problem(text: &str) -> Result<Problem, SnapshotError> {
+        Snapshot::from_json(text)?.into_problem()
+    }
+
+    /// Validates the snapshot and builds the [`Problem`].
+    pub fn into_problem(self) -> Result<Problem, SnapshotError> {
+        let sensing = match (self.sensors, self.sensor_choice) {
+            (Some(s), None) => Sensing::Fixed(s),
+            (None, Some(c)) => Sensing::Choice(SensorChoice {
+                info_gain: c.info_gain,
+                min_info: c.min_info,
+                eligible: c.eligible,
+            }),
+            (Some(_), Some(_)) => {
+                return Err(SnapshotError::Invalid {
+                    field: "sensors".into(),
+                    problem: "both `sensors` and `sensor_choice` are given: keep exactly one".into(),
+                })
+            }
+            (None, None) => {
+                return Err(SnapshotError::Invalid {
+                    field: "sensors".into(),
+                    problem: "neither `sensors` nor `sensor_choice` is given: add exactly one".into(),
+                })
+            }
+        };
+        Problem::new(
+            self.uavs
+                .into_iter()
+                .map(|u| Uav {
+                    position: u.position,
+                    battery_j: u.battery_j,
+                })
+                .collect(),
+            self.base,
+            self.data_types
+                .into_iter()
+                .map(|t| DataType {
+                    gamma: t.gamma,
+                    sensing_rate: t.sensing_rate,
+                })
+                .collect(),
+            sensing,
+            self.radio,
+        )
+    }
+
+    /// The snapshot that describes `problem` (inverse of [`Snapshot::into_problem`]).
+    pub fn from_problem(problem: &Problem) -> Snapshot {
+        let (sensors, sensor_choice) = match problem.sensing() {
+            Sensing::Fixed(s) => (Some(s.clone()), None),
+            Sensing::Choice(c) => (
+                None,
+                Some(SensorChoiceSpec {
+                    info_gain: c.info_gain.clone(),
+                    min_info: c.min_info,
+                    eligible: c.eligible.clone(),
+                }),
+            ),
+        };
+        Snapshot {
+            uavs: problem
+                .uavs()
+                .iter()
+                .map(|u| UavSpec {
+                    position: u.position,
+                    battery_j: u.battery_j,
+                })
+                .collect(),
+            base: problem.base(),
+            data_types: problem
+                .data_types()
+                .iter()
+                .map(|t| DataTypeSpec {
+                    gamma: t.gamma,
+                    sensing_rate: t.sensing_rate,
+                })
+                .collect(),
+            sensors,
+            sensor_choice,
+            radio: *problem.radio(),
+        }
+    }
+}
