@@ -199,8 +199,7 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
     }
     for l in &plan.links {
         let bad_to = matches!(l.to, Node::Uav(j) if j >= n);
-        if l.from >= n || bad_to || l.data_type >= m || !l.packets.is_finite() || l.packets < 0.0
-        {
+        if l.from >= n || bad_to || l.data_type >= m || !l.packets.is_finite() || l.packets < 0.0 {
             v(
                 Constraint::PlanShape,
                 None,

@@ -46,7 +46,11 @@ impl TypeFlows {
         let mut ready: Vec<usize> = (0..n).filter(|&i| pending[i] == 0).collect();
         while let Some(i) = ready.pop() {
             flows.resolved[i] = true;
-            let own = if sensed[i] { data_type.sensing_rate } else { 0.0 };
+            let own = if sensed[i] {
+                data_type.sensing_rate
+            } else {
+                0.0
+            };
             let g = if flows.in_degree[i] > 1 {
                 data_type.gamma
             } else {

@@ -41,8 +41,7 @@ mod snapshot;
 
 pub use baseline::{baseline_plan, baseline_sensors, direct_plan};
 pub use check::{
-    evaluate, evaluate_with, CheckOptions, Constraint, DeliveryRule, Evaluation, Violation,
-    REL_TOL,
+    evaluate, evaluate_with, CheckOptions, Constraint, DeliveryRule, Evaluation, Violation, REL_TOL,
 };
 pub use diagnose::infeasibility_reason;
 pub use energy::UavEnergy;
@@ -50,5 +49,5 @@ pub use error::SnapshotError;
 pub use flow::TypeFlows;
 pub use plan::{Link, Plan, Roles, Routing};
 pub use radio::Radio;
-pub use scenario::{DataType, Node, Problem, SensorChoice, Sensing, Uav};
+pub use scenario::{DataType, Node, Problem, Sensing, SensorChoice, Uav};
 pub use snapshot::{DataTypeSpec, SensorChoiceSpec, Snapshot, UavSpec};

@@ -49,6 +49,7 @@ impl Radio {
 
     /// Transmitting energy per bit over distance `d_m`, eps_t + eps_rf * d^beta (J/bit).
     pub fn transmit_j_per_bit_over(&self, d_m: f64) -> f64 {
-        self.transmit_j_per_bit + self.amplifier_j_per_bit_m_beta * d_m.powf(self.path_loss_exponent)
+        self.transmit_j_per_bit
+            + self.amplifier_j_per_bit_m_beta * d_m.powf(self.path_loss_exponent)
     }
 }

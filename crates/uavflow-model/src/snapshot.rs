@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::SnapshotError;
 use crate::radio::Radio;
-use crate::scenario::{DataType, Problem, SensorChoice, Sensing, Uav};
+use crate::scenario::{DataType, Problem, Sensing, SensorChoice, Uav};
 
 /// One UAV as written in a snapshot.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -90,13 +90,15 @@ impl Snapshot {
             (Some(_), Some(_)) => {
                 return Err(SnapshotError::Invalid {
                     field: "sensors".into(),
-                    problem: "both `sensors` and `sensor_choice` are given: keep exactly one".into(),
+                    problem: "both `sensors` and `sensor_choice` are given: keep exactly one"
+                        .into(),
                 })
             }
             (None, None) => {
                 return Err(SnapshotError::Invalid {
                     field: "sensors".into(),
-                    problem: "neither `sensors` nor `sensor_choice` is given: add exactly one".into(),
+                    problem: "neither `sensors` nor `sensor_choice` is given: add exactly one"
+                        .into(),
                 })
             }
         };

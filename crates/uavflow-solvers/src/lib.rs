@@ -1,1 +1,20 @@
-//! placeholder
+//! Solver backends of uavflow behind one [`Solver`] trait.
+//!
+//! Pick a backend at run time with [`Backend`] (`"enumerate".parse::<Backend>()`), call
+//! [`Solver::solve`] with [`SolveOptions`], and read a [`Solution`] whose plan the model's
+//! checker has already verified. [`report`] writes a solution as the JSON of the snapshot
+//! contract.
+
+mod backend;
+pub mod enumerate;
+mod error;
+mod options;
+pub mod report;
+mod solution;
+mod solver;
+
+pub use backend::Backend;
+pub use error::{BackendError, SolveError};
+pub use options::SolveOptions;
+pub use solution::{CheckedPlan, Solution, SolveStats, Status};
+pub use solver::Solver;

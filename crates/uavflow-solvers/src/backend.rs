@@ -1,0 +1,109 @@
+//! Run-time choice of a backend by name among those compiled in.
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::error::BackendError;
+use crate::solver::Solver;
+
+/// Every backend uavflow knows, whether or not this build includes it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Backend {
+    /// Exact enumeration of routing forests ([`crate::enumerate::Enumerate`]); always compiled.
+    Enumerate,
+}
+
+impl Backend {
+    /// All backends, compiled in or not.
+    pub const ALL: &'static [Backend] = &[Backend::Enumerate];
+
+    /// The name accepted by `--solver`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Enumerate => "enumerate",
+        }
+    }
+
+    /// The cargo feature that compiles the backend in (`None`: always compiled).
+    pub fn feature(self) -> Option<&'static str> {
+        match self {
+            Backend::Enumerate => None,
+        }
+    }
+
+    /// Whether this build includes the backend.
+    pub fn is_compiled(self) -> bool {
+        match self {
+            Backend::Enumerate => true,
+        }
+    }
+
+    /// The backends this build includes.
+    pub fn compiled() -> Vec<Backend> {
+        Backend::ALL
+            .iter()
+            .copied()
+            .filter(|b| b.is_compiled())
+            .collect()
+    }
+
+    /// The default backend of the command line.
+    pub fn default_backend() -> Backend {
+        Backend::Enumerate
+    }
+
+    /// A solver of this backend with its default settings, or the feature to enable.
+    pub fn solver(self) -> Result<Box<dyn Solver>, BackendError> {
+        match self {
+            Backend::Enumerate => Ok(Box::new(crate::enumerate::Enumerate::default())),
+        }
+    }
+}
+
+impl fmt::Display for Backend {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Backend {
+    type Err = BackendError;
+
+    fn from_str(name: &str) -> Result<Backend, BackendError> {
+        match Backend::ALL.iter().find(|b| b.name() == name) {
+            Some(&b) if b.is_compiled() => Ok(b),
+            Some(&b) => Err(BackendError::NotCompiled {
+                name: b.name(),
+                feature: b.feature().unwrap_or("default"),
+            }),
+            None => Err(BackendError::Unknown {
+                name: name.to_string(),
+                available: Backend::compiled()
+                    .iter()
+                    .map(|b| b.name())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for &b in Backend::ALL {
+            if b.is_compiled() {
+                assert_eq!(b.name().parse::<Backend>(), Ok(b));
+            }
+        }
+    }
+
+    #[test]
+    fn unknown_name_lists_available() {
+        let err = "scip".parse::<Backend>().unwrap_err();
+        assert!(err.to_string().contains("enumerate"), "{err}");
+    }
+}

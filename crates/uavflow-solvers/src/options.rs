@@ -1,0 +1,120 @@
+//! Options shared by every backend: limits, gaps, threads and a stop flag.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+use crate::error::SolveError;
+
+/// Limits and tolerances common to all backends. Build with [`SolveOptions::default`] and the
+/// `with_*` methods, which validate their argument.
+#[derive(Debug, Clone)]
+pub struct SolveOptions {
+    time_limit: Option<Duration>,
+    relative_gap: f64,
+    absolute_gap_j: f64,
+    threads: usize,
+    stop: Option<Arc<AtomicBool>>,
+}
+
+impl Default for SolveOptions {
+    /// No time limit, relative gap 1e-9, absolute gap 1e-12 J, one thread, no stop flag.
+    fn default() -> Self {
+        SolveOptions {
+            time_limit: None,
+            relative_gap: 1e-9,
+            absolute_gap_j: 1e-12,
+            threads: 1,
+            stop: None,
+        }
+    }
+}
+
+impl SolveOptions {
+    /// Sets the wall-clock limit of one solve, s; must be finite and positive.
+    pub fn with_time_limit_s(mut self, seconds: f64) -> Result<Self, SolveError> {
+        if !(seconds.is_finite() && seconds > 0.0) {
+            return Err(SolveError::InvalidOptions {
+                field: "time_limit",
+                problem: format!("must be a positive number of seconds, got {seconds}"),
+            });
+        }
+        self.time_limit = Some(Duration::from_secs_f64(seconds));
+        Ok(self)
+    }
+
+    /// Sets the relative optimality gap (dimensionless, in [0, 1)): optimal means
+    /// energy - bound <= max(relative_gap * energy, absolute_gap_j).
+    pub fn with_relative_gap(mut self, gap: f64) -> Result<Self, SolveError> {
+        if !(gap.is_finite() && (0.0..1.0).contains(&gap)) {
+            return Err(SolveError::InvalidOptions {
+                field: "relative_gap",
+                problem: format!("must lie in [0, 1), got {gap}"),
+            });
+        }
+        self.relative_gap = gap;
+        Ok(self)
+    }
+
+    /// Sets the absolute optimality gap, J; must be finite and non-negative.
+    pub fn with_absolute_gap_j(mut self, gap: f64) -> Result<Self, SolveError> {
+        if !(gap.is_finite() && gap >= 0.0) {
+            return Err(SolveError::InvalidOptions {
+                field: "absolute_gap_j",
+                problem: format!("must be zero or positive (J), got {gap}"),
+            });
+        }
+        self.absolute_gap_j = gap;
+        Ok(self)
+    }
+
+    /// Sets the number of threads a backend may use (at least 1).
+    pub fn with_threads(mut self, threads: usize) -> Result<Self, SolveError> {
+        if threads == 0 {
+            return Err(SolveError::InvalidOptions {
+                field: "threads",
+                problem: "must be at least 1".into(),
+            });
+        }
+        self.threads = threads;
+        Ok(self)
+    }
+
+    /// Sets a flag that, once true, asks the backend to stop and return what it has.
+    pub fn with_stop_flag(mut self, stop: Arc<AtomicBool>) -> Self {
+        self.stop = Some(stop);
+        self
+    }
+
+    /// Wall-clock limit of one solve, if any.
+    pub fn time_limit(&self) -> Option<Duration> {
+        self.time_limit
+    }
+
+    /// Relative optimality gap (dimensionless).
+    pub fn relative_gap(&self) -> f64 {
+        self.relative_gap
+    }
+
+    /// Absolute optimality gap, J.
+    pub fn absolute_gap_j(&self) -> f64 {
+        self.absolute_gap_j
+    }
+
+    /// Threads a backend may use.
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// Whether the stop flag has been raised.
+    pub fn stop_requested(&self) -> bool {
+        self.stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
+    }
+
+    /// Whether `energy_j` is proven optimal by `bound_j` within the gaps.
+    pub fn gap_closed(&self, energy_j: f64, bound_j: f64) -> bool {
+        energy_j - bound_j <= (self.relative_gap * energy_j.abs()).max(self.absolute_gap_j)
+    }
+}
