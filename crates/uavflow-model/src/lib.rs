@@ -23,8 +23,9 @@
 //! let problem = Snapshot::parse_problem(json)?;
 //! let eval = evaluate(&problem, &baseline_plan(&problem));
 //! assert!(eval.is_feasible());
-//! // 5 packets * 1024 bit * (50 nJ sensing + 45 nJ + 0.1 nJ * 100^2 transmitting) = 5.6832 mJ
-//! assert!((eval.energy_j - 5.6832e-3).abs() < 1e-12);
+//! // 5 packets * 1024 bit * (50 nJ sensing + 45 nJ + 0.1 nJ * 100^2 transmitting) per bit
+//! // = 5120 bit * 1095 nJ/bit = 5.6064 mJ
+//! assert!((eval.energy_j - 5.6064e-3).abs() < 1e-12);
 //! # Ok::<(), uavflow_model::SnapshotError>(())
 //! ```
 

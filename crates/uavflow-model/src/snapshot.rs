@@ -160,3 +160,69 @@ impl Snapshot {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The input example of the snapshot contract, verbatim.
+    const CONTRACT: &str = r#"{
+      "uavs": [ { "position": [0.0, 100.0], "battery_j": 10.0 },
+                { "position": [100.0, 0.0] },
+                { "position": [100.0, 100.0] } ],
+      "base": [0.0, 0.0],
+      "data_types": [ { "gamma": 0.7, "sensing_rate": 5.0 } ],
+      "sensors": [ [0], [0], [] ],
+      "radio": {
+        "packet_bits": 1024,
+        "bandwidth_bps": 7000.0,
+        "interval_s": 1.0,
+        "sense_j_per_bit": 5e-8,
+        "process_j_per_bit": 1e-8,
+        "receive_j_per_bit": 1.35e-7,
+        "transmit_j_per_bit": 4.5e-8,
+        "amplifier_j_per_bit_m_beta": 1e-10,
+        "path_loss_exponent": 2.0
+      }
+    }"#;
+
+    #[test]
+    fn contract_example_parses_and_round_trips() {
+        let p = Snapshot::parse_problem(CONTRACT).unwrap();
+        assert_eq!((p.n(), p.m()), (3, 1));
+        assert_eq!(p.uavs()[0].battery_j, Some(10.0));
+        assert_eq!(p.uavs()[1].battery_j, None);
+        // d(UAV 2, base) = sqrt(100^2 + 100^2) = 141.42 m.
+        assert!((p.distance_m(2, crate::Node::Base) - 20000f64.sqrt()).abs() < 1e-12);
+        let again = serde_json::to_string(&Snapshot::from_problem(&p)).unwrap();
+        assert_eq!(Snapshot::parse_problem(&again).unwrap(), p);
+    }
+
+    #[test]
+    fn unknown_nested_field_is_named() {
+        let text = CONTRACT.replace("\"battery_j\": 10.0", "\"battery_j\": 10.0, \"fuel\": 1");
+        let err = Snapshot::parse_problem(&text).unwrap_err();
+        assert_eq!(err.field(), "uavs[0]");
+        assert!(err.to_string().contains("unknown field `fuel`"), "{err}");
+    }
+
+    #[test]
+    fn both_and_neither_sensing_modes_are_rejected() {
+        let both = CONTRACT.replace(
+            "\"sensors\": [ [0], [0], [] ],",
+            "\"sensors\": [ [0], [0], [] ], \"sensor_choice\": {\"info_gain\": [1,1,1], \"min_info\": 1, \"eligible\": [true,true,true]},",
+        );
+        let err = Snapshot::parse_problem(&both).unwrap_err();
+        assert!(err.to_string().contains("both"), "{err}");
+        let neither = CONTRACT.replace("\"sensors\": [ [0], [0], [] ],", "");
+        let err = Snapshot::parse_problem(&neither).unwrap_err();
+        assert!(err.to_string().contains("neither"), "{err}");
+    }
+
+    #[test]
+    fn gamma_outside_unit_interval_names_the_type() {
+        let text = CONTRACT.replace("\"gamma\": 0.7", "\"gamma\": 1.5");
+        let err = Snapshot::parse_problem(&text).unwrap_err();
+        assert_eq!(err.field(), "data_types[0].gamma");
+    }
+}
