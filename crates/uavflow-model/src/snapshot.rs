@@ -202,7 +202,7 @@ mod tests {
     fn unknown_nested_field_is_named() {
         let text = CONTRACT.replace("\"battery_j\": 10.0", "\"battery_j\": 10.0, \"fuel\": 1");
         let err = Snapshot::parse_problem(&text).unwrap_err();
-        assert_eq!(err.field(), "uavs[0]");
+        assert_eq!(err.field(), "uavs[0].fuel");
         assert!(err.to_string().contains("unknown field `fuel`"), "{err}");
     }
 
