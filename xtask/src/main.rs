@@ -1,1 +1,31 @@
-fn main() {}
+//! Project tasks, run as `cargo xtask TASK`: `reproduce` solves the paper's example intervals.
+
+mod reproduce;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "usage: cargo xtask reproduce [--out DIR]
+
+tasks:
+  reproduce   solve the paper's example snapshots (tests/snapshots/paper) with every compiled
+              backend, check that the backends agree, print a table and write
+              DIR/paper_snapshots.csv (default DIR: target/reproduce)";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("reproduce") => reproduce::run(&args[1..]),
+        Some("-h" | "--help") | None => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Some(other) => Err(anyhow::anyhow!("unknown task `{other}`\n\n{USAGE}")),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
