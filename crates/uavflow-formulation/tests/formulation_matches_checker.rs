@@ -1,0 +1,99 @@
+//! The MILP and the model's checker define the same feasible set and the same energy: a
+//! delivering plan encoded as a MILP point is feasible for the MILP exactly when the checker
+//! accepts it, its objective is the checker's energy, and decoding gives the plan back.
+
+use proptest::prelude::*;
+use uavflow_formulation::{build, decode, encode, Delivery, FormulationOptions};
+use uavflow_model::{evaluate, Plan, Problem, Snapshot};
+use uavflow_testkit::{arb_problem, plan_from_choices, Size};
+
+/// Absolute feasibility tolerance on MILP rows, in packets or J.
+const TOL: f64 = 1e-7;
+
+fn agree(problem: &Problem, plan: &Plan, delivery: Delivery) -> Result<(), TestCaseError> {
+    let f = build(problem, &FormulationOptions { delivery });
+    let x = encode(problem, &f, plan);
+    let eval = evaluate(problem, plan);
+    let broken = f.milp.violations(&x, TOL);
+    prop_assert_eq!(
+        eval.is_feasible(),
+        broken.is_empty(),
+        "checker: {:?}\nmilp: {:?}",
+        eval.violations,
+        broken
+    );
+    let obj = f.milp.objective(&x);
+    prop_assert!(
+        (obj - eval.energy_j).abs() <= 1e-9 * eval.energy_j.abs().max(1e-12),
+        "objective {} vs energy {}",
+        obj,
+        eval.energy_j
+    );
+    let back = decode(problem, &f, &x).unwrap();
+    prop_assert_eq!(
+        back.routing(problem.n(), problem.m()),
+        plan.routing(problem.n(), problem.m())
+    );
+    prop_assert_eq!(&back.sensors, &plan.sensors);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    #[test]
+    fn encoded_plans_are_feasible_iff_the_checker_accepts_them(
+        problem in arb_problem(Size { max_uavs: 5, max_types: 3 }),
+        draws in prop::collection::vec(prop::collection::vec(any::<u32>(), 40), 30),
+    ) {
+        for d in &draws {
+            let plan = plan_from_choices(&problem, d);
+            agree(&problem, &plan, Delivery::Potentials)?;
+            agree(&problem, &plan, Delivery::SingleCommodityFlow)?;
+        }
+        // The baseline is a delivering forest too, and always encodable.
+        let base = uavflow_model::baseline_plan(&problem);
+        agree(&problem, &base, Delivery::Potentials)?;
+    }
+}
+
+#[test]
+fn row_names_carry_the_paper_labels() {
+    let text = include_str!("../../../tests/snapshots/paper/aggregation_example.json");
+    let problem = Snapshot::parse_problem(text).unwrap();
+    let f = build(&problem, &FormulationOptions::default());
+    for label in [
+        "c2_", "c3_", "c7_", "ai1_", "ai2_", "agg1_", "3a_", "bw_", "deliv_",
+    ] {
+        assert!(
+            f.milp.rows().iter().any(|r| r.name.starts_with(label)),
+            "no row labelled {label}"
+        );
+    }
+}
+
+#[test]
+fn exports_name_every_row_and_variable() {
+    let text = include_str!("../../../tests/snapshots/paper/tracking_t0_b7k.json");
+    let problem = Snapshot::parse_problem(text).unwrap();
+    let f = build(&problem, &FormulationOptions::default());
+    let mut mps = Vec::new();
+    uavflow_formulation::export::write_mps(&f.milp, "t", &mut mps).unwrap();
+    let mps = String::from_utf8(mps).unwrap();
+    let mut lp = Vec::new();
+    uavflow_formulation::export::write_lp(&f.milp, "t", &mut lp).unwrap();
+    let lp = String::from_utf8(lp).unwrap();
+    for r in f.milp.rows() {
+        assert!(
+            mps.contains(&format!(" {}\n", r.name)),
+            "{} missing from MPS",
+            r.name
+        );
+        assert!(
+            lp.contains(&format!(" {}:", r.name)),
+            "{} missing from LP",
+            r.name
+        );
+    }
+    assert!(mps.contains("infocon") && lp.contains("Binaries"));
+}
