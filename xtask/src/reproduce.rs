@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use uavflow_model::{baseline_plan, evaluate, Problem, Snapshot};
-use uavflow_solvers::{Backend, SolveOptions, Status};
+use uavflow_solvers::{Backend, SolveError, SolveOptions, Status};
 
 /// Workspace root (the parent of `xtask/`).
 fn root() -> PathBuf {
@@ -70,17 +70,23 @@ pub fn run(args: &[String]) -> Result<()> {
     let mut disagreements = Vec::new();
     for file in &files {
         let name = file.file_name().unwrap_or_default().to_string_lossy();
-        let text = std::fs::read_to_string(file)
-            .with_context(|| format!("reading {}", file.display()))?;
-        let problem: Problem = Snapshot::parse_problem(&text)
-            .with_context(|| format!("{}", file.display()))?;
+        let text =
+            std::fs::read_to_string(file).with_context(|| format!("reading {}", file.display()))?;
+        let problem: Problem =
+            Snapshot::parse_problem(&text).with_context(|| format!("{}", file.display()))?;
         let baseline = evaluate(&problem, &baseline_plan(&problem)).energy_j;
         let mut energies = Vec::new();
         for &backend in &backends {
             let solver = backend.solver()?;
-            let solution = solver
-                .solve(&problem, &SolveOptions::default().with_time_limit_s(60.0)?)
-                .with_context(|| format!("{name}: backend {backend}"))?;
+            let solution =
+                match solver.solve(&problem, &SolveOptions::default().with_time_limit_s(60.0)?) {
+                    Ok(s) => s,
+                    Err(SolveError::TooLarge { message, .. }) => {
+                        println!("{name:<28} {:<10} skipped: {message}", backend.name());
+                        continue;
+                    }
+                    Err(e) => return Err(e).with_context(|| format!("{name}: backend {backend}")),
+                };
             let energy = solution.energy_j();
             let saving = energy.map(|e| 100.0 * (1.0 - e / baseline));
             let roles = solution
@@ -130,13 +136,15 @@ pub fn run(args: &[String]) -> Result<()> {
             }
         }
     }
-    std::fs::create_dir_all(&out_dir)
-        .with_context(|| format!("creating {}", out_dir.display()))?;
+    std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let csv_path = out_dir.join("paper_snapshots.csv");
     std::fs::write(&csv_path, csv).with_context(|| format!("writing {}", csv_path.display()))?;
     println!("\nwrote {}", csv_path.display());
     if !disagreements.is_empty() {
-        bail!("backends disagree on the optimum:\n{}", disagreements.join("\n"));
+        bail!(
+            "backends disagree on the optimum:\n{}",
+            disagreements.join("\n")
+        );
     }
     Ok(())
 }

@@ -5,7 +5,7 @@
 //! data), s_i sensor choice (tracking only), and the delivery variables. Row names start with
 //! the paper's label: `c1`, `c2`, `c3`, `c7` (link-flow coupling, including the structural
 //! "a link exists iff its UAV holds data" rows `c7own`, `c7fwd`, `c7hold`), `ai1`/`ai2`, `agg1`-`agg3`
-//! (the product w = a T), `3a`, `bw`, `eupdate`, `infocon`, and `deliv` (no cycles).
+//! (the product w = a T), `eq3a` ((3a); LP names cannot start with a digit), `bw`, `eupdate`, `infocon`, and `deliv` (no cycles).
 
 use uavflow_model::{Node, Problem, Sensing};
 
@@ -142,8 +142,8 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
         }
         Sensing::Choice(choice) => {
             let rate = problem.data_types()[0].sensing_rate;
-            for i in 0..n {
-                if choice.eligible[i] {
+            for (i, &eligible) in choice.eligible.iter().enumerate() {
+                if eligible {
                     let s = milp.add_var(
                         format!("s_u{i}"),
                         VarKind::Binary,
@@ -296,7 +296,7 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
             t.extend(in_flow.iter().map(|&v| (v, -1.0)));
             t.push((w, 1.0 - dt.gamma));
             let k = o.add(&mut t, -dt.sensing_rate);
-            milp.add_eq(format!("3a_u{i}_z{z}"), t, -k);
+            milp.add_eq(format!("eq3a_u{i}_z{z}"), t, -k);
         }
 
         // (c2): some UAV sends type z to the base.

@@ -63,7 +63,7 @@ fn row_names_carry_the_paper_labels() {
     let problem = Snapshot::parse_problem(text).unwrap();
     let f = build(&problem, &FormulationOptions::default());
     for label in [
-        "c2_", "c3_", "c7_", "ai1_", "ai2_", "agg1_", "3a_", "bw_", "deliv_",
+        "c2_", "c3_", "c7_", "ai1_", "ai2_", "agg1_", "eq3a_", "bw_", "deliv_",
     ] {
         assert!(
             f.milp.rows().iter().any(|r| r.name.starts_with(label)),

@@ -226,11 +226,11 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
     // Sensors: (sensorAss) in mapping; (srange) and (infocon) in sensor choice.
     match problem.sensing() {
         Sensing::Fixed(fixed) => {
-            for i in 0..n {
+            for (i, fixed_i) in fixed.iter().enumerate() {
                 let mut s = plan.sensors[i].clone();
                 s.sort_unstable();
                 s.dedup();
-                if s != fixed[i] {
+                if s != *fixed_i {
                     v(
                         Constraint::SensorAssignment,
                         Some(i),
@@ -240,7 +240,7 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
                         format!(
                             "senses {} but the snapshot fixes {}",
                             list(&s),
-                            list(&fixed[i])
+                            list(fixed_i)
                         ),
                     );
                 }
@@ -329,8 +329,8 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
     let mut sensed = vec![false; n];
     for z in 0..m {
         let dt = problem.data_types()[z];
-        for i in 0..n {
-            sensed[i] = plan.sensors[i].contains(&z);
+        for (s, types) in sensed.iter_mut().zip(&plan.sensors) {
+            *s = types.contains(&z);
         }
         if !sensed.iter().any(|&s| s) {
             v(

@@ -105,6 +105,12 @@ fn positive(field: &str, v: f64, unit: &str) -> Result<(), SnapshotError> {
 
 fn validate_radio(r: &Radio) -> Result<(), SnapshotError> {
     positive("radio.packet_bits", r.packet_bits, "bits per packet")?;
+    if r.packet_bits.fract() != 0.0 {
+        return Err(invalid(
+            "radio.packet_bits",
+            format!("must be a whole number of bits, got {}", r.packet_bits),
+        ));
+    }
     positive("radio.bandwidth_bps", r.bandwidth_bps, "bit/s")?;
     positive("radio.interval_s", r.interval_s, "s")?;
     non_negative("radio.sense_j_per_bit", r.sense_j_per_bit, "J/bit")?;
@@ -195,7 +201,8 @@ impl Problem {
                             return Err(invalid(
                                 format!("sensors[{i}][{k}]"),
                                 format!(
-                                    "data type {z} does not exist: there are {m} data types (indices 0..{})",
+                                    "data type {z} does not exist: valid indices are 0 to {} \
+                                     (one per entry of `data_types`)",
                                     m - 1
                                 ),
                             ));
@@ -257,10 +264,24 @@ impl Problem {
                 distance_m.push((a.position[0] - b[0]).hypot(a.position[1] - b[1]));
             }
         }
-        let tx_j_per_bit = distance_m
+        let tx_j_per_bit: Vec<f64> = distance_m
             .iter()
             .map(|&d| radio.transmit_j_per_bit_over(d))
             .collect();
+        // Finite coordinates can still be too far apart for f64 distances or d^beta.
+        if let Some(k) = (0..distance_m.len())
+            .find(|&k| !distance_m[k].is_finite() || !tx_j_per_bit[k].is_finite())
+        {
+            let i = k / (n + 1);
+            return Err(invalid(
+                format!("uavs[{i}].position"),
+                format!(
+                    "is so far from another node that the distance or eps_rf * d^beta overflows \
+                     ({:e} m, {:e} J/bit): give positions in metres of a real mission area",
+                    distance_m[k], tx_j_per_bit[k]
+                ),
+            ));
+        }
         Ok(Problem {
             uavs,
             base,

@@ -60,17 +60,73 @@ pub struct Snapshot {
     pub radio: Radio,
 }
 
+/// A parse error with the path of the field; for a missing or repeated field the path ends in
+/// that field's name rather than in its parent.
+fn parse_error<E: serde::de::Error + std::fmt::Display>(
+    e: serde_path_to_error::Error<E>,
+) -> SnapshotError {
+    let mut field = e.path().to_string();
+    let message = e.inner().to_string();
+    for prefix in ["missing field `", "duplicate field `"] {
+        if let Some(rest) = message.strip_prefix(prefix) {
+            if let Some(name) = rest.split('`').next() {
+                field = if field == "." {
+                    name.to_string()
+                } else {
+                    format!("{field}.{name}")
+                };
+            }
+        }
+    }
+    SnapshotError::Parse { field, message }
+}
+
+/// Serde accepts a JSON array in place of a struct; the contract has named fields only, so
+/// every object of the snapshot must be a JSON object.
+fn require_objects(v: &serde_json::Value) -> Result<(), SnapshotError> {
+    use serde_json::Value;
+    let not_object = |field: String| SnapshotError::Parse {
+        field,
+        message: "must be a JSON object with named fields".into(),
+    };
+    let Value::Object(top) = v else {
+        return Err(not_object(".".into()));
+    };
+    for key in ["radio", "sensor_choice"] {
+        if let Some(x) = top.get(key) {
+            if !x.is_object() && !x.is_null() {
+                return Err(not_object(key.into()));
+            }
+        }
+    }
+    for key in ["uavs", "data_types"] {
+        if let Some(Value::Array(items)) = top.get(key) {
+            if let Some(k) = items.iter().position(|x| !x.is_object()) {
+                return Err(not_object(format!("{key}[{k}]")));
+            }
+        }
+    }
+    Ok(())
+}
+
 impl Snapshot {
     /// Parses snapshot JSON; unknown and missing fields are errors that name the field.
     pub fn from_json(text: &str) -> Result<Snapshot, SnapshotError> {
         let de = &mut serde_json::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
-            SnapshotError::Parse {
-                field: path,
-                message: e.into_inner().to_string(),
-            }
-        })
+        let snapshot: Snapshot = serde_path_to_error::deserialize(&mut *de).map_err(parse_error)?;
+        de.end().map_err(|e| SnapshotError::Parse {
+            field: ".".into(),
+            message: format!("unexpected content after the snapshot object: {e}"),
+        })?;
+        // The text parsed, so it parses as a generic value too; serde also accepts an array in
+        // place of a struct, which the contract does not.
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| SnapshotError::Parse {
+                field: ".".into(),
+                message: e.to_string(),
+            })?;
+        require_objects(&value)?;
+        Ok(snapshot)
     }
 
     /// Parses and validates snapshot JSON in one step.
@@ -196,6 +252,42 @@ mod tests {
         assert!((p.distance_m(2, crate::Node::Base) - 20000f64.sqrt()).abs() < 1e-12);
         let again = serde_json::to_string(&Snapshot::from_problem(&p)).unwrap();
         assert_eq!(Snapshot::parse_problem(&again).unwrap(), p);
+    }
+
+    #[test]
+    fn duplicate_fields_are_rejected() {
+        let text = CONTRACT.replace(
+            "\"base\": [0.0, 0.0],",
+            "\"base\": [0.0, 0.0], \"base\": [1.0, 1.0],",
+        );
+        assert_eq!(Snapshot::parse_problem(&text).unwrap_err().field(), "base");
+    }
+
+    #[test]
+    fn trailing_content_and_arrays_for_objects_are_rejected() {
+        let err = Snapshot::parse_problem(&format!("{CONTRACT} {{}}")).unwrap_err();
+        assert!(err.to_string().contains("after the snapshot"), "{err}");
+        let text = CONTRACT.replace("{ \"gamma\": 0.7, \"sensing_rate\": 5.0 }", "[0.7, 5.0]");
+        let err = Snapshot::parse_problem(&text).unwrap_err();
+        assert_eq!(err.field(), "data_types[0]");
+    }
+
+    #[test]
+    fn missing_field_path_ends_in_the_field() {
+        let text = CONTRACT.replace("\"packet_bits\": 1024,", "");
+        assert_eq!(
+            Snapshot::parse_problem(&text).unwrap_err().field(),
+            "radio.packet_bits"
+        );
+        let text = CONTRACT.replace("\"base\": [0.0, 0.0],", "");
+        assert_eq!(Snapshot::parse_problem(&text).unwrap_err().field(), "base");
+    }
+
+    #[test]
+    fn far_apart_positions_are_rejected() {
+        let text = CONTRACT.replace("[100.0, 0.0]", "[1e200, 0.0]");
+        let err = Snapshot::parse_problem(&text).unwrap_err();
+        assert!(err.field().starts_with("uavs["), "{err}");
     }
 
     #[test]

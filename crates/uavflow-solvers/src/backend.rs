@@ -11,16 +11,19 @@ use crate::solver::Solver;
 pub enum Backend {
     /// Exact enumeration of routing forests ([`crate::enumerate::Enumerate`]); always compiled.
     Enumerate,
+    /// The interval MILP solved by HiGHS (feature `highs`).
+    Highs,
 }
 
 impl Backend {
     /// All backends, compiled in or not.
-    pub const ALL: &'static [Backend] = &[Backend::Enumerate];
+    pub const ALL: &'static [Backend] = &[Backend::Enumerate, Backend::Highs];
 
     /// The name accepted by `--solver`.
     pub fn name(self) -> &'static str {
         match self {
             Backend::Enumerate => "enumerate",
+            Backend::Highs => "highs",
         }
     }
 
@@ -28,6 +31,7 @@ impl Backend {
     pub fn feature(self) -> Option<&'static str> {
         match self {
             Backend::Enumerate => None,
+            Backend::Highs => Some("highs"),
         }
     }
 
@@ -35,6 +39,7 @@ impl Backend {
     pub fn is_compiled(self) -> bool {
         match self {
             Backend::Enumerate => true,
+            Backend::Highs => cfg!(feature = "highs"),
         }
     }
 
@@ -56,6 +61,13 @@ impl Backend {
     pub fn solver(self) -> Result<Box<dyn Solver>, BackendError> {
         match self {
             Backend::Enumerate => Ok(Box::new(crate::enumerate::Enumerate::default())),
+            #[cfg(feature = "highs")]
+            Backend::Highs => Ok(Box::new(crate::highs::Highs::default())),
+            #[cfg(not(feature = "highs"))]
+            Backend::Highs => Err(BackendError::NotCompiled {
+                name: "highs",
+                feature: "highs",
+            }),
         }
     }
 }
@@ -98,6 +110,15 @@ mod tests {
             if b.is_compiled() {
                 assert_eq!(b.name().parse::<Backend>(), Ok(b));
             }
+        }
+    }
+
+    #[test]
+    fn backend_not_compiled_in_names_its_feature() {
+        for &b in Backend::ALL.iter().filter(|b| !b.is_compiled()) {
+            let err = b.name().parse::<Backend>().unwrap_err();
+            assert!(err.to_string().contains("--features"), "{err}");
+            assert!(b.solver().is_err());
         }
     }
 

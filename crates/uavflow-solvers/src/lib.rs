@@ -8,6 +8,10 @@
 mod backend;
 pub mod enumerate;
 mod error;
+#[cfg(feature = "highs")]
+pub mod highs;
+#[cfg(feature = "highs")]
+mod milp_point;
 mod options;
 pub mod report;
 mod solution;

@@ -33,13 +33,14 @@ impl Default for SolveOptions {
 impl SolveOptions {
     /// Sets the wall-clock limit of one solve, s; must be finite and positive.
     pub fn with_time_limit_s(mut self, seconds: f64) -> Result<Self, SolveError> {
-        if !(seconds.is_finite() && seconds > 0.0) {
-            return Err(SolveError::InvalidOptions {
+        let limit = Duration::try_from_secs_f64(seconds)
+            .ok()
+            .filter(|_| seconds > 0.0)
+            .ok_or_else(|| SolveError::InvalidOptions {
                 field: "time_limit",
-                problem: format!("must be a positive number of seconds, got {seconds}"),
-            });
-        }
-        self.time_limit = Some(Duration::from_secs_f64(seconds));
+                problem: format!("must be a positive, finite number of seconds, got {seconds}"),
+            })?;
+        self.time_limit = Some(limit);
         Ok(self)
     }
 

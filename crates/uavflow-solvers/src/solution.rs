@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use uavflow_model::{evaluate, Evaluation, Plan, Problem};
+use uavflow_model::{evaluate_with, CheckOptions, Evaluation, Plan, Problem};
 
 use crate::error::SolveError;
 
@@ -58,7 +58,17 @@ impl CheckedPlan {
     /// Checks `plan` with the model's evaluator; a violation is a backend bug, returned as
     /// [`SolveError::PlanRejected`].
     pub fn check(solver: &'static str, problem: &Problem, plan: Plan) -> Result<Self, SolveError> {
-        let evaluation = evaluate(problem, &plan);
+        Self::check_with(solver, problem, plan, &CheckOptions::default())
+    }
+
+    /// Checks `plan` under `options` (for example the paper's literal constraints).
+    pub fn check_with(
+        solver: &'static str,
+        problem: &Problem,
+        plan: Plan,
+        options: &CheckOptions,
+    ) -> Result<Self, SolveError> {
+        let evaluation = evaluate_with(problem, &plan, options);
         if !evaluation.is_feasible() {
             return Err(SolveError::PlanRejected {
                 solver,
@@ -104,14 +114,19 @@ impl Solution {
         stats: SolveStats,
     ) -> Result<Solution, SolveError> {
         let plan = CheckedPlan::check(solver, problem, plan)?;
-        Ok(Solution {
+        Ok(Solution::optimal_checked(solver, plan, stats))
+    }
+
+    /// A proven optimum from an already checked plan.
+    pub fn optimal_checked(solver: &'static str, plan: CheckedPlan, stats: SolveStats) -> Solution {
+        Solution {
             solver,
             status: Status::Optimal,
             bound_j: Some(plan.energy_j()),
             plan: Some(plan),
             reason: None,
             stats,
-        })
+        }
     }
 
     /// A feasible plan with a proven lower bound `bound_j` (J) on the optimum, which must not
@@ -124,6 +139,16 @@ impl Solution {
         stats: SolveStats,
     ) -> Result<Solution, SolveError> {
         let plan = CheckedPlan::check(solver, problem, plan)?;
+        Solution::feasible_checked(solver, plan, bound_j, stats)
+    }
+
+    /// A feasible, already checked plan with a proven lower bound `bound_j` (J).
+    pub fn feasible_checked(
+        solver: &'static str,
+        plan: CheckedPlan,
+        bound_j: f64,
+        stats: SolveStats,
+    ) -> Result<Solution, SolveError> {
         let energy_j = plan.energy_j();
         if !bound_j.is_finite()
             || bound_j > energy_j + uavflow_model::REL_TOL * energy_j.abs().max(1e-12)

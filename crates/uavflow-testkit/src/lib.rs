@@ -5,6 +5,10 @@
 //! a vector of random numbers into a sensor set and a routing, or `None` when the draw is not a
 //! delivering forest, so that a random search over valid plans is one `filter_map` away.
 
+mod seeded;
+
+pub use seeded::{seeded_problem, BandwidthRegime, Family, SplitMix64};
+
 use proptest::prelude::*;
 use uavflow_model::{DataType, Node, Plan, Problem, Radio, Routing, Sensing, SensorChoice, Uav};
 

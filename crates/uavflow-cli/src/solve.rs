@@ -1,0 +1,184 @@
+//! `uavflow solve FILE`: solve one decision interval and print the plan as a table or as the
+//! snapshot contract's JSON.
+
+use std::io::Write;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+use std::time::Duration;
+
+use anyhow::anyhow;
+use clap::{Args, ValueEnum};
+use uavflow_solvers::report::SolutionReport;
+use uavflow_solvers::{Backend, SolveError, SolveOptions, Status};
+
+use crate::exit::{Code, Failure, EXIT_CODES_HELP};
+use crate::input::load_problem;
+use crate::text;
+
+/// How `solve` prints its answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// A table for people: roles, energies (mJ or the unit in the header), loads (kbit, % of B*h).
+    Text,
+    /// The JSON answer of the snapshot contract (energies in J, loads in bit, time in s).
+    Json,
+}
+
+/// Arguments of `uavflow solve`.
+#[derive(Debug, Args)]
+#[command(after_help = EXIT_CODES_HELP)]
+pub struct SolveArgs {
+    /// Snapshot of one decision interval: a JSON file in the snapshot format (SI units: m, s,
+    /// bit, bit/s, J).
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+
+    /// Solver backend, by name.
+    #[arg(
+        long,
+        value_name = "NAME",
+        value_parser = parse_backend,
+        default_value_t = Backend::default_backend(),
+        help = solver_help(),
+    )]
+    pub solver: Backend,
+
+    /// Wall-clock limit of the solve, in seconds (a positive number such as 0.5); no limit when
+    /// absent. If it stops the search with a plan the status is `feasible` (with a lower bound),
+    /// without one `limit_reached` (exit status 3).
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        value_parser = parse_time_limit,
+        allow_negative_numbers = true
+    )]
+    pub time_limit: Option<f64>,
+
+    /// Output format on stdout: `text`, a table for people (energies in mJ or the unit shown in
+    /// the header, loads in kbit and % of B*h), or `json`, the snapshot contract's answer
+    /// (energies in J, loads in bit, time in s).
+    #[arg(long, value_enum, value_name = "FORMAT", default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+/// The help line of `--solver`, listing the backends compiled into this build.
+fn solver_help() -> String {
+    let names: Vec<&str> = Backend::compiled().iter().map(|b| b.name()).collect();
+    format!(
+        "Solver backend, by name; compiled into this build: {}",
+        names.join(", ")
+    )
+}
+
+/// Parses `--solver`: a compiled backend, or an error that lists the compiled ones.
+fn parse_backend(name: &str) -> Result<Backend, String> {
+    name.parse::<Backend>().map_err(|e| e.to_string())
+}
+
+/// Parses `--time-limit`: a finite, positive number of seconds that a [`Duration`] can hold.
+fn parse_time_limit(text: &str) -> Result<f64, String> {
+    let seconds: f64 = text.trim().parse().map_err(|_| {
+        format!("`{text}` is not a number of seconds (write, for example, 0.5 or 10)")
+    })?;
+    if !(seconds.is_finite() && seconds > 0.0) {
+        return Err(format!(
+            "the time limit must be a positive number of seconds, got {text}"
+        ));
+    }
+    if Duration::try_from_secs_f64(seconds).is_err() {
+        return Err(format!("the time limit of {text} s is too large"));
+    }
+    Ok(seconds)
+}
+
+/// The exit status that a solution's status calls for.
+fn code_of(status: Status) -> Code {
+    match status {
+        Status::Optimal | Status::Feasible => Code::Plan,
+        Status::Infeasible => Code::Infeasible,
+        Status::LimitReached => Code::LimitReached,
+    }
+}
+
+/// Runs `uavflow solve`: reads and validates the snapshot, solves it, prints the answer on
+/// stdout, and returns the exit status. Nothing is printed on stdout when it fails.
+pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
+    let problem = load_problem(&args.file)?;
+    let mut options = SolveOptions::default();
+    if let Some(seconds) = args.time_limit {
+        options = options
+            .with_time_limit_s(seconds)
+            .map_err(|e| Failure::new(Code::InvalidInput, e))?;
+    }
+    let solver = args
+        .solver
+        .solver()
+        .map_err(|e| Failure::new(Code::InvalidInput, e))?;
+    let outcome = catch_unwind(AssertUnwindSafe(|| solver.solve(&problem, &options)));
+    let solution = match outcome {
+        Ok(Ok(solution)) => solution,
+        Ok(Err(e @ SolveError::InvalidOptions { .. })) => {
+            return Err(Failure::new(Code::InvalidInput, e))
+        }
+        Ok(Err(e)) => {
+            return Err(Failure::new(
+                Code::SolverFailed,
+                anyhow!("{}: {e}", args.file.display()),
+            ))
+        }
+        Err(_) => {
+            return Err(Failure::new(
+                Code::SolverFailed,
+                anyhow!(
+                    "{}: solver `{}` panicked (a bug in the backend; the message is above)",
+                    args.file.display(),
+                    solver.name()
+                ),
+            ))
+        }
+    };
+    let output = match args.format {
+        Format::Json => {
+            let mut json = SolutionReport::new(&problem, &solution).to_json();
+            json.push('\n');
+            json
+        }
+        Format::Text => text::render(&args.file, &problem, &solution),
+    };
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(output.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(|e| Failure::new(Code::SolverFailed, anyhow!("cannot write the output: {e}")))?;
+    Ok(code_of(solution.status()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_limits_must_be_positive_finite_numbers() {
+        assert_eq!(parse_time_limit("0.5"), Ok(0.5));
+        assert_eq!(parse_time_limit("10"), Ok(10.0));
+        for bad in ["-1", "0", "-0", "nan", "inf", "abc", "", "1e300"] {
+            assert!(parse_time_limit(bad).is_err(), "{bad} accepted");
+        }
+    }
+
+    #[test]
+    fn unknown_solver_lists_the_compiled_ones() {
+        let err = parse_backend("scip").unwrap_err();
+        for b in Backend::compiled() {
+            assert!(err.contains(b.name()), "{err}");
+        }
+    }
+
+    #[test]
+    fn statuses_map_to_exit_codes() {
+        assert_eq!(code_of(Status::Optimal), Code::Plan);
+        assert_eq!(code_of(Status::Feasible), Code::Plan);
+        assert_eq!(code_of(Status::Infeasible), Code::Infeasible);
+        assert_eq!(code_of(Status::LimitReached), Code::LimitReached);
+    }
+}

@@ -1,0 +1,407 @@
+//! Enumeration of the routing forests of one data type, each evaluated in place (no allocation
+//! per forest): per-UAV radio load (bit), per-UAV energy (J) and total energy (J).
+//!
+//! A routing forest of type z gives every UAV that holds data of z (it senses z or receives z)
+//! exactly one outgoing link, to another UAV or the base; a UAV holding no data of z has no link;
+//! there are no cycles, so every stream reaches the base. The enumerator assigns parents UAV by
+//! UAV in index order and prunes as it goes: a sensor must have a link, a UAV that has been given
+//! no link can never be chosen as a parent, and a link that would close a cycle is never made. A
+//! non-sensor that got a link but no child is rejected when the assignment is complete.
+
+use std::ops::ControlFlow;
+
+use uavflow_model::{Node, Problem, REL_TOL};
+
+/// Parent code of a UAV without an outgoing link (codes `0..n` are UAVs, `n` is the base).
+pub(super) const NO_LINK: u8 = u8::MAX;
+
+/// The node a parent code stands for (`None`: no link).
+pub(super) fn code_to_node(code: u8, n: usize) -> Option<Node> {
+    match usize::from(code) {
+        _ if code == NO_LINK => None,
+        c if c == n => Some(Node::Base),
+        c => Some(Node::Uav(c)),
+    }
+}
+
+/// Per-packet energy constants, transmit costs and constraint limits of one problem.
+#[derive(Debug, Clone)]
+pub(super) struct Costs {
+    /// Number of UAVs n.
+    pub n: usize,
+    /// Packet length L, bit.
+    pub packet_bits: f64,
+    /// eps_s * L, J per sensed packet.
+    pub sense_per_packet: f64,
+    /// eps_p * L, J per processed packet.
+    pub process_per_packet: f64,
+    /// eps_r * L, J per received packet.
+    pub receive_per_packet: f64,
+    /// Row-major n x (n+1): (eps_t + eps_rf d^beta) * L, J per sent packet; column n is the base.
+    pub tx_per_packet: Vec<f64>,
+    /// Cheapest transmit cost of each UAV to any other node, J per packet.
+    pub cheapest_tx_per_packet: Vec<f64>,
+    /// B*h plus half the checker's tolerance, bit: the (bw) limit the search applies.
+    pub capacity_limit: f64,
+    /// B*h, bit (for messages).
+    pub capacity_bits: f64,
+    /// Battery e_i plus half the checker's tolerance, J (infinite when the UAV has no limit).
+    pub battery_limit: Vec<f64>,
+}
+
+/// Half of the checker's slack above `limit` (`REL_TOL * max(1, |limit|)`): the search accepts
+/// a little less than the checker, so that rounding differences never make it return a plan the
+/// checker rejects.
+fn search_limit(limit: f64) -> f64 {
+    limit + 0.5 * REL_TOL * limit.abs().max(1.0)
+}
+
+impl Costs {
+    /// Precomputes the constants of `problem` in the form the checker evaluates them.
+    pub fn new(problem: &Problem) -> Costs {
+        let n = problem.n();
+        let radio = problem.radio();
+        let l = radio.packet_bits;
+        let mut tx_per_packet = Vec::with_capacity(n * (n + 1));
+        let mut cheapest_tx_per_packet = Vec::with_capacity(n);
+        for i in 0..n {
+            let row = problem.tx_row(i);
+            tx_per_packet.extend(row.iter().map(|&c| c * l));
+            let cheapest = row
+                .iter()
+                .enumerate()
+                .filter(|&(k, _)| k != i)
+                .map(|(_, &c)| c * l)
+                .fold(f64::INFINITY, f64::min);
+            cheapest_tx_per_packet.push(cheapest);
+        }
+        let battery_limit: Vec<f64> = problem
+            .uavs()
+            .iter()
+            .map(|u| u.battery_j.map_or(f64::INFINITY, search_limit))
+            .collect();
+        Costs {
+            n,
+            packet_bits: l,
+            sense_per_packet: radio.sense_j_per_bit * l,
+            process_per_packet: radio.process_j_per_bit * l,
+            receive_per_packet: radio.receive_j_per_bit * l,
+            tx_per_packet,
+            cheapest_tx_per_packet,
+            capacity_limit: search_limit(radio.capacity_bits()),
+            capacity_bits: radio.capacity_bits(),
+            battery_limit,
+        }
+    }
+
+    /// A lower bound (J) on the energy of any routing forest of one type whose sensors are
+    /// `sensors`, each sensing `rate` packets: every sensor senses; a sensor with a child
+    /// aggregates and processes at least its own packets, one without is a leaf and sends its
+    /// own packets over at least its cheapest link; and every forest has a leaf.
+    pub fn forest_lower_bound(&self, sensors: impl Iterator<Item = usize>, rate: f64) -> f64 {
+        let mut sum = 0.0;
+        let mut leaf_extra = f64::INFINITY;
+        for i in sensors {
+            let t = self.cheapest_tx_per_packet[i];
+            let cheaper = t.min(self.process_per_packet);
+            sum += self.sense_per_packet + cheaper;
+            leaf_extra = leaf_extra.min(t - cheaper);
+        }
+        if leaf_extra.is_finite() {
+            rate * (sum + leaf_extra)
+        } else {
+            rate * sum
+        }
+    }
+
+    /// Whether a per-UAV load (bit) and energy (J) respect UAV `i`'s (bw) and battery limits.
+    #[inline]
+    pub fn fits(&self, i: usize, load_bits: f64, energy_j: f64) -> bool {
+        load_bits <= self.capacity_limit && energy_j <= self.battery_limit[i]
+    }
+}
+
+/// The forest being visited: parent codes, per-UAV load and energy, total energy.
+#[derive(Debug)]
+pub(super) struct Forest<'a> {
+    /// Parent code of every UAV ([`NO_LINK`], a UAV index, or n for the base).
+    pub parent: &'a [u8],
+    /// Bits sent plus received from UAVs, per UAV, for this type.
+    pub load_bits: &'a [f64],
+    /// Energy per UAV for this type, J.
+    pub energy_j: &'a [f64],
+    /// Total energy of this type, J.
+    pub total_j: f64,
+    /// Whether every UAV's load and energy alone respect its (bw) and battery limits.
+    pub fits: bool,
+}
+
+/// Enumerates the valid routing forests of one data type with a fixed sensor set.
+#[derive(Debug)]
+pub(super) struct ForestEnumerator<'c> {
+    costs: &'c Costs,
+    sensed: Vec<bool>,
+    own: Vec<f64>,
+    gamma: f64,
+    parent: Vec<u8>,
+    children: Vec<u32>,
+    pending: Vec<u32>,
+    ready: Vec<usize>,
+    inflow: Vec<f64>,
+    load_bits: Vec<f64>,
+    energy_j: Vec<f64>,
+    /// Forests evaluated so far, over all calls.
+    pub evaluated: u64,
+}
+
+impl<'c> ForestEnumerator<'c> {
+    /// Scratch space for `costs.n` UAVs; the type is set by [`ForestEnumerator::set_type`].
+    pub fn new(costs: &'c Costs) -> Self {
+        let n = costs.n;
+        ForestEnumerator {
+            costs,
+            sensed: vec![false; n],
+            own: vec![0.0; n],
+            gamma: 1.0,
+            parent: vec![NO_LINK; n],
+            children: vec![0; n],
+            pending: vec![0; n],
+            ready: vec![0; n],
+            inflow: vec![0.0; n],
+            load_bits: vec![0.0; n],
+            energy_j: vec![0.0; n],
+            evaluated: 0,
+        }
+    }
+
+    /// Sets the data type to enumerate: `sensed(i)` says whether UAV i senses it, each sensor
+    /// producing `rate` packets per interval, aggregated with ratio `gamma`.
+    pub fn set_type(&mut self, sensed: impl Fn(usize) -> bool, rate: f64, gamma: f64) {
+        for i in 0..self.costs.n {
+            self.sensed[i] = sensed(i);
+            self.own[i] = if self.sensed[i] { rate } else { 0.0 };
+        }
+        self.gamma = gamma;
+    }
+
+    /// Calls `visit` on every valid forest of the current type, in a fixed order, until it
+    /// breaks.
+    pub fn for_each<F>(&mut self, mut visit: F) -> ControlFlow<()>
+    where
+        F: FnMut(&Forest<'_>) -> ControlFlow<()>,
+    {
+        self.children.fill(0);
+        let sensors = self.sensed.iter().filter(|&&s| s).count();
+        self.assign(0, 0, sensors, &mut visit)
+    }
+
+    fn closes_cycle(&self, i: usize, j: usize) -> bool {
+        let n = self.costs.n;
+        let mut k = j;
+        loop {
+            if k == i {
+                return true;
+            }
+            // UAVs after i have no parent yet; codes >= n are the base or no link.
+            if k > i || usize::from(self.parent[k]) >= n {
+                return false;
+            }
+            k = usize::from(self.parent[k]);
+        }
+    }
+
+    /// Assigns the parent of UAV `i` in every admissible way and recurses.
+    ///
+    /// `needy` counts the UAVs before `i` that are linked non-sensors without a child yet;
+    /// `supply` counts the UAVs from `i` on that sense or already have a child. Walking down from
+    /// a needy UAV through unassigned UAVs (its child must be one) ends at an unassigned UAV all
+    /// of whose children are assigned already: a leaf, so a sensor, or a UAV with a child now,
+    /// so a supply. The walk never passes an assigned UAV, so different needy UAVs end at
+    /// different supplies: `needy <= supply` is necessary for completing the forest.
+    fn assign<F>(&mut self, i: usize, needy: usize, supply: usize, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(&Forest<'_>) -> ControlFlow<()>,
+    {
+        let n = self.costs.n;
+        if i == n {
+            return self.complete(visit);
+        }
+        let sensor = self.sensed[i];
+        let childless = self.children[i] == 0;
+        // UAV i leaves the unassigned UAVs; linked, it is needy if it neither senses nor has a
+        // child.
+        let supply = supply - usize::from(sensor || !childless);
+        let needy_if_linked = needy + usize::from(!sensor && childless);
+        if !sensor && childless && needy <= supply {
+            self.parent[i] = NO_LINK;
+            self.assign(i + 1, needy, supply, visit)?;
+        }
+        if needy_if_linked <= supply {
+            // n <= u8::MAX - 1 is guaranteed by the size guard.
+            self.parent[i] = n as u8;
+            self.assign(i + 1, needy_if_linked, supply, visit)?;
+        }
+        for j in 0..n {
+            if j == i || (j < i && self.parent[j] == NO_LINK) || self.closes_cycle(i, j) {
+                continue;
+            }
+            let target_idle = !self.sensed[j] && self.children[j] == 0;
+            let (needy, supply) = if j < i {
+                // Linking to a needy UAV gives it its child.
+                (needy_if_linked - usize::from(target_idle), supply)
+            } else {
+                // An unassigned UAV with a child becomes a supply.
+                (needy_if_linked, supply + usize::from(target_idle))
+            };
+            if needy > supply {
+                continue;
+            }
+            self.parent[i] = j as u8;
+            self.children[j] += 1;
+            let flow = self.assign(i + 1, needy, supply, visit);
+            self.children[j] -= 1;
+            flow?;
+        }
+        ControlFlow::Continue(())
+    }
+
+    /// Checks the complete assignment, evaluates it leaves first, and visits it.
+    fn complete<F>(&mut self, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(&Forest<'_>) -> ControlFlow<()>,
+    {
+        let n = self.costs.n;
+        let mut top = 0;
+        for i in 0..n {
+            let linked = self.parent[i] != NO_LINK;
+            if linked && !self.sensed[i] && self.children[i] == 0 {
+                // A link that carries nothing (c7).
+                return ControlFlow::Continue(());
+            }
+            self.pending[i] = self.children[i];
+            self.inflow[i] = 0.0;
+            self.load_bits[i] = 0.0;
+            self.energy_j[i] = 0.0;
+            if linked && self.children[i] == 0 {
+                self.ready[top] = i;
+                top += 1;
+            }
+        }
+        self.evaluated += 1;
+        let c = self.costs;
+        let mut fits = true;
+        while top > 0 {
+            top -= 1;
+            let i = self.ready[top];
+            let own = self.own[i];
+            let inflow = self.inflow[i];
+            let aggregates = u32::from(self.sensed[i]) + self.children[i] > 1;
+            let g = if aggregates { self.gamma } else { 1.0 };
+            let out = g * (own + inflow);
+            let to = usize::from(self.parent[i]);
+            // The same expressions, in the same order, as `UavEnergy::add_type`.
+            let sense = c.sense_per_packet * own;
+            let process = if aggregates {
+                c.process_per_packet * (own + inflow)
+            } else {
+                0.0
+            };
+            let receive = c.receive_per_packet * inflow;
+            let transmit = c.tx_per_packet[i * (n + 1) + to] * out;
+            let energy = sense + process + receive + transmit;
+            let load = c.packet_bits * (inflow + out);
+            self.energy_j[i] = energy;
+            self.load_bits[i] = load;
+            fits &= c.fits(i, load, energy);
+            if to < n {
+                self.inflow[to] += out;
+                self.pending[to] -= 1;
+                if self.pending[to] == 0 {
+                    self.ready[top] = to;
+                    top += 1;
+                }
+            }
+        }
+        let total_j = self.energy_j.iter().sum();
+        visit(&Forest {
+            parent: &self.parent,
+            load_bits: &self.load_bits,
+            energy_j: &self.energy_j,
+            total_j,
+            fits,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use uavflow_model::{DataType, Radio, Sensing, Uav};
+
+    fn problem(n: usize, sensors: Vec<Vec<usize>>) -> Problem {
+        let uavs = (0..n)
+            .map(|i| Uav {
+                position: [100.0 * (i as f64 + 1.0), 0.0],
+                battery_j: None,
+            })
+            .collect();
+        let types = DataType {
+            gamma: 0.5,
+            sensing_rate: 4.0,
+        };
+        Problem::new(
+            uavs,
+            [0.0, 0.0],
+            vec![types],
+            Sensing::Fixed(sensors),
+            Radio::PAPER_TRACKING,
+        )
+        .unwrap()
+    }
+
+    fn count(p: &Problem) -> u64 {
+        let costs = Costs::new(p);
+        let mut e = ForestEnumerator::new(&costs);
+        e.set_type(|i| p.may_sense(i, 0), 4.0, 0.5);
+        let mut seen = 0;
+        let _ = e.for_each(|_| {
+            seen += 1;
+            ControlFlow::Continue(())
+        });
+        assert_eq!(seen, e.evaluated);
+        seen
+    }
+
+    #[test]
+    fn all_sensors_give_every_rooted_forest() {
+        // With every UAV a sensor, the forests are the rooted forests of n labelled nodes whose
+        // roots link to the base: (n+1)^(n-1) by Cayley's formula (3, 16, 125 for n = 2, 3, 4).
+        assert_eq!(count(&problem(2, vec![vec![0], vec![0]])), 3);
+        assert_eq!(count(&problem(3, vec![vec![0]; 3])), 16);
+        assert_eq!(count(&problem(4, vec![vec![0]; 4])), 125);
+    }
+
+    #[test]
+    fn counts_match_the_closed_formula() {
+        use crate::enumerate::size::valid_forests_with_sensors;
+        for n in 1..=6 {
+            for s in 1..=n {
+                // The sensors are the last s UAVs, so that non-sensors come first.
+                let sensors = (0..n).map(|i| if i >= n - s { vec![0] } else { vec![] });
+                let p = problem(n, sensors.collect());
+                assert_eq!(
+                    count(&p) as f64,
+                    valid_forests_with_sensors(n, s),
+                    "n {n}, s {s}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn non_sensors_only_relay() {
+        // Sensor 0, non-sensors 1 and 2. Forests: 0->base; 0->1->base; 0->2->base;
+        // 0->1->2->base; 0->2->1->base. A non-sensor never ends a branch.
+        assert_eq!(count(&problem(3, vec![vec![0], vec![], vec![]])), 5);
+    }
+}

@@ -1,0 +1,45 @@
+//! Solving a model file (MPS or LP) with HiGHS, to check an export against the in-memory model.
+
+#![allow(unsafe_code)]
+
+use std::ffi::CString;
+use std::path::Path;
+
+use highs::{ColProblem, HighsModelStatus, Model, Sense};
+
+use super::{configure, map_status, Mapped};
+use crate::error::SolveError;
+use crate::options::SolveOptions;
+
+/// The answer of HiGHS for a model read from a file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FileSolution {
+    /// HiGHS's model status.
+    pub status: HighsModelStatus,
+    /// Objective value, in the file's units (J for uavflow exports); `None` without a solution.
+    pub objective: Option<f64>,
+}
+
+/// Reads `path` (free MPS or CPLEX LP, by extension) with HiGHS's own reader and solves it.
+pub fn solve_model_file(path: &Path, options: &SolveOptions) -> Result<FileSolution, SolveError> {
+    let fail = |message: String| SolveError::Backend {
+        solver: "highs",
+        message,
+    };
+    let c_path = CString::new(path.to_string_lossy().as_bytes())
+        .map_err(|_| fail(format!("path {} contains a NUL byte", path.display())))?;
+    let mut model: Model = ColProblem::default().optimise(Sense::Minimise);
+    configure(&mut model, options, options.absolute_gap_j());
+    // SAFETY: `model` owns a live Highs instance (created by `Model::new`) for the duration of
+    // the call, and `c_path` is a NUL-terminated string that outlives it.
+    let status = unsafe { highs_sys::Highs_readModel(model.as_mut_ptr(), c_path.as_ptr()) };
+    if status == highs_sys::STATUS_ERROR {
+        return Err(fail(format!("HiGHS cannot read {}", path.display())));
+    }
+    let solved = model
+        .try_solve()
+        .map_err(|e| fail(format!("HiGHS failed on {}: {e:?}", path.display())))?;
+    let status = solved.status();
+    let objective = (map_status(status) == Mapped::Optimal).then(|| solved.objective_value());
+    Ok(FileSolution { status, objective })
+}

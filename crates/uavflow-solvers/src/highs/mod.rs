@@ -1,0 +1,205 @@
+//! The `highs` backend: the exact interval MILP of `uavflow-formulation` solved by HiGHS.
+//!
+//! The objective is scaled by 1 / max|c_j| before it reaches HiGHS (energies range from 1e-6 J
+//! per packet in tracking to 1e3 J in mapping, and HiGHS's absolute tolerances assume values of
+//! order one), and unscaled on the way back. Statuses map exhaustively and pessimistically:
+//! only `Optimal` is optimal; limits give a feasible plan with HiGHS's dual bound or no plan;
+//! "unbounded or infeasible" means infeasible because every variable of the MILP is bounded.
+
+mod file;
+
+use std::time::Instant;
+
+use highs::{HighsModelStatus, HighsSolutionStatus, RowProblem, Sense};
+use uavflow_formulation::{build, FormulationOptions, VarKind};
+use uavflow_model::Problem;
+
+pub use file::{solve_model_file, FileSolution};
+
+use crate::error::SolveError;
+use crate::milp_point::{infeasible_reason, solution_from_point};
+use crate::options::SolveOptions;
+use crate::solution::{Solution, SolveStats};
+use crate::solver::Solver;
+
+const NAME: &str = "highs";
+
+/// Settings of the HiGHS backend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct HighsSettings {
+    /// The formulation to solve (delivery rows; the paper-literal option for defect 1 only).
+    pub formulation: FormulationOptions,
+}
+
+/// The HiGHS backend.
+#[derive(Debug, Clone, Default)]
+pub struct Highs {
+    /// Its settings.
+    pub settings: HighsSettings,
+}
+
+/// What HiGHS answered, mapped to the trait's outcomes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Mapped {
+    /// Proven optimal within the gap.
+    Optimal,
+    /// A limit stopped the search.
+    Limit,
+    /// No solution exists.
+    Infeasible,
+    /// HiGHS failed; not an answer.
+    Failed,
+}
+
+/// Maps every HiGHS model status; anything that is not a proof is not reported as one.
+pub(crate) fn map_status(status: HighsModelStatus) -> Mapped {
+    use HighsModelStatus as S;
+    match status {
+        S::Optimal => Mapped::Optimal,
+        S::ReachedTimeLimit
+        | S::ReachedIterationLimit
+        | S::ReachedSolutionLimit
+        | S::ReachedInterrupt
+        | S::ReachedMemoryLimit
+        | S::ObjectiveBound
+        | S::ObjectiveTarget => Mapped::Limit,
+        // Every variable is bounded, so an unbounded relaxation cannot occur.
+        S::Infeasible | S::UnboundedOrInfeasible => Mapped::Infeasible,
+        S::Unbounded
+        | S::NotSet
+        | S::LoadError
+        | S::ModelError
+        | S::PresolveError
+        | S::SolveError
+        | S::PostsolveError
+        | S::ModelEmpty
+        | S::Unknown => Mapped::Failed,
+        // A status added by a later HiGHS: not a proof of anything.
+        _ => Mapped::Failed,
+    }
+}
+
+/// Applies the shared options to a HiGHS model.
+pub(crate) fn configure(model: &mut highs::Model, options: &SolveOptions, abs_gap_scaled: f64) {
+    model.make_quiet();
+    model.set_option("mip_rel_gap", options.relative_gap());
+    model.set_option("mip_abs_gap", abs_gap_scaled);
+    model.set_option("random_seed", 0);
+    model.set_option("threads", options.threads() as i32);
+    if let Some(t) = options.time_limit() {
+        model.set_option("time_limit", t.as_secs_f64());
+    }
+}
+
+impl Solver for Highs {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+
+    fn solve(&self, problem: &Problem, options: &SolveOptions) -> Result<Solution, SolveError> {
+        let start = Instant::now();
+        let f = build(problem, &self.settings.formulation);
+        let vars = f.milp.vars();
+        let max_cost = vars.iter().map(|v| v.cost.abs()).fold(0.0, f64::max);
+        let scale = if max_cost > 0.0 { 1.0 / max_cost } else { 1.0 };
+        let mut pb = RowProblem::default();
+        let cols: Vec<_> = vars
+            .iter()
+            .map(|v| {
+                pb.add_column_with_integrality(
+                    v.cost * scale,
+                    v.lower..=v.upper,
+                    v.kind == VarKind::Binary,
+                )
+            })
+            .collect();
+        for r in f.milp.rows() {
+            let terms: Vec<_> = r.terms.iter().map(|&(v, c)| (cols[v.0], c)).collect();
+            pb.add_row(r.lower..=r.upper, &terms);
+        }
+        let mut model = pb.optimise(Sense::Minimise);
+        configure(&mut model, options, options.absolute_gap_j() * scale);
+        let solved = model.try_solve().map_err(|e| SolveError::Backend {
+            solver: NAME,
+            message: format!("HiGHS refused the model: {e:?}"),
+        })?;
+        let status = solved.status();
+        let constant = f.milp.objective_constant();
+        let bound = solved
+            .double_info_value(c"mip_dual_bound")
+            .ok()
+            .filter(|b| b.is_finite())
+            .map(|b| b / scale + constant);
+        let nodes = solved.int_info_value(c"mip_node_count").unwrap_or(0).max(0) as u64;
+        let stats = SolveStats {
+            seconds: start.elapsed().as_secs_f64(),
+            nodes,
+        };
+        let has_point = solved.primal_solution_status() == HighsSolutionStatus::Feasible;
+        match map_status(status) {
+            Mapped::Optimal => {
+                let x = solved.get_solution().columns().to_vec();
+                solution_from_point(NAME, problem, &f, &x, None, stats)
+            }
+            Mapped::Limit if has_point => {
+                let x = solved.get_solution().columns().to_vec();
+                let b = bound.unwrap_or(f64::NEG_INFINITY).max(0.0);
+                solution_from_point(NAME, problem, &f, &x, Some(b), stats)
+            }
+            Mapped::Limit => Ok(Solution::limit_reached(
+                NAME,
+                bound,
+                format!("HiGHS stopped ({status:?}) before finding a plan"),
+                stats,
+            )),
+            Mapped::Infeasible => Ok(Solution::infeasible(
+                NAME,
+                infeasible_reason(problem, "HiGHS"),
+                stats,
+            )),
+            Mapped::Failed => Err(SolveError::Backend {
+                solver: NAME,
+                message: format!("HiGHS ended with status {status:?}"),
+            }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use highs::HighsModelStatus as S;
+
+    #[test]
+    fn only_optimal_is_optimal() {
+        let all = [
+            S::NotSet,
+            S::LoadError,
+            S::ModelError,
+            S::PresolveError,
+            S::SolveError,
+            S::PostsolveError,
+            S::ModelEmpty,
+            S::Infeasible,
+            S::UnboundedOrInfeasible,
+            S::Unbounded,
+            S::Optimal,
+            S::ObjectiveBound,
+            S::ObjectiveTarget,
+            S::ReachedTimeLimit,
+            S::ReachedIterationLimit,
+            S::Unknown,
+            S::ReachedSolutionLimit,
+            S::ReachedInterrupt,
+            S::ReachedMemoryLimit,
+        ];
+        for s in all {
+            let mapped = map_status(s);
+            assert_eq!(mapped == Mapped::Optimal, s == S::Optimal, "{s:?}");
+        }
+        assert_eq!(map_status(S::Unbounded), Mapped::Failed);
+        assert_eq!(map_status(S::UnboundedOrInfeasible), Mapped::Infeasible);
+        assert_eq!(map_status(S::ReachedTimeLimit), Mapped::Limit);
+        assert_eq!(map_status(S::SolveError), Mapped::Failed);
+    }
+}
