@@ -39,7 +39,7 @@ fn compare(problem: &Problem) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 192, ..ProptestConfig::default() })]
 
     /// Up to 5 UAVs with one type (fixed sensors or sensor choice).
     #[test]

@@ -3,6 +3,7 @@
 //! (see [`exit::EXIT_CODES_HELP`]).
 
 mod exit;
+mod export;
 mod input;
 mod solve;
 mod text;
@@ -27,12 +28,16 @@ struct Cli {
 enum Command {
     /// Solve one decision interval given as a snapshot file and print the plan.
     Solve(solve::SolveArgs),
+    /// Write the exact MILP of one decision interval as a free MPS or CPLEX LP file, for SCIP,
+    /// HiGHS, Gurobi or CPLEX (objective in J, flows in packets per interval).
+    Export(export::ExportArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Solve(args) => solve::run(&args),
+        Command::Export(args) => export::run(&args),
     };
     match result {
         Ok(code) => code.into(),

@@ -495,3 +495,51 @@ fn an_instance_too_large_for_the_backend_exits_4_without_output() {
     assert!(err.contains(&path.display().to_string()), "{err}");
     assert!(err.contains("cannot solve this instance"), "{err}");
 }
+
+#[test]
+fn export_writes_labelled_models_and_rejects_invalid_snapshots() {
+    let file = snapshots().join("paper/cycle_example.json");
+    let out = uavflow([
+        std::ffi::OsStr::new("export"),
+        file.as_os_str(),
+        std::ffi::OsStr::new("--format"),
+        std::ffi::OsStr::new("lp"),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let lp = stdout(&out);
+    for row in ["c3_u0_z0:", "eq3a_u2_z0:", "bw_u1:", "deliv_u0_u1_z0:"] {
+        assert!(lp.contains(row), "no {row} in the LP file");
+    }
+    let dir = std::env::temp_dir().join(format!("uavflow-cli-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let target = dir.join("cycle.mps");
+    let out = uavflow([
+        std::ffi::OsStr::new("export"),
+        file.as_os_str(),
+        std::ffi::OsStr::new("--format"),
+        std::ffi::OsStr::new("mps"),
+        std::ffi::OsStr::new("-o"),
+        target.as_os_str(),
+        std::ffi::OsStr::new("--delivery"),
+        std::ffi::OsStr::new("paper-literal-allows-data-loss"),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let mps = std::fs::read_to_string(&target).unwrap();
+    assert!(mps.starts_with("NAME cycle_example") && mps.contains("c7lo_u0_u1_z0"));
+    assert!(
+        !mps.contains("deliv_"),
+        "the literal model has no delivery rows"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+
+    let bad = snapshots().join("invalid/gamma_above_one.json");
+    let out = uavflow([
+        std::ffi::OsStr::new("export"),
+        bad.as_os_str(),
+        std::ffi::OsStr::new("--format"),
+        std::ffi::OsStr::new("mps"),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    assert!(stderr(&out).contains("data_types[0].gamma"));
+}

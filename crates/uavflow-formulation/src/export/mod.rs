@@ -15,7 +15,12 @@ pub use mps::write_mps;
 /// Name of the fixed variable that carries the objective constant.
 pub const OBJ_CONSTANT: &str = "obj_constant";
 
-/// A number as written to a model file: shortest round-trip exponent form.
+/// A number as written to a model file: integers plainly, others in shortest round-trip
+/// exponent form.
 fn num(v: f64) -> String {
-    format!("{v:e}")
+    if v.fract() == 0.0 && v.abs() < 1e15 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:e}")
+    }
 }

@@ -1,0 +1,86 @@
+//! `uavflow export FILE --format mps|lp [-o OUT]`: the interval MILP as a standard model file.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use anyhow::anyhow;
+use clap::{Args, ValueEnum};
+use uavflow_formulation::{build, export, Delivery, FormulationOptions};
+
+use crate::exit::{Code, Failure};
+use crate::input::load_problem;
+
+/// File format of the export.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelFormat {
+    /// Free-format MPS.
+    Mps,
+    /// CPLEX LP.
+    Lp,
+}
+
+/// How the exported MILP forbids cycles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DeliveryArg {
+    /// Ordering potentials (lifted Miller-Tucker-Zemlin rows); the default.
+    Potentials,
+    /// A single-commodity flow per data type.
+    Flow,
+    /// The paper's constraints as written: cycles allowed, data can be lost (defect 1 of
+    /// docs/model.md). For reproducing the defect only.
+    PaperLiteralAllowsDataLoss,
+}
+
+/// Arguments of `uavflow export`.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// Snapshot of one decision interval (JSON, SI units).
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+
+    /// Model file format.
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    pub format: ModelFormat,
+
+    /// Output file; standard output when absent.
+    #[arg(short = 'o', long = "output", value_name = "OUT")]
+    pub output: Option<PathBuf>,
+
+    /// Delivery formulation (rows named `deliv_*`).
+    #[arg(long, value_enum, value_name = "KIND", default_value_t = DeliveryArg::Potentials)]
+    pub delivery: DeliveryArg,
+}
+
+/// Runs `uavflow export`.
+pub fn run(args: &ExportArgs) -> Result<Code, Failure> {
+    let problem = load_problem(&args.file)?;
+    let delivery = match args.delivery {
+        DeliveryArg::Potentials => Delivery::Potentials,
+        DeliveryArg::Flow => Delivery::SingleCommodityFlow,
+        DeliveryArg::PaperLiteralAllowsDataLoss => Delivery::PaperLiteralAllowsDataLoss,
+    };
+    let f = build(&problem, &FormulationOptions { delivery });
+    let name = args.file.file_stem().map_or_else(
+        || "uavflow".to_string(),
+        |s| s.to_string_lossy().into_owned(),
+    );
+    let mut buffer = Vec::new();
+    let written = match args.format {
+        ModelFormat::Mps => export::write_mps(&f.milp, &name, &mut buffer),
+        ModelFormat::Lp => export::write_lp(&f.milp, &name, &mut buffer),
+    };
+    written
+        .map_err(|e| Failure::new(Code::SolverFailed, anyhow!("cannot format the model: {e}")))?;
+    match &args.output {
+        Some(path) => std::fs::write(path, &buffer).map_err(|e| {
+            Failure::new(
+                Code::InvalidInput,
+                anyhow!("{}: cannot write the model: {e}", path.display()),
+            )
+        })?,
+        None => std::io::stdout().write_all(&buffer).map_err(|e| {
+            Failure::new(Code::SolverFailed, anyhow!("cannot write to stdout: {e}"))
+        })?,
+    }
+    Ok(Code::Plan)
+}
