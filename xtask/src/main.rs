@@ -1,20 +1,31 @@
 //! Project tasks, run as `cargo xtask TASK`: `reproduce` solves the paper's example intervals.
 
+#[cfg(feature = "highs")]
+mod delivery;
 mod reproduce;
 
 use std::process::ExitCode;
 
 const USAGE: &str = "usage: cargo xtask reproduce [--out DIR]
+       cargo run -p xtask --release --features highs -- delivery
 
 tasks:
   reproduce   solve the paper's example snapshots (tests/snapshots/paper) with every compiled
               backend, check that the backends agree, print a table and write
-              DIR/paper_snapshots.csv (default DIR: target/reproduce)";
+              DIR/paper_snapshots.csv (default DIR: target/reproduce)
+  delivery    compare the delivery formulations (potentials, single-commodity flow) by
+              root relaxation gap and HiGHS solve time on seeded problems";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("reproduce") => reproduce::run(&args[1..]),
+        #[cfg(feature = "highs")]
+        Some("delivery") => delivery::run(),
+        #[cfg(not(feature = "highs"))]
+        Some("delivery") => Err(anyhow::anyhow!(
+            "the delivery comparison needs HiGHS: cargo run -p xtask --release --features highs -- delivery"
+        )),
         Some("-h" | "--help") | None => {
             println!("{USAGE}");
             return ExitCode::SUCCESS;

@@ -12,7 +12,8 @@ use crate::scenario::{Node, Problem, Sensing};
 /// exceed its limit by `REL_TOL * max(1, |limit|)` in the limit's own unit.
 pub const REL_TOL: f64 = 1e-9;
 
-fn exceeds(value: f64, limit: f64) -> bool {
+/// Whether `value` exceeds `limit` beyond the checker's tolerance.
+pub(crate) fn exceeds(value: f64, limit: f64) -> bool {
     value > limit + REL_TOL * limit.abs().max(1.0)
 }
 

@@ -1,6 +1,7 @@
 //! Sound necessary conditions for feasibility: when one fails, no plan exists, and the reason
 //! names the UAV or constraint in words.
 
+use crate::check::exceeds;
 use crate::scenario::{Problem, Sensing};
 
 /// The least data (packets per interval) UAV `i` must put on its outgoing link of type `z` if it
@@ -18,7 +19,8 @@ fn least_own_outflow(problem: &Problem, i: usize, z: usize) -> f64 {
 }
 
 /// A reason why no plan can exist, if a sound necessary condition fails; `None` says nothing
-/// about feasibility.
+/// about feasibility. Limits are compared with the checker's tolerance, so a plan the checker
+/// accepts is never declared impossible here.
 pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
     let radio = problem.radio();
     let l = radio.packet_bits;
@@ -32,7 +34,7 @@ pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
                 .filter(|(g, &e)| e && **g > 0.0)
                 .map(|(g, _)| g)
                 .sum();
-            if best < c.min_info {
+            if exceeds(c.min_info, best) {
                 return Some(format!(
                     "(infocon): even with every eligible UAV sensing with positive gain, the \
                      information contribution is {best:.6}, below min_info = {}",
@@ -58,14 +60,14 @@ pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
                     energy += radio.sense_j_per_bit * l * problem.data_types()[z].sensing_rate
                         + cheapest_tx * l * out;
                 }
-                if bits > capacity * (1.0 + crate::check::REL_TOL) {
+                if exceeds(bits, capacity) {
                     return Some(format!(
                         "(bw): UAV {i} cannot fit its own data into the bandwidth: it must send at \
                          least {bits:.0} bit per interval, B*h = {capacity:.0} bit"
                     ));
                 }
                 if let Some(b) = problem.uavs()[i].battery_j {
-                    if energy > b * (1.0 + crate::check::REL_TOL) {
+                    if exceeds(energy, b) {
                         return Some(format!(
                             "(eupdate): UAV {i} needs at least {energy:.6e} J to sense and send its \
                              own data, its battery holds {b:.6e} J"
@@ -75,5 +77,41 @@ pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
             }
             None
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{baseline_plan, evaluate, DataType, Radio, Uav};
+
+    /// One sensor at (0, 100) m needing 5.6064 mJ to send directly (5120 bit * 1095 nJ/bit).
+    fn one_sensor(battery_j: f64) -> Problem {
+        Problem::new(
+            vec![Uav {
+                position: [0.0, 100.0],
+                battery_j: Some(battery_j),
+            }],
+            [0.0, 0.0],
+            vec![DataType {
+                gamma: 1.0,
+                sensing_rate: 5.0,
+            }],
+            Sensing::Fixed(vec![vec![0]]),
+            Radio::PAPER_TRACKING,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn agrees_with_the_checker_at_the_tolerance() {
+        // 0.4 nJ short is within the checker's tolerance: the checker accepts, so must this.
+        let p = one_sensor(5.6064e-3 - 0.4e-9);
+        assert!(evaluate(&p, &baseline_plan(&p)).is_feasible());
+        assert_eq!(infeasibility_reason(&p), None);
+        // 1 uJ short is a real shortfall for both.
+        let p = one_sensor(5.6064e-3 - 1e-6);
+        assert!(!evaluate(&p, &baseline_plan(&p)).is_feasible());
+        assert!(infeasibility_reason(&p).unwrap().contains("UAV 0"));
     }
 }

@@ -11,7 +11,7 @@ mod file;
 use std::time::Instant;
 
 use highs::{HighsModelStatus, HighsSolutionStatus, RowProblem, Sense};
-use uavflow_formulation::{build, FormulationOptions, VarKind};
+use uavflow_formulation::{build, FormulationOptions, Milp, VarKind};
 use uavflow_model::Problem;
 
 pub use file::{solve_model_file, FileSolution};
@@ -91,6 +91,49 @@ pub(crate) fn configure(model: &mut highs::Model, options: &SolveOptions, abs_ga
     }
 }
 
+/// The objective scale 1 / max|c_j| of `milp` (1 for a zero objective).
+fn objective_scale(milp: &Milp) -> f64 {
+    let max_cost = milp.vars().iter().map(|v| v.cost.abs()).fold(0.0, f64::max);
+    if max_cost > 0.0 {
+        1.0 / max_cost
+    } else {
+        1.0
+    }
+}
+
+/// `milp` as a HiGHS model with its objective multiplied by `scale`; binaries stay integer
+/// unless `relax`.
+fn to_highs(milp: &Milp, scale: f64, relax: bool) -> highs::Model {
+    let mut pb = RowProblem::default();
+    let cols: Vec<_> = milp
+        .vars()
+        .iter()
+        .map(|v| {
+            pb.add_column_with_integrality(
+                v.cost * scale,
+                v.lower..=v.upper,
+                !relax && v.kind == VarKind::Binary,
+            )
+        })
+        .collect();
+    for r in milp.rows() {
+        let terms: Vec<_> = r.terms.iter().map(|&(v, c)| (cols[v.0], c)).collect();
+        pb.add_row(r.lower..=r.upper, &terms);
+    }
+    pb.optimise(Sense::Minimise)
+}
+
+/// Optimum of the linear relaxation of `milp` (binaries in [0, 1]), J: the root bound that a
+/// branch and bound starts from. `None` if HiGHS does not prove an optimum.
+pub fn solve_relaxation(milp: &Milp) -> Option<f64> {
+    let scale = objective_scale(milp);
+    let mut model = to_highs(milp, scale, true);
+    configure(&mut model, &SolveOptions::default(), 0.0);
+    let solved = model.try_solve().ok()?;
+    (solved.status() == HighsModelStatus::Optimal)
+        .then(|| solved.objective_value() / scale + milp.objective_constant())
+}
+
 impl Solver for Highs {
     fn name(&self) -> &'static str {
         NAME
@@ -99,25 +142,8 @@ impl Solver for Highs {
     fn solve(&self, problem: &Problem, options: &SolveOptions) -> Result<Solution, SolveError> {
         let start = Instant::now();
         let f = build(problem, &self.settings.formulation);
-        let vars = f.milp.vars();
-        let max_cost = vars.iter().map(|v| v.cost.abs()).fold(0.0, f64::max);
-        let scale = if max_cost > 0.0 { 1.0 / max_cost } else { 1.0 };
-        let mut pb = RowProblem::default();
-        let cols: Vec<_> = vars
-            .iter()
-            .map(|v| {
-                pb.add_column_with_integrality(
-                    v.cost * scale,
-                    v.lower..=v.upper,
-                    v.kind == VarKind::Binary,
-                )
-            })
-            .collect();
-        for r in f.milp.rows() {
-            let terms: Vec<_> = r.terms.iter().map(|&(v, c)| (cols[v.0], c)).collect();
-            pb.add_row(r.lower..=r.upper, &terms);
-        }
-        let mut model = pb.optimise(Sense::Minimise);
+        let scale = objective_scale(&f.milp);
+        let mut model = to_highs(&f.milp, scale, false);
         configure(&mut model, options, options.absolute_gap_j() * scale);
         let solved = model.try_solve().map_err(|e| SolveError::Backend {
             solver: NAME,
