@@ -56,7 +56,10 @@ pub fn run() -> Result<()> {
                     if k == 0 {
                         optimum[seed as usize] = e;
                     } else if (e - optimum[seed as usize]).abs() > 1e-6 * e {
-                        bail!("formulations disagree on {family:?} seed {seed}: {e} vs {}", optimum[seed as usize]);
+                        bail!(
+                            "formulations disagree on {family:?} seed {seed}: {e} vs {}",
+                            optimum[seed as usize]
+                        );
                     }
                     if let Some(lp) = root {
                         gaps.push(100.0 * (e - lp) / e);

@@ -13,17 +13,21 @@ pub enum Backend {
     Enumerate,
     /// The interval MILP solved by HiGHS (feature `highs`).
     Highs,
+    /// The interval MILP solved by the pure-Rust branch and bound on Clarabel (feature
+    /// `clarabel`, on by default).
+    Bnb,
 }
 
 impl Backend {
     /// All backends, compiled in or not.
-    pub const ALL: &'static [Backend] = &[Backend::Enumerate, Backend::Highs];
+    pub const ALL: &'static [Backend] = &[Backend::Enumerate, Backend::Highs, Backend::Bnb];
 
     /// The name accepted by `--solver`.
     pub fn name(self) -> &'static str {
         match self {
             Backend::Enumerate => "enumerate",
             Backend::Highs => "highs",
+            Backend::Bnb => "bnb",
         }
     }
 
@@ -32,6 +36,7 @@ impl Backend {
         match self {
             Backend::Enumerate => None,
             Backend::Highs => Some("highs"),
+            Backend::Bnb => Some("clarabel"),
         }
     }
 
@@ -40,6 +45,7 @@ impl Backend {
         match self {
             Backend::Enumerate => true,
             Backend::Highs => cfg!(feature = "highs"),
+            Backend::Bnb => cfg!(feature = "clarabel"),
         }
     }
 
@@ -67,6 +73,13 @@ impl Backend {
             Backend::Highs => Err(BackendError::NotCompiled {
                 name: "highs",
                 feature: "highs",
+            }),
+            #[cfg(feature = "clarabel")]
+            Backend::Bnb => Ok(Box::new(crate::bnb::Bnb::default())),
+            #[cfg(not(feature = "clarabel"))]
+            Backend::Bnb => Err(BackendError::NotCompiled {
+                name: "bnb",
+                feature: "clarabel",
             }),
         }
     }

@@ -6,11 +6,15 @@
 //! contract.
 
 mod backend;
+#[cfg(feature = "clarabel")]
+pub mod bnb;
 pub mod enumerate;
 mod error;
+#[cfg(feature = "clarabel")]
+mod greedy;
 #[cfg(feature = "highs")]
 pub mod highs;
-#[cfg(feature = "highs")]
+#[cfg(any(feature = "highs", feature = "clarabel"))]
 mod milp_point;
 mod options;
 pub mod report;

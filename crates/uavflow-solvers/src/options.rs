@@ -18,11 +18,12 @@ pub struct SolveOptions {
 }
 
 impl Default for SolveOptions {
-    /// No time limit, relative gap 1e-9, absolute gap 1e-12 J, one thread, no stop flag.
+    /// No time limit, relative gap 1e-7, absolute gap 1e-12 J, one thread, no stop flag.
+    /// (1e-7 keeps every exact backend's optimum within the parity tests' 1e-6 of the others.)
     fn default() -> Self {
         SolveOptions {
             time_limit: None,
-            relative_gap: 1e-9,
+            relative_gap: 1e-7,
             absolute_gap_j: 1e-12,
             threads: 1,
             stop: None,

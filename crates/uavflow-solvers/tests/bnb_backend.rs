@@ -1,0 +1,66 @@
+//! The `bnb` backend under limits: a plan with a proven bound that is at most the true
+//! optimum (found by the `enumerate` reference), and paper examples worked out by hand.
+#![cfg(feature = "clarabel")]
+
+use uavflow_model::{Node, Snapshot};
+use uavflow_solvers::bnb::Bnb;
+use uavflow_solvers::enumerate::Enumerate;
+use uavflow_solvers::{SolveOptions, Solver, Status};
+use uavflow_testkit::{seeded_problem, BandwidthRegime, Family};
+
+#[test]
+fn time_limit_gives_a_feasible_plan_with_a_valid_bound() {
+    let family = Family {
+        uavs: 6,
+        types: 1,
+        sensor_choice: false,
+        bandwidth: BandwidthRegime::Loose,
+        binding_batteries: false,
+    };
+    let short = SolveOptions::default().with_time_limit_s(0.003).unwrap();
+    let mut limited = 0;
+    for seed in 0..6 {
+        let problem = seeded_problem(family, seed);
+        let optimum = Enumerate::default()
+            .solve(&problem, &SolveOptions::default())
+            .unwrap()
+            .energy_j()
+            .unwrap();
+        let s = Bnb::default().solve(&problem, &short).unwrap();
+        match s.status() {
+            Status::Feasible => {
+                limited += 1;
+                let (e, b) = (s.energy_j().unwrap(), s.bound_j().unwrap());
+                assert!(b < e, "seed {seed}: bound {b} not below energy {e}");
+                assert!(
+                    b <= optimum * (1.0 + 1e-9),
+                    "seed {seed}: bound {b} above optimum {optimum}"
+                );
+                assert!(
+                    e >= optimum * (1.0 - 1e-9),
+                    "seed {seed}: plan {e} below optimum {optimum}"
+                );
+            }
+            Status::Optimal => {
+                assert!((s.energy_j().unwrap() - optimum).abs() <= 1e-6 * optimum);
+            }
+            other => panic!("seed {seed}: unexpected status {other}"),
+        }
+    }
+    assert!(
+        limited > 0,
+        "3 ms never stopped the search: the test does not test the limit"
+    );
+}
+
+#[test]
+fn cycle_example_optimum_worked_by_hand() {
+    // docs/model.md: 1 -> 0 -> 2 -> base costs 592.85 mJ, the cheapest delivering plan.
+    let text = include_str!("../../../tests/snapshots/paper/cycle_example.json");
+    let p = Snapshot::parse_problem(text).unwrap();
+    let s = Bnb::default().solve(&p, &SolveOptions::default()).unwrap();
+    assert_eq!(s.status(), Status::Optimal);
+    assert!((s.energy_j().unwrap() - 0.592852992).abs() < 1e-6);
+    let r = s.plan().unwrap().plan().routing(3, 1);
+    assert_eq!(r.get(0, 0), Some(Node::Uav(2)));
+}
