@@ -107,19 +107,14 @@ fn relay_forwards_without_processing() {
     assert!(roles[1].aggregator.is_empty());
 }
 
-#[test]
-fn aggregator_with_two_children() {
-    // UAVs 0 at (100, 100) and 1 at (-100, 100) sense and send 100 m to UAV 2 at (0, 100),
-    // which aggregates 10 packets into 0.7 * 10 = 7 and sends them 100 m to the base.
-    // UAV 0 and 1: 5.6064 mJ each.
-    // UAV 2: receive 10 * 138.24 uJ = 1.3824 mJ; process 10 * 10.24 uJ = 0.1024 mJ;
-    //        transmit 7 * 1070.08 uJ = 7.49056 mJ; total 8.97536 mJ.
-    // Total 2 * 5.6064 + 8.97536 = 20.18816 mJ; UAV 2 load (10 + 7) * 1024 = 17408 bit.
+/// UAVs 0 at (100, 100) and 1 at (-100, 100) send to UAV 2 at (0, 100), which aggregates and
+/// sends 0.7 * 10 = 7 packets to the base; bandwidth `bw` bit/s.
+fn two_children(bw: f64) -> (Problem, Plan) {
     let p = problem(
         &[[100.0, 100.0], [-100.0, 100.0], [0.0, 100.0]],
         vec![vec![0], vec![0], vec![]],
         1,
-        20_000.0,
+        bw,
     );
     let plan = Plan {
         sensors: vec![vec![0], vec![0], vec![]],
@@ -130,6 +125,18 @@ fn aggregator_with_two_children() {
         ],
         aggregators: vec![vec![], vec![], vec![0]],
     };
+    (p, plan)
+}
+
+#[test]
+fn aggregator_with_two_children() {
+    // UAVs 0 at (100, 100) and 1 at (-100, 100) sense and send 100 m to UAV 2 at (0, 100),
+    // which aggregates 10 packets into 0.7 * 10 = 7 and sends them 100 m to the base.
+    // UAV 0 and 1: 5.6064 mJ each.
+    // UAV 2: receive 10 * 138.24 uJ = 1.3824 mJ; process 10 * 10.24 uJ = 0.1024 mJ;
+    //        transmit 7 * 1070.08 uJ = 7.49056 mJ; total 8.97536 mJ.
+    // Total 2 * 5.6064 + 8.97536 = 20.18816 mJ; UAV 2 load (10 + 7) * 1024 = 17408 bit.
+    let (p, plan) = two_children(20_000.0);
     let e = evaluate(&p, &plan);
     assert!(e.is_feasible(), "{:?}", e.violations);
     assert!(close(e.uavs[2].receive_j, 1.3824e-3));
@@ -233,21 +240,7 @@ fn wrong_claimed_flow_and_aggregator_flag_are_reported() {
 #[test]
 fn bandwidth_violation_names_uav_and_excess() {
     // The aggregator example with B*h = 16000 bit: UAV 2 needs 17408 bit, over by 1408 bit.
-    let p = problem(
-        &[[100.0, 100.0], [-100.0, 100.0], [0.0, 100.0]],
-        vec![vec![0], vec![0], vec![]],
-        1,
-        16_000.0,
-    );
-    let plan = Plan {
-        sensors: vec![vec![0], vec![0], vec![]],
-        links: vec![
-            link(0, Node::Uav(2), 0, 5.0),
-            link(1, Node::Uav(2), 0, 5.0),
-            link(2, Node::Base, 0, 7.0),
-        ],
-        aggregators: vec![vec![], vec![], vec![0]],
-    };
+    let (p, plan) = two_children(16_000.0);
     let e = evaluate(&p, &plan);
     assert_eq!(e.violations.len(), 1, "{:?}", e.violations);
     let v = &e.violations[0];
