@@ -1,5 +1,7 @@
-//! Project tasks, run as `cargo xtask TASK`: `reproduce` solves the paper's example intervals.
+//! Project tasks, run as `cargo xtask TASK`: `reproduce` solves the paper's example intervals,
+//! `bench` measures every compiled backend on the seeded benchmark suite.
 
+mod bench;
 #[cfg(feature = "highs")]
 mod delivery;
 mod reproduce;
@@ -7,12 +9,18 @@ mod reproduce;
 use std::process::ExitCode;
 
 const USAGE: &str = "usage: cargo xtask reproduce [--out DIR]
+       cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S]
+       cargo run -p xtask --release --features highs -- bench [...]   (with HiGHS ratios)
        cargo run -p xtask --release --features highs -- delivery
 
 tasks:
   reproduce   solve the paper's example snapshots (tests/snapshots/paper) with every compiled
               backend, check that the backends agree, print a table and write
               DIR/paper_snapshots.csv (default DIR: target/reproduce)
+  bench       time every compiled backend (and SCIP when python3 imports pyscipopt) on the
+              seeded suite, one thread, check that they agree, write docs/benchmarks.md,
+              docs/benchmarks.csv and DIR/bench.csv (default DIR: target/bench); --quick runs
+              a subset in under a minute, checks agreement and writes only DIR/quick.{csv,md}
   delivery    compare the delivery formulations (potentials, single-commodity flow) by
               root relaxation gap and HiGHS solve time on seeded problems";
 
@@ -20,6 +28,9 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("reproduce") => reproduce::run(&args[1..]),
+        Some("bench") => bench::run(&args[1..]),
+        // Hidden: one backend on one group in a process of its own (started by `bench`).
+        Some("bench-worker") => bench::run_worker(&args[1..]),
         #[cfg(feature = "highs")]
         Some("delivery") => delivery::run(),
         #[cfg(not(feature = "highs"))]

@@ -5,6 +5,7 @@
 mod exit;
 mod export;
 mod input;
+mod simulate;
 mod solve;
 mod text;
 
@@ -31,6 +32,9 @@ enum Command {
     /// Write the exact MILP of one decision interval as a free MPS or CPLEX LP file, for SCIP,
     /// HiGHS, Gurobi or CPLEX (objective in J, flows in packets per interval).
     Export(export::ExportArgs),
+    /// Fly a whole mission, one decision interval at a time, and write its trace (CSV, JSON
+    /// Lines), summary and figures; Ctrl-C stops it after the interval in progress.
+    Simulate(simulate::SimulateArgs),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +42,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Solve(args) => solve::run(&args),
         Command::Export(args) => export::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
     };
     match result {
         Ok(code) => code.into(),

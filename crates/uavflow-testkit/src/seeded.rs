@@ -33,8 +33,15 @@ impl SplitMix64 {
 pub enum BandwidthRegime {
     /// B h fits 40 sensing streams: bandwidth never binds.
     Loose,
-    /// B h fits 2.5 sensing streams: a UAV can relay about one other stream.
+    /// B h fits 2.5 sensing streams: a UAV can relay about one other stream. With several types,
+    /// a UAV that senses three of them cannot send its own data, so most such problems are
+    /// infeasible; [`BandwidthRegime::Tight`] avoids that.
     Binding,
+    /// B h fits 1.5 sensing streams more than the UAV that senses the most types produces:
+    /// every sensor can send its own data, and relaying binds. The same bandwidth as
+    /// [`BandwidthRegime::Binding`] with one type and in sensor choice, and the same draws
+    /// (positions, sensors, batteries) as every regime for a given seed.
+    Tight,
 }
 
 /// One family of seeded problems.
@@ -110,6 +117,13 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
         bandwidth_bps: match family.bandwidth {
             BandwidthRegime::Loose => 40.0 * stream,
             BandwidthRegime::Binding => 2.5 * stream,
+            BandwidthRegime::Tight => {
+                let most = match &sensing {
+                    Sensing::Fixed(s) => s.iter().map(Vec::len).max().unwrap_or(1),
+                    Sensing::Choice(_) => 1,
+                };
+                (most as f64 + 1.5) * stream
+            }
         },
         ..Radio::PAPER_TRACKING
     };
@@ -145,6 +159,34 @@ mod tests {
         };
         assert_eq!(seeded_problem(f, 7), seeded_problem(f, 7));
         assert_ne!(seeded_problem(f, 7), seeded_problem(f, 8));
+    }
+
+    #[test]
+    fn tight_bandwidth_fits_every_sensor_and_matches_binding_for_one_type() {
+        let family = |types, bandwidth| Family {
+            uavs: 8,
+            types,
+            sensor_choice: false,
+            bandwidth,
+            binding_batteries: true,
+        };
+        for seed in 0..20 {
+            let tight = seeded_problem(family(1, BandwidthRegime::Tight), seed);
+            assert_eq!(
+                tight,
+                seeded_problem(family(1, BandwidthRegime::Binding), seed)
+            );
+            let p = seeded_problem(family(3, BandwidthRegime::Tight), seed);
+            let Sensing::Fixed(s) = p.sensing() else {
+                panic!("fixed sensors expected")
+            };
+            let own = s.iter().map(Vec::len).max().unwrap() as f64;
+            let stream = 5.0 * p.radio().packet_bits;
+            assert!(p.radio().bandwidth_bps * p.radio().interval_s >= (own + 1.5) * stream - 1e-9);
+            let binding = seeded_problem(family(3, BandwidthRegime::Binding), seed);
+            assert_eq!(p.uavs(), binding.uavs());
+            assert_eq!(p.sensing(), binding.sensing());
+        }
     }
 
     #[test]

@@ -1,0 +1,45 @@
+//! The area-mapping application of uavflow (paper section "Area mapping"): a fleet surveys the
+//! rectangle [0, T] x [0, W] along lawn-mower lanes, and at the start of every decision interval
+//! the overlap of the UAVs' footprints fixes the data types and sensors c_0iz (sensorAss) of the
+//! interval's [`Problem`](uavflow_model::Problem).
+//!
+//! - [`lanes`]: N_l = ceil(T / (2 zeta r_s)) + 1 lanes 2 zeta r_s apart, lane 1 at x = 0; UAV i
+//!   flies lanes i, i + n, i + 2n, ... in alternating directions.
+//! - [`guidance`]: the straight-line vector field of Nelson et al. (2007) with the paper's
+//!   transition boundary tau and entry angle chi, and its heading command.
+//! - [`kinematics`]: unicycle at constant speed with a turn-rate limit, integrated exactly.
+//! - [`overlap`] and [`sensing`]: data types from maximal cliques of the overlap graph, or the
+//!   paper's stipulated chain / all-overlap cases; gamma = zeta or 1 - zeta ([`GammaRule`]).
+//! - [`Mission`]: the state between intervals; [`Mission::problem`] builds the interval,
+//!   [`Mission::advance`] flies it. The mission never solves anything: the simulation runner
+//!   (`uavflow-sim`) does, with any solver.
+//!
+//! ```
+//! use uavflow_mapping::{MappingConfig, Mission};
+//! let mut mission = Mission::new(MappingConfig::default())?;
+//! // The paper's setting: 31 lanes 100 m apart, UAVs at the bottom of lanes 1-3.
+//! assert_eq!(mission.lanes().lanes().len(), 31);
+//! let problem = mission.problem(&[])?.expect("the mission has just started");
+//! assert_eq!(problem.uavs()[1].position, [100.0, 0.0]);
+//! assert_eq!(problem.m(), 2); // the chain case for zeta = 0.5
+//! mission.advance();
+//! assert_eq!(mission.time_s(), 5.0);
+//! # Ok::<(), uavflow_mapping::MappingError>(())
+//! ```
+
+mod config;
+mod error;
+pub mod guidance;
+pub mod kinematics;
+pub mod lanes;
+mod mission;
+pub mod overlap;
+mod radio;
+pub mod sensing;
+
+pub use config::{
+    GammaRule, GuidanceConfig, MappingConfig, Region, TypeRule, MAX_FLIGHT_S, MAX_LANES, MAX_UAVS,
+};
+pub use error::MappingError;
+pub use mission::Mission;
+pub use radio::{RadioConfig, PAPER_RADIO};

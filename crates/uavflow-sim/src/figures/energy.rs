@@ -1,0 +1,89 @@
+//! Normalised energy per decision cycle (the paper's "normalised total energy ... with respect
+//! to the baseline scheme" figures), one line per run.
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+use super::drawing;
+use crate::error::SimError;
+use crate::trace::TraceRow;
+
+/// Line colours of up to six runs, then repeated.
+const COLOURS: [RGBColor; 6] = [
+    RGBColor(40, 90, 200),
+    RGBColor(200, 40, 40),
+    RGBColor(30, 150, 60),
+    RGBColor(150, 60, 170),
+    RGBColor(220, 130, 20),
+    RGBColor(20, 150, 160),
+];
+
+/// Writes energy / baseline per decision cycle k for each `(label, rows)` run to `path` (SVG).
+pub fn normalised_energy_svg(path: &Path, runs: &[(&str, &[TraceRow])]) -> Result<(), SimError> {
+    let err = drawing(path);
+    let cycles = runs
+        .iter()
+        .map(|(_, rows)| rows.len())
+        .max()
+        .unwrap_or(0)
+        .max(1);
+    let top = runs
+        .iter()
+        .flat_map(|(_, rows)| rows.iter().map(|r| r.normalised))
+        .filter(|v| v.is_finite())
+        .fold(1.0f64, f64::max)
+        * 1.05;
+    let root = SVGBackend::new(path, (900, 480)).into_drawing_area();
+    root.fill(&WHITE).map_err(&err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "Normalised total energy per decision cycle (1 = baseline)",
+            ("sans-serif", 18),
+        )
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..cycles as f64, 0.0..top)
+        .map_err(&err)?;
+    chart
+        .configure_mesh()
+        .x_desc("decision cycle k (h each)")
+        .y_desc("energy / baseline")
+        .draw()
+        .map_err(&err)?;
+    chart
+        .draw_series(DashedLineSeries::new(
+            vec![(0.0, 1.0), (cycles as f64, 1.0)],
+            6,
+            4,
+            BLACK.stroke_width(1),
+        ))
+        .map_err(&err)?;
+    for (k, (label, rows)) in runs.iter().enumerate() {
+        let colour = COLOURS[k % COLOURS.len()];
+        chart
+            .draw_series(LineSeries::new(
+                rows.iter()
+                    .filter(|r| r.normalised.is_finite())
+                    .map(|r| (r.interval as f64, r.normalised)),
+                colour.stroke_width(2),
+            ))
+            .map_err(&err)?
+            .label(*label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+            });
+    }
+    if !runs.is_empty() {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(&err)?;
+    }
+    root.present().map_err(&err)?;
+    Ok(())
+}

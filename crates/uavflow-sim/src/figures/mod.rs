@@ -1,0 +1,30 @@
+//! Figures as SVG files (plotters' SVG backend, no fonts or bitmaps): the guidance vector field
+//! of the paper's figure, and from a trace the normalised energy per decision cycle and the
+//! aggregator timeline.
+
+mod energy;
+mod timeline;
+mod vector_field;
+
+use std::path::Path;
+
+pub use energy::normalised_energy_svg;
+pub use timeline::aggregator_timeline_svg;
+pub use vector_field::{vector_field_svg, PAPER_FIELD_LINE};
+
+use crate::error::SimError;
+
+/// File name of the vector-field figure.
+pub const VECTOR_FIELD_FILE: &str = "vector_field.svg";
+/// File name of the normalised-energy figure.
+pub const ENERGY_FILE: &str = "normalised_energy.svg";
+/// File name of the aggregator-timeline figure.
+pub const AGGREGATORS_FILE: &str = "aggregators.svg";
+
+/// Turns a plotting error into a [`SimError::Figure`] for `path`.
+fn drawing<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> SimError + '_ {
+    move |e| SimError::Figure {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    }
+}

@@ -1,0 +1,127 @@
+//! Traces: one [`TraceRow`] per finished interval, written as CSV and JSON Lines and flushed
+//! after every interval (so a stopped run keeps every finished interval), plus the run's
+//! [`Summary`] as JSON at the end.
+
+pub mod csv;
+mod row;
+
+use std::fs::File;
+use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+pub(crate) use row::IntervalRecord;
+pub use row::{normalised, LinkRow, LinkTarget, TraceRow, UavRow};
+
+use crate::error::SimError;
+use crate::observer::{Observer, RunInfo};
+use crate::summary::Summary;
+
+/// File name of the CSV trace.
+pub const CSV_FILE: &str = "trace.csv";
+/// File name of the JSON Lines trace.
+pub const JSONL_FILE: &str = "trace.jsonl";
+/// File name of the run summary.
+pub const SUMMARY_FILE: &str = "summary.json";
+
+/// An observer that writes `trace.csv`, `trace.jsonl` and, at the end, `summary.json` into a
+/// folder.
+#[derive(Debug)]
+pub struct TraceWriter {
+    dir: PathBuf,
+    csv: BufWriter<File>,
+    jsonl: BufWriter<File>,
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> SimError + '_ {
+    move |source| SimError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+impl TraceWriter {
+    /// Creates `dir` if needed and the two trace files in it (replacing earlier ones).
+    pub fn create(dir: &Path) -> Result<TraceWriter, SimError> {
+        std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let open = |name: &str| -> Result<BufWriter<File>, SimError> {
+            let path = dir.join(name);
+            File::create(&path).map(BufWriter::new).map_err(io(&path))
+        };
+        Ok(TraceWriter {
+            csv: open(CSV_FILE)?,
+            jsonl: open(JSONL_FILE)?,
+            dir: dir.to_path_buf(),
+        })
+    }
+
+    /// The folder the files are written to.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    fn write(&mut self, csv: &str, jsonl: Option<&str>) -> Result<(), SimError> {
+        let csv_path = self.dir.join(CSV_FILE);
+        writeln!(self.csv, "{csv}")
+            .and_then(|()| self.csv.flush())
+            .map_err(io(&csv_path))?;
+        if let Some(j) = jsonl {
+            let jsonl_path = self.dir.join(JSONL_FILE);
+            writeln!(self.jsonl, "{j}")
+                .and_then(|()| self.jsonl.flush())
+                .map_err(io(&jsonl_path))?;
+        }
+        Ok(())
+    }
+}
+
+impl Observer for TraceWriter {
+    fn start(&mut self, info: &RunInfo) -> Result<(), SimError> {
+        self.write(&csv::header(info.uavs), None)
+    }
+
+    fn interval(&mut self, row: &TraceRow) -> Result<(), SimError> {
+        let json = serde_json::to_string(row).map_err(|e| SimError::BadTrace {
+            path: self.dir.join(JSONL_FILE),
+            line: row.interval + 1,
+            message: format!("cannot encode the row: {e}"),
+        })?;
+        self.write(&csv::line(row), Some(&json))
+    }
+
+    fn finish(&mut self, summary: &Summary) -> Result<(), SimError> {
+        let path = self.dir.join(SUMMARY_FILE);
+        let mut text = serde_json::to_string_pretty(summary).map_err(|e| SimError::BadTrace {
+            path: path.clone(),
+            line: 1,
+            message: format!("cannot encode the summary: {e}"),
+        })?;
+        text.push('\n');
+        std::fs::write(&path, text).map_err(io(&path))
+    }
+}
+
+/// Reads a JSON Lines trace back; every line must be a complete row.
+pub fn read_jsonl(path: &Path) -> Result<Vec<TraceRow>, SimError> {
+    let file = File::open(path).map_err(io(path))?;
+    let mut rows = Vec::new();
+    for (k, line) in BufReader::new(file).lines().enumerate() {
+        let line = line.map_err(io(path))?;
+        let row = serde_json::from_str(&line).map_err(|e| SimError::BadTrace {
+            path: path.to_path_buf(),
+            line: k + 1,
+            message: e.to_string(),
+        })?;
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// Reads a run summary back.
+pub fn read_summary(path: &Path) -> Result<Summary, SimError> {
+    let text = std::fs::read_to_string(path).map_err(io(path))?;
+    serde_json::from_str(&text).map_err(|e| SimError::BadTrace {
+        path: path.to_path_buf(),
+        line: e.line(),
+        message: e.to_string(),
+    })
+}

@@ -1,0 +1,179 @@
+//! One trace row: everything the runner knows about one finished decision interval.
+
+use serde::{Deserialize, Serialize};
+use uavflow_model::{Evaluation, Node, Plan, Problem};
+use uavflow_solvers::Solution;
+
+/// Where a link goes: another UAV or the base station.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LinkTarget {
+    /// UAV with this 0-based index.
+    Uav(usize),
+    /// The base station (node n+1).
+    Base,
+}
+
+/// One active link c_ijz = 1 of the applied plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LinkRow {
+    /// Sending UAV i (0-based).
+    pub from: usize,
+    /// Receiving node.
+    pub to: LinkTarget,
+    /// Data type z (0-based).
+    pub data_type: usize,
+    /// Flow lambda_ijz, packets per interval.
+    pub packets: f64,
+}
+
+/// One UAV in one interval.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UavRow {
+    /// Position x at the start of the interval, m.
+    pub x_m: f64,
+    /// Position y at the start of the interval, m.
+    pub y_m: f64,
+    /// Remaining energy e_i(k+1) after the interval, J (`None`: no battery limit).
+    pub battery_j: Option<f64>,
+    /// Total energy E_i, J.
+    pub energy_j: f64,
+    /// Sensing energy E^s_i, J.
+    pub sense_j: f64,
+    /// Processing energy E^p_i (o3), J.
+    pub process_j: f64,
+    /// Receiving energy E^r_i (o4), J.
+    pub receive_j: f64,
+    /// Transmitting energy E^t_i (o5), J.
+    pub transmit_j: f64,
+    /// Bits sent plus received from UAVs, the left side of (bw), bit.
+    pub load_bits: f64,
+    /// Energy of this UAV in the baseline plan at the same state, J.
+    pub baseline_j: f64,
+    /// Data types the UAV senses.
+    pub sensor: Vec<usize>,
+    /// Data types the UAV relays.
+    pub relay: Vec<usize>,
+    /// Data types the UAV aggregates (a_iz = 1).
+    pub aggregator: Vec<usize>,
+}
+
+/// One finished decision interval.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TraceRow {
+    /// Decision interval k (0-based).
+    pub interval: usize,
+    /// Mission time at the start of the interval, t_k, s.
+    pub time_s: f64,
+    /// Solver status: `optimal` or `feasible`.
+    pub status: String,
+    /// Backend name.
+    pub solver: String,
+    /// Number of data types m.
+    pub data_types: usize,
+    /// Total energy sum_i E_i of the applied plan, J.
+    pub energy_j: f64,
+    /// Total energy of the baseline plan (every sensor straight to the base) at the same state, J.
+    pub baseline_j: f64,
+    /// energy_j / baseline_j (dimensionless).
+    pub normalised: f64,
+    /// Whether the baseline plan itself satisfies every constraint ((bw), battery).
+    pub baseline_feasible: bool,
+    /// Proven lower bound on the interval's optimum, J.
+    pub bound_j: Option<f64>,
+    /// Wall-clock time of the solve, s (the only field that differs between identical runs).
+    pub solve_s: f64,
+    /// Search nodes the backend explored.
+    pub nodes: u64,
+    /// Per UAV, indexed by UAV.
+    pub uavs: Vec<UavRow>,
+    /// Active links of the applied plan.
+    pub links: Vec<LinkRow>,
+}
+
+/// What the runner hands to [`TraceRow::new`] for one interval.
+pub(crate) struct IntervalRecord<'a> {
+    pub interval: usize,
+    pub time_s: f64,
+    pub problem: &'a Problem,
+    pub plan: &'a Plan,
+    pub evaluation: &'a Evaluation,
+    pub baseline: &'a Evaluation,
+    pub solution: &'a Solution,
+    pub batteries_after_j: &'a [Option<f64>],
+}
+
+impl TraceRow {
+    /// The row of one finished interval.
+    pub(crate) fn new(r: IntervalRecord<'_>) -> TraceRow {
+        let n = r.problem.n();
+        let roles = r.plan.roles(n, r.problem.m());
+        let uavs = (0..n)
+            .map(|i| {
+                let e = &r.evaluation.uavs[i];
+                UavRow {
+                    x_m: r.problem.uavs()[i].position[0],
+                    y_m: r.problem.uavs()[i].position[1],
+                    battery_j: r.batteries_after_j.get(i).copied().flatten(),
+                    energy_j: e.energy_j,
+                    sense_j: e.sense_j,
+                    process_j: e.process_j,
+                    receive_j: e.receive_j,
+                    transmit_j: e.transmit_j,
+                    load_bits: e.load_bits,
+                    baseline_j: r.baseline.uavs.get(i).map_or(0.0, |b| b.energy_j),
+                    sensor: roles[i].sensor.clone(),
+                    relay: roles[i].relay.clone(),
+                    aggregator: roles[i].aggregator.clone(),
+                }
+            })
+            .collect();
+        let links = r
+            .plan
+            .links
+            .iter()
+            .map(|l| LinkRow {
+                from: l.from,
+                to: match l.to {
+                    Node::Uav(j) => LinkTarget::Uav(j),
+                    Node::Base => LinkTarget::Base,
+                },
+                data_type: l.data_type,
+                packets: l.packets,
+            })
+            .collect();
+        let stats = r.solution.stats();
+        TraceRow {
+            interval: r.interval,
+            time_s: r.time_s,
+            status: r.solution.status().as_str().to_string(),
+            solver: r.solution.solver().to_string(),
+            data_types: r.problem.m(),
+            energy_j: r.evaluation.energy_j,
+            baseline_j: r.baseline.energy_j,
+            normalised: normalised(r.evaluation.energy_j, r.baseline.energy_j),
+            baseline_feasible: r.baseline.is_feasible(),
+            bound_j: r.solution.bound_j(),
+            solve_s: stats.seconds,
+            nodes: stats.nodes,
+            uavs,
+            links,
+        }
+    }
+
+    /// Whether UAV `i` aggregates at least one data type in this interval.
+    pub fn aggregates(&self, i: usize) -> bool {
+        self.uavs.get(i).is_some_and(|u| !u.aggregator.is_empty())
+    }
+}
+
+/// energy / baseline, 1 when both are zero (dimensionless).
+pub fn normalised(energy_j: f64, baseline_j: f64) -> f64 {
+    if baseline_j > 0.0 {
+        energy_j / baseline_j
+    } else if energy_j == 0.0 {
+        1.0
+    } else {
+        f64::INFINITY
+    }
+}
