@@ -65,8 +65,14 @@ pub struct MappingArgs {
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
 
-    /// Solver backend, by name (an unknown name lists the backends compiled into this build).
-    #[arg(long, value_name = "NAME", default_value_t = Backend::default_backend())]
+    /// Solver backend, by name.
+    #[arg(
+        long,
+        value_name = "NAME",
+        value_parser = crate::solve::parse_backend,
+        default_value_t = Backend::default_backend(),
+        help = crate::solve::solver_help(),
+    )]
     pub solver: Backend,
 
     /// Output folder: trace.csv, trace.jsonl, summary.json, config.toml and the figures

@@ -62,7 +62,7 @@ pub struct SolveArgs {
 }
 
 /// The help line of `--solver`, listing the backends compiled into this build.
-fn solver_help() -> String {
+pub(crate) fn solver_help() -> String {
     let names: Vec<&str> = Backend::compiled().iter().map(|b| b.name()).collect();
     format!(
         "Solver backend, by name; compiled into this build: {}",
@@ -71,7 +71,7 @@ fn solver_help() -> String {
 }
 
 /// Parses `--solver`: a compiled backend, or an error that lists the compiled ones.
-fn parse_backend(name: &str) -> Result<Backend, String> {
+pub(crate) fn parse_backend(name: &str) -> Result<Backend, String> {
     name.parse::<Backend>().map_err(|e| e.to_string())
 }
 
