@@ -1,4 +1,4 @@
-//! `cargo xtask reproduce`: solve the paper's example intervals with every compiled backend.
+//! The paper's example intervals, solved with every compiled backend.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -8,14 +8,15 @@ use uavflow_model::{baseline_plan, evaluate, Problem, Snapshot};
 use uavflow_solvers::{Backend, SolveError, SolveOptions, Status};
 
 /// Workspace root (the parent of `xtask/`).
-fn root() -> PathBuf {
+pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .expect("xtask lives inside the workspace")
         .to_path_buf()
 }
 
-fn revision(root: &Path) -> String {
+/// Short git revision of the workspace, or `unknown`.
+pub fn revision(root: &Path) -> String {
     std::process::Command::new("git")
         .args(["rev-parse", "--short", "HEAD"])
         .current_dir(root)
@@ -26,19 +27,9 @@ fn revision(root: &Path) -> String {
         .unwrap_or_else(|| "unknown".into())
 }
 
-/// Runs the task; `args` may hold `--out DIR`.
-pub fn run(args: &[String]) -> Result<()> {
-    let root = root();
-    let mut out_dir = root.join("target/reproduce");
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--out" => {
-                out_dir = PathBuf::from(it.next().context("--out needs a directory")?);
-            }
-            other => bail!("unknown option `{other}` (only --out DIR)"),
-        }
-    }
+/// Solves every snapshot of `tests/snapshots/paper`, prints the table and writes
+/// `out_dir/paper_snapshots.csv`.
+pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
     let dir = root.join("tests/snapshots/paper");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .with_context(|| format!("reading {}", dir.display()))?
@@ -50,7 +41,7 @@ pub fn run(args: &[String]) -> Result<()> {
         bail!("no snapshots in {}", dir.display());
     }
     let backends = Backend::compiled();
-    let rev = revision(&root);
+    let rev = revision(root);
     println!(
         "uavflow reproduce: {} paper snapshots, backends: {} (revision {rev})\n",
         files.len(),
@@ -136,7 +127,7 @@ pub fn run(args: &[String]) -> Result<()> {
             }
         }
     }
-    std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
+    std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let csv_path = out_dir.join("paper_snapshots.csv");
     std::fs::write(&csv_path, csv).with_context(|| format!("writing {}", csv_path.display()))?;
     println!("\nwrote {}", csv_path.display());
