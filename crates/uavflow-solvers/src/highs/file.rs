@@ -43,3 +43,19 @@ pub fn solve_model_file(path: &Path, options: &SolveOptions) -> Result<FileSolut
     let objective = (map_status(status) == Mapped::Optimal).then(|| solved.objective_value());
     Ok(FileSolution { status, objective })
 }
+
+/// Branch-and-bound nodes HiGHS explored (`mip_node_count`, a 64-bit info value that the
+/// `highs` crate's `int_info_value` cannot read); 0 when HiGHS does not report it.
+pub(crate) fn mip_node_count(solved: &highs::SolvedModel) -> u64 {
+    let mut value: i64 = 0;
+    // SAFETY: `solved` owns a live Highs instance for the duration of the call; the name is a
+    // NUL-terminated literal and `value` a valid i64 to write to.
+    let status = unsafe {
+        highs_sys::Highs_getInt64InfoValue(solved.as_ptr(), c"mip_node_count".as_ptr(), &mut value)
+    };
+    if status == highs_sys::STATUS_ERROR {
+        0
+    } else {
+        value.max(0) as u64
+    }
+}

@@ -156,7 +156,7 @@ impl Solver for Highs {
             .ok()
             .filter(|b| b.is_finite())
             .map(|b| b / scale + constant);
-        let nodes = solved.int_info_value(c"mip_node_count").unwrap_or(0).max(0) as u64;
+        let nodes = file::mip_node_count(&solved);
         let stats = SolveStats {
             seconds: start.elapsed().as_secs_f64(),
             nodes,
