@@ -76,8 +76,8 @@ pub fn run_children(
         loop {
             match rx.recv_timeout(POLL) {
                 Ok(line) => {
-                    last = Instant::now();
                     if let Some(kib) = line.strip_prefix("start\t") {
+                        last = Instant::now();
                         let kib = kib.trim().parse().ok();
                         run.start_rss_kib = match (run.start_rss_kib, kib) {
                             (Some(a), Some(b)) => Some(a.min(b)),
@@ -85,6 +85,12 @@ pub fn run_children(
                         };
                         continue;
                     }
+                    if !line.starts_with("result\t") {
+                        // A backend's own output on stdout: not part of the protocol (and no
+                        // sign of progress for the watchdog).
+                        continue;
+                    }
+                    last = Instant::now();
                     let m = Measurement::from_line(&line)?;
                     let expected = &instances[run.results.len()];
                     if &m.instance != expected {

@@ -38,6 +38,10 @@ const DEFAULT_TIME_LIMIT_S: f64 = 5.0;
 const DEFAULT_LARGE_TIME_LIMIT_S: f64 = 10.0;
 /// Default per-solve time limit of `--quick`, s.
 const DEFAULT_QUICK_TIME_LIMIT_S: f64 = 2.0;
+/// Up to this fleet size every backend runs on every group (the paper's range); beyond it a
+/// backend that reached the limit on every instance of a smaller group of the same kind is
+/// skipped.
+const SKIP_ABOVE_UAVS: usize = 10;
 /// Default most runs per instance (full suite; `--quick` makes one).
 const DEFAULT_REPEATS: u32 = 5;
 
@@ -150,10 +154,22 @@ fn utc_now() -> String {
         .unwrap_or_else(|| "unknown".into())
 }
 
-/// Writes every instance of the full suite as a snapshot under `benches/snapshots/`.
+/// Writes every instance of the full suite as a snapshot under `benches/snapshots/` (rewriting
+/// only files whose content changed) and removes the JSON files of instances no longer in it.
 fn write_snapshots(root: &Path, groups: &[Group]) -> Result<PathBuf> {
     let dir = root.join("benches/snapshots");
     std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let wanted: std::collections::HashSet<String> = groups
+        .iter()
+        .flat_map(|g| g.instances.iter().map(|i| format!("{}.json", i.name)))
+        .collect();
+    for entry in std::fs::read_dir(&dir).with_context(|| format!("reading {}", dir.display()))? {
+        let path = entry?.path();
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+        if let Some(name) = name.filter(|n| n.ends_with(".json") && !wanted.contains(n)) {
+            std::fs::remove_file(&path).with_context(|| format!("removing stale {name}"))?;
+        }
+    }
     for g in groups {
         for inst in &g.instances {
             let snapshot = Snapshot::from_problem(&inst.problem());
@@ -219,8 +235,26 @@ impl Progress {
     }
 }
 
+/// Usage of `cargo xtask bench`.
+const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S]
+       cargo run -p xtask --release --features highs -- bench [...]   (with ratios to HiGHS)
+
+  --quick         3-8 UAVs, one seed per regime, 2 s limit, one run: checks that the compiled
+                  backends agree; writes only DIR/quick.csv and DIR/quick.md
+  --out DIR       where the CSV and the report go (default target/bench)
+  --repeats N     most runs per instance (default 5, 1 with --quick)
+  --time-limit S  per-solve limit for every size (default 5 s up to 10 UAVs, 10 s beyond)
+
+A full run also writes docs/benchmarks.md (between its markers), docs/benchmarks.csv and
+benches/snapshots/. See docs/benchmarks.md for what is measured and how.";
+
 /// Runs `cargo xtask bench`; `args` are the options after `bench`.
 pub fn run(args: &[String]) -> Result<()> {
+    if args.iter().any(|a| a == "-h" || a == "--help") {
+        // Ignore a closed pipe (`... --help | head`).
+        let _ = writeln!(std::io::stdout(), "{USAGE}");
+        return Ok(());
+    }
     let opts = parse(args)?;
     let root = root();
     let out_dir = opts
@@ -337,10 +371,11 @@ pub fn run(args: &[String]) -> Result<()> {
                 .insert((m.instance.clone(), m.backend.clone()), m.clone());
             Ok(())
         };
-        // Backends that reached the limit everywhere on a smaller group of this kind are skipped,
-        // except the command line's default backend, whose limits and gaps the report is for.
+        // Beyond 10 UAVs, backends that reached the limit everywhere on a smaller group of this
+        // kind are skipped, except the command line's default backend, whose limits and gaps the
+        // report is for.
         let skip = |name: &str, hopeless: &HashMap<(String, Kind), String>| {
-            if name == Backend::default_backend().name() {
+            if g.uavs <= SKIP_ABOVE_UAVS || name == Backend::default_backend().name() {
                 return None;
             }
             hopeless.get(&(name.to_string(), g.kind)).map(|smaller| {

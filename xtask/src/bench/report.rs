@@ -347,6 +347,42 @@ fn ratio_cell(r: &Ratios, instances: usize) -> String {
     }
 }
 
+/// Why a backend has no ratio on a group: its own outcomes, or HiGHS's.
+fn no_ratio_reason(results: &Results, g: &Group, backend: &str) -> String {
+    let why = |s: &Summary| {
+        if s.total == 0 {
+            "not run"
+        } else if s.too_large == s.total {
+            "too large"
+        } else if s.skipped == s.total {
+            "skipped"
+        } else if s.proved == 0 {
+            "none proved"
+        } else {
+            ""
+        }
+    };
+    let own = why(&summary(results, g, backend));
+    let highs = why(&summary(results, g, HIGHS));
+    match (own, highs) {
+        ("", "") => "—".into(),
+        ("", h) => format!("— (HiGHS: {h})"),
+        (o, "") => format!("— ({o})"),
+        (o, h) if o == h => format!("— (both: {o})"),
+        (o, h) => format!("— ({o}; HiGHS: {h})"),
+    }
+}
+
+/// The ratio cell of `backend` on `g`, or why there is none.
+fn ratio_or_reason(results: &Results, g: &Group, backend: &str) -> String {
+    let cell = ratio_cell(&ratios(results, g, backend), g.instances.len());
+    if cell == "—" {
+        no_ratio_reason(results, g, backend)
+    } else {
+        cell
+    }
+}
+
 fn instance_cell(m: Option<&Measurement>) -> String {
     let Some(m) = m else {
         return "—".into();
@@ -390,11 +426,7 @@ pub fn headline(results: &Results) -> String {
         for g in &results.groups {
             let _ = write!(s, "| {} | {} |", g.title(), g.instances.len());
             for b in &others {
-                let _ = write!(
-                    s,
-                    " {} |",
-                    ratio_cell(&ratios(results, g, b), g.instances.len())
-                );
+                let _ = write!(s, " {} |", ratio_or_reason(results, g, b));
             }
             s += "\n";
         }
@@ -458,7 +490,7 @@ fn group_section(results: &Results, g: &Group, limit_s: f64) -> String {
         let ratio = if b == HIGHS {
             "1".into()
         } else if highs_compiled(results) {
-            ratio_cell(&ratios(results, g, b), g.instances.len())
+            ratio_or_reason(results, g, b)
         } else {
             "HiGHS not compiled in".into()
         };
