@@ -231,7 +231,8 @@ fn contract_example_is_solved_optimally_with_every_contract_field() {
     let json = solve_json(&snapshots().join("valid/contract_example.json"), 0);
     check_contract_shape(&json, 3);
     assert_eq!(json["status"], "optimal");
-    assert_eq!(json["solver"], "enumerate");
+    // The default backend answers; its name is whatever `uavflow --help` lists first.
+    assert!(json["solver"].as_str().is_some_and(|s| !s.is_empty()));
 }
 
 #[test]
@@ -355,7 +356,7 @@ fn every_valid_snapshot_has_a_plan_in_both_formats() {
 #[test]
 fn text_format_shows_the_table_totals_and_units() {
     let path = snapshots().join("valid/contract_example.json");
-    let out = solve(&path, &[]);
+    let out = solve(&path, &["--solver", "enumerate"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let text = stdout(&out);
     for needle in [
@@ -488,7 +489,7 @@ fn a_time_limit_that_stops_the_search_gives_a_feasible_plan_with_bound_and_gap()
 #[test]
 fn an_instance_too_large_for_the_backend_exits_4_without_output() {
     let path = snapshots().join("limits/twelve_uavs.json");
-    let out = solve(&path, &["--format", "json"]);
+    let out = solve(&path, &["--format", "json", "--solver", "enumerate"]);
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(4), "{err}");
     assert!(out.stdout.is_empty(), "{}", stdout(&out));

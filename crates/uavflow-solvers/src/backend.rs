@@ -11,6 +11,9 @@ use crate::solver::Solver;
 pub enum Backend {
     /// Exact enumeration of routing forests ([`crate::enumerate::Enumerate`]); always compiled.
     Enumerate,
+    /// Exact dynamic programming over sensor subsets ([`crate::dp::Dp`]); always compiled, the
+    /// default.
+    Dp,
     /// The interval MILP solved by HiGHS (feature `highs`).
     Highs,
     /// The interval MILP solved by the pure-Rust branch and bound on Clarabel (feature
@@ -20,12 +23,18 @@ pub enum Backend {
 
 impl Backend {
     /// All backends, compiled in or not.
-    pub const ALL: &'static [Backend] = &[Backend::Enumerate, Backend::Highs, Backend::Bnb];
+    pub const ALL: &'static [Backend] = &[
+        Backend::Enumerate,
+        Backend::Dp,
+        Backend::Highs,
+        Backend::Bnb,
+    ];
 
     /// The name accepted by `--solver`.
     pub fn name(self) -> &'static str {
         match self {
             Backend::Enumerate => "enumerate",
+            Backend::Dp => "dp",
             Backend::Highs => "highs",
             Backend::Bnb => "bnb",
         }
@@ -34,7 +43,7 @@ impl Backend {
     /// The cargo feature that compiles the backend in (`None`: always compiled).
     pub fn feature(self) -> Option<&'static str> {
         match self {
-            Backend::Enumerate => None,
+            Backend::Enumerate | Backend::Dp => None,
             Backend::Highs => Some("highs"),
             Backend::Bnb => Some("clarabel"),
         }
@@ -43,7 +52,7 @@ impl Backend {
     /// Whether this build includes the backend.
     pub fn is_compiled(self) -> bool {
         match self {
-            Backend::Enumerate => true,
+            Backend::Enumerate | Backend::Dp => true,
             Backend::Highs => cfg!(feature = "highs"),
             Backend::Bnb => cfg!(feature = "clarabel"),
         }
@@ -60,13 +69,14 @@ impl Backend {
 
     /// The default backend of the command line.
     pub fn default_backend() -> Backend {
-        Backend::Enumerate
+        Backend::Dp
     }
 
     /// A solver of this backend with its default settings, or the feature to enable.
     pub fn solver(self) -> Result<Box<dyn Solver>, BackendError> {
         match self {
             Backend::Enumerate => Ok(Box::new(crate::enumerate::Enumerate::default())),
+            Backend::Dp => Ok(Box::new(crate::dp::Dp::default())),
             #[cfg(feature = "highs")]
             Backend::Highs => Ok(Box::new(crate::highs::Highs::default())),
             #[cfg(not(feature = "highs"))]

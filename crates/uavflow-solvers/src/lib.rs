@@ -8,6 +8,7 @@
 mod backend;
 #[cfg(feature = "clarabel")]
 pub mod bnb;
+pub mod dp;
 pub mod enumerate;
 mod error;
 #[cfg(feature = "clarabel")]

@@ -1,0 +1,69 @@
+//! The search budget: wall-clock limit and stop flag, looked at every few thousand units of work.
+
+use std::time::Instant;
+
+use crate::SolveOptions;
+
+/// Units of work between two looks at the clock and the stop flag.
+const CHECK_EVERY: u32 = 1024;
+
+/// Tracks the deadline and the stop flag of one solve.
+#[derive(Debug)]
+pub(super) struct Budget<'o> {
+    options: &'o SolveOptions,
+    start: Instant,
+    deadline: Option<Instant>,
+    countdown: u32,
+    stopped: bool,
+}
+
+impl<'o> Budget<'o> {
+    /// Starts the clock of a solve with `options`' limits.
+    pub fn new(options: &'o SolveOptions, start: Instant) -> Self {
+        Budget {
+            options,
+            start,
+            // A limit too far away to represent is no limit.
+            deadline: options.time_limit().and_then(|d| start.checked_add(d)),
+            countdown: CHECK_EVERY,
+            stopped: false,
+        }
+    }
+
+    /// Counts `units` of work; true once the time limit has passed or a stop was requested.
+    #[inline]
+    pub fn tick_many(&mut self, units: u32) -> bool {
+        if self.countdown > units {
+            self.countdown -= units;
+            return self.stopped;
+        }
+        self.countdown = CHECK_EVERY;
+        self.stopped = self.stopped
+            || self.options.stop_requested()
+            || self.deadline.is_some_and(|d| Instant::now() >= d);
+        self.stopped
+    }
+
+    /// Whether the budget has run out (looks at the clock now).
+    pub fn exhausted(&mut self) -> bool {
+        self.countdown = 1;
+        self.tick_many(1)
+    }
+
+    /// Seconds since the solve started.
+    pub fn seconds(&self) -> f64 {
+        self.start.elapsed().as_secs_f64()
+    }
+
+    /// The solve's options.
+    pub fn options(&self) -> &'o SolveOptions {
+        self.options
+    }
+
+    /// The largest energy (J) a candidate may have and still improve on `incumbent_j` by more
+    /// than the options' gaps.
+    pub fn prune_at(&self, incumbent_j: f64) -> f64 {
+        let o = self.options;
+        incumbent_j - (o.relative_gap() * incumbent_j.abs()).max(o.absolute_gap_j())
+    }
+}

@@ -1,0 +1,277 @@
+//! The `dp` backend: exact dynamic programming over subsets of the sensors, the default solver.
+//!
+//! 1. One data type (`subset.rs`, `single.rs`): a subtree is summarised by its energy and its
+//!    root's outflow, and everything an ancestor pays or checks grows with the outflow, so per
+//!    (root, node set) a Pareto front of (energy, outflow) is all that matters. The sets range
+//!    over the sensors only; a non-sensor is a relay or aggregator that may appear several times
+//!    (a relaxation, so a lower bound). When its optimum uses some non-sensor twice, those
+//!    UAVs are tracked (put into the sets) and the DP runs again; an optimum that uses every
+//!    untracked UAV at most once is a forest, hence optimal. About n 3^s work for s sensors.
+//! 2. Several types (`couple.rs`): they share only each UAV's bandwidth and battery. When the
+//!    independent optima fit together they are optimal; otherwise a best-first branch and bound
+//!    splits the violated UAV's resource between the types and re-solves the affected types
+//!    exactly within their new caps.
+//! 3. Sensor choice (`choice.rs`): admissible sensor sets in increasing order of a bound valid
+//!    for all of them, each solved exactly, until the bound reaches the incumbent.
+//!
+//! Limits are applied with half the checker's tolerance, so every plan passes the checker.
+//! `README.md` beside this file has the profile and where the time goes.
+
+mod bound;
+mod budget;
+mod choice;
+mod costs;
+mod couple;
+mod forest;
+mod front;
+mod greedy;
+mod lagrange;
+mod reason;
+mod single;
+mod split;
+mod subset;
+#[cfg(test)]
+mod tests;
+
+use std::time::Instant;
+
+use uavflow_model::{Plan, Problem, Routing, Sensing, SensorChoice};
+
+use crate::{Solution, SolveError, SolveOptions, SolveStats, Solver};
+use budget::Budget;
+use costs::Costs;
+use forest::{set_routing, TypeData};
+use single::{TypeSolution, TypeSolver};
+use subset::{Caps, MAX_TRACKED};
+
+const NAME: &str = "dp";
+
+/// Largest fleet the backend takes (UAV sets are 32-bit masks).
+pub const MAX_UAVS: usize = 32;
+
+/// Most data types the backend takes (type sets are 32-bit masks; 16 is far beyond any mission).
+pub const MAX_TYPES: usize = 16;
+
+/// Without a time limit, the most front combinations ((n + 1) 3^s per type with s sensors, about
+/// 10 ns each) the backend starts on: about a minute of work.
+const MAX_UNLIMITED_WORK: f64 = 5e9;
+
+/// Exact backend by dynamic programming over sensor subsets; it has no settings.
+#[derive(Debug, Clone, Default)]
+pub struct Dp {}
+
+impl Solver for Dp {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+
+    fn solve(&self, problem: &Problem, options: &SolveOptions) -> Result<Solution, SolveError> {
+        let start = Instant::now();
+        check_size(problem, options)?;
+        let mut budget = Budget::new(options, start);
+        let costs = Costs::new(problem);
+        match problem.sensing() {
+            Sensing::Fixed(types) => fixed(problem, &costs, types, &mut budget),
+            Sensing::Choice(choice) => chosen(problem, &costs, choice, &mut budget),
+        }
+    }
+}
+
+/// Refuses, before any work, instances whose sets would not fit the DP's tables, and without
+/// a time limit those whose DP alone would take more than about a minute.
+fn check_size(problem: &Problem, options: &SolveOptions) -> Result<(), SolveError> {
+    let (n, m) = (problem.n(), problem.m());
+    let too_large = |what: String| SolveError::TooLarge {
+        solver: NAME,
+        message: format!(
+            "{what}; this backend handles at most {MAX_UAVS} UAVs, {MAX_TYPES} data types, \
+             {MAX_TRACKED} sensors per data type and {} UAVs eligible to sense in sensor \
+             choice",
+            choice::MAX_ELIGIBLE.min(MAX_TRACKED)
+        ),
+    };
+    if n > MAX_UAVS {
+        return Err(too_large(format!("the fleet has {n} UAVs")));
+    }
+    if m > MAX_TYPES {
+        return Err(too_large(format!("the snapshot has {m} data types")));
+    }
+    let work: f64 = (0..m)
+        .map(|z| (n + 1) as f64 * 3f64.powi(problem.max_sensors(z) as i32))
+        .sum();
+    if options.time_limit().is_none() && work > MAX_UNLIMITED_WORK {
+        return Err(SolveError::TooLarge {
+            solver: NAME,
+            message: format!(
+                "{n} UAVs with up to {} sensors per data type need about {work:.1e} DP steps \
+                 (minutes); without a time limit this backend starts on at most \
+                 {MAX_UNLIMITED_WORK:.0e}: give a time limit to get the best plan found and a \
+                 proven bound",
+                (0..m).map(|z| problem.max_sensors(z)).max().unwrap_or(0)
+            ),
+        });
+    }
+    match problem.sensing() {
+        Sensing::Fixed(_) => {
+            if let Some(z) = (0..problem.m()).find(|&z| problem.max_sensors(z) > MAX_TRACKED) {
+                let s = problem.max_sensors(z);
+                return Err(too_large(format!("data type {z} has {s} sensors")));
+            }
+        }
+        Sensing::Choice(c) => {
+            let e = c.eligible.iter().filter(|&&e| e).count();
+            if e > choice::MAX_ELIGIBLE.min(MAX_TRACKED) {
+                return Err(too_large(format!("{e} UAVs are eligible to sense")));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Sensor mask of type `z`.
+fn sensor_mask(problem: &Problem, z: usize) -> u32 {
+    (0..problem.n())
+        .filter(|&i| problem.may_sense(i, z))
+        .fold(0, |m, i| m | 1 << i)
+}
+
+/// Fixed sensors, any number of types: the coupled search.
+fn fixed(
+    problem: &Problem,
+    costs: &Costs,
+    types: &[Vec<usize>],
+    budget: &mut Budget<'_>,
+) -> Result<Solution, SolveError> {
+    let n = problem.n();
+    let mut solvers: Vec<TypeSolver> = problem
+        .data_types()
+        .iter()
+        .enumerate()
+        .map(|(z, t)| {
+            let data = TypeData::new(n, sensor_mask(problem, z), t.sensing_rate, t.gamma);
+            TypeSolver::new(costs, data)
+        })
+        .collect();
+    let mut nodes = 0;
+    let outcome = couple::solve(costs, &mut solvers, budget, &mut nodes);
+    let stats = SolveStats {
+        seconds: budget.seconds(),
+        nodes: nodes + solvers.iter().map(TypeSolver::entries).sum::<u64>(),
+    };
+    let plan_of = |sols: &[TypeSolution]| {
+        let mut routing = Routing::new(n, problem.m());
+        for (z, s) in sols.iter().enumerate() {
+            set_routing(&mut routing, z, &s.parent);
+        }
+        Plan::from_routing(problem, types.to_vec(), &routing)
+    };
+    match outcome {
+        couple::Coupled::Optimal(sols) => Solution::optimal(NAME, problem, plan_of(&sols), stats),
+        couple::Coupled::Stopped { best, bound_j } => {
+            answer_at_limit(problem, budget, best.map(|s| plan_of(&s)), bound_j, stats)
+        }
+        couple::Coupled::Infeasible => Ok(Solution::infeasible(
+            NAME,
+            reason::fixed(problem, costs),
+            stats,
+        )),
+    }
+}
+
+/// Sensor choice: the search over sensor sets.
+fn chosen(
+    problem: &Problem,
+    costs: &Costs,
+    choice: &SensorChoice,
+    budget: &mut Budget<'_>,
+) -> Result<Solution, SolveError> {
+    let n = problem.n();
+    let t = problem.data_types()[0];
+    let load = vec![costs.capacity_limit; n];
+    let (weight, price) = (vec![1.0; n], vec![0.0; n]);
+    let caps = Caps {
+        load_bits: &load,
+        energy_j: &costs.battery_limit,
+        energy_weight: &weight,
+        load_price: &price,
+    };
+    let (mut nodes, mut entries) = (0, 0);
+    let outcome = choice::solve(
+        costs,
+        choice,
+        t.sensing_rate,
+        t.gamma,
+        caps,
+        budget,
+        &mut nodes,
+        &mut entries,
+    );
+    let stats = SolveStats {
+        seconds: budget.seconds(),
+        nodes: nodes + entries,
+    };
+    let plan_of = |mask: u32, sol: &TypeSolution| {
+        let mut routing = Routing::new(n, 1);
+        set_routing(&mut routing, 0, &sol.parent);
+        let sensors = (0..n)
+            .map(|i| {
+                if mask >> i & 1 == 1 {
+                    vec![0]
+                } else {
+                    Vec::new()
+                }
+            })
+            .collect();
+        Plan::from_routing(problem, sensors, &routing)
+    };
+    match outcome {
+        choice::Chosen::Optimal(mask, sol) => {
+            Solution::optimal(NAME, problem, plan_of(mask, &sol), stats)
+        }
+        choice::Chosen::Stopped(best, bound_j) => answer_at_limit(
+            problem,
+            budget,
+            best.map(|(m, s)| plan_of(m, &s)),
+            bound_j,
+            stats,
+        ),
+        choice::Chosen::Infeasible => Ok(Solution::infeasible(
+            NAME,
+            reason::chosen(problem, costs, true),
+            stats,
+        )),
+        choice::Chosen::NoAdmissibleSet => Ok(Solution::infeasible(
+            NAME,
+            reason::chosen(problem, costs, false),
+            stats,
+        )),
+    }
+}
+
+/// The answer when a limit stopped the search: the incumbent with the bound (optimal if the
+/// gap is closed anyway), or no plan with the bound.
+fn answer_at_limit(
+    problem: &Problem,
+    budget: &Budget<'_>,
+    plan: Option<Plan>,
+    bound_j: f64,
+    stats: SolveStats,
+) -> Result<Solution, SolveError> {
+    let bound = Some(bound_j).filter(|b| b.is_finite());
+    let Some(plan) = plan else {
+        return Ok(Solution::limit_reached(
+            NAME,
+            bound,
+            "the time limit or a stop request ended the search before it found a plan".into(),
+            stats,
+        ));
+    };
+    let checked = crate::CheckedPlan::check(NAME, problem, plan)?;
+    let energy = checked.energy_j();
+    let bound_j = bound.unwrap_or(0.0).min(energy).max(0.0);
+    if budget.options().gap_closed(energy, bound_j) {
+        Ok(Solution::optimal_checked(NAME, checked, stats))
+    } else {
+        Solution::feasible_checked(NAME, checked, bound_j, stats)
+    }
+}

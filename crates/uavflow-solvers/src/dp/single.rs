@@ -1,0 +1,123 @@
+//! The exact optimum of one data type within per-UAV caps: the subset DP over the sensors,
+//! re-run with every untracked UAV that its optimum used twice now tracked, until the optimum is
+//! a forest (then it is the optimum of the type, since every run is a relaxation of the type).
+
+use super::costs::Costs;
+use super::forest::{ForestCost, TypeData};
+use super::subset::{Caps, RunOutcome, SubsetDp, MAX_TRACKED};
+use super::Budget;
+
+/// One type's optimal forest within some caps, with its per-UAV load and energy.
+#[derive(Debug, Clone)]
+pub(super) struct TypeSolution {
+    /// Total energy of the forest as the checker computes it, J.
+    pub energy_j: f64,
+    /// The objective the run minimised (weighted energy plus priced load), J.
+    pub value: f64,
+    /// Parent code per UAV.
+    pub parent: Vec<u8>,
+    /// Bits sent plus received from UAVs, per UAV.
+    pub load_bits: Vec<f64>,
+    /// Energy per UAV, J.
+    pub uav_energy_j: Vec<f64>,
+}
+
+/// What the exact solve of one type found.
+#[derive(Debug)]
+pub(super) enum TypeOutcome {
+    /// The optimum below the threshold.
+    Solved(TypeSolution),
+    /// No forest within the caps costs less than the threshold.
+    NoneBelow,
+    /// The budget ran out, or the relaxation needs more than [`MAX_TRACKED`] tracked UAVs;
+    /// with the optimum of the last relaxation solved, a lower bound on the type's optimum (J).
+    Stopped(Option<f64>),
+}
+
+/// Solves one data type repeatedly (under different caps and thresholds), keeping its bounds,
+/// the UAVs found worth tracking, and the DP's arenas.
+#[derive(Debug)]
+pub(super) struct TypeSolver {
+    /// The type.
+    pub data: TypeData,
+    dp: SubsetDp,
+    tracked: u32,
+    eval: ForestCost,
+    parent: Vec<u8>,
+}
+
+impl TypeSolver {
+    /// A solver of type `data` (its bounds computed now).
+    pub fn new(costs: &Costs, data: TypeData) -> TypeSolver {
+        let mut dp = SubsetDp::default();
+        dp.compute_bounds(costs, &data);
+        TypeSolver {
+            tracked: data.sensors,
+            data,
+            dp,
+            eval: ForestCost::new(costs.n),
+            parent: vec![0; costs.n],
+        }
+    }
+
+    /// A lower bound on every forest of the type, J.
+    pub fn forest_bound(&self) -> f64 {
+        self.dp.forest_bound()
+    }
+
+    /// DP entries created so far.
+    pub fn entries(&self) -> u64 {
+        self.dp.entries
+    }
+
+    /// The cheapest forest of the type within `caps` whose energy is below `threshold` (J).
+    pub fn solve(
+        &mut self,
+        costs: &Costs,
+        caps: Caps<'_>,
+        threshold: f64,
+        budget: &mut Budget<'_>,
+    ) -> TypeOutcome {
+        let mut bound = None;
+        loop {
+            if self.tracked.count_ones() as usize > MAX_TRACKED {
+                return TypeOutcome::Stopped(bound);
+            }
+            match self
+                .dp
+                .run(costs, &self.data, caps, self.tracked, threshold, budget)
+            {
+                RunOutcome::Stopped => return TypeOutcome::Stopped(bound),
+                RunOutcome::NoneBelow => return TypeOutcome::NoneBelow,
+                RunOutcome::Found(value) => {
+                    let c = self.dp.conflicts();
+                    if c != 0 {
+                        // A relaxation: its optimum bounds the type's from below.
+                        bound = Some(value);
+                        self.tracked |= c;
+                        continue;
+                    }
+                    self.dp.parents(&mut self.parent);
+                    let valid = self.eval.evaluate(costs, &self.data, &self.parent);
+                    debug_assert!(valid, "the DP returned a structure that is not a forest");
+                    if !valid {
+                        return TypeOutcome::Stopped(bound);
+                    }
+                    let value = (0..costs.n)
+                        .map(|i| {
+                            caps.energy_weight[i] * self.eval.energy_j[i]
+                                + caps.load_price[i] * self.eval.load_bits[i]
+                        })
+                        .sum();
+                    return TypeOutcome::Solved(TypeSolution {
+                        energy_j: self.eval.total_j,
+                        value,
+                        parent: self.parent.clone(),
+                        load_bits: self.eval.load_bits.clone(),
+                        uav_energy_j: self.eval.energy_j.clone(),
+                    });
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,212 @@
+//! The constraints of the coupled search: "the types of a set together use at most so much of a
+//! UAV's load (or energy)", which of them a combination of forests breaks worst, and how a
+//! broken one splits into two children that both exclude the combination.
+
+use super::costs::Costs;
+use super::single::TypeSolution;
+
+/// Which per-UAV resource a constraint limits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Resource {
+    /// Bits sent plus received (bw), bit.
+    Load,
+    /// Energy (battery), J.
+    Energy,
+}
+
+/// "The types of `types` together use at most `limit` of UAV `uav`'s `resource`."
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Split {
+    /// The UAV.
+    pub uav: usize,
+    /// Load or energy.
+    pub resource: Resource,
+    /// Bit z set for every type the split sums over.
+    pub types: u32,
+    /// The limit, bit or J.
+    pub limit: f64,
+}
+
+/// Whether a forest respects the caps.
+pub(super) fn fits(sol: &TypeSolution, load: &[f64], energy: &[f64]) -> bool {
+    (0..load.len()).all(|i| sol.load_bits[i] <= load[i] && sol.uav_energy_j[i] <= energy[i])
+}
+
+/// Usage of `resource` at UAV `i` by the types of `types`.
+fn usage(sols: &[&TypeSolution], i: usize, resource: Resource, types: u32) -> f64 {
+    let mut u = 0.0;
+    for (z, s) in sols.iter().enumerate() {
+        if types >> z & 1 == 1 {
+            u += match resource {
+                Resource::Load => s.load_bits[i],
+                Resource::Energy => s.uav_energy_j[i],
+            };
+        }
+    }
+    u
+}
+
+/// The constraint to branch on, or `None` when the combination respects every UAV's own
+/// limits (then it is a plan, and when it solves a node's relaxation nothing in the node is
+/// cheaper). Otherwise the most violated of the node's splits over two or more types (they
+/// must be refined for the search to progress), else the most violated UAV limit.
+pub(super) fn worst_violation(
+    costs: &Costs,
+    sols: &[&TypeSolution],
+    splits: &[Split],
+) -> Option<Split> {
+    let all = (1u32 << sols.len()) - 1;
+    let mut own = (0..costs.n).flat_map(|i| {
+        [
+            Split {
+                uav: i,
+                resource: Resource::Load,
+                types: all,
+                limit: costs.capacity_limit,
+            },
+            Split {
+                uav: i,
+                resource: Resource::Energy,
+                types: all,
+                limit: costs.battery_limit[i],
+            },
+        ]
+    });
+    let most_violated = |list: &mut dyn Iterator<Item = Split>| {
+        let mut worst: Option<(f64, Split)> = None;
+        for s in list {
+            if !s.limit.is_finite() {
+                continue;
+            }
+            let u = usage(sols, s.uav, s.resource, s.types);
+            let excess = (u - s.limit) / s.limit.abs().max(f64::MIN_POSITIVE);
+            if u > s.limit && worst.is_none_or(|(w, _)| excess > w) {
+                worst = Some((excess, s));
+            }
+        }
+        worst.map(|(_, s)| s)
+    };
+    let limit = most_violated(&mut own)?;
+    let mut multi = splits.iter().copied().filter(|s| s.types.count_ones() > 1);
+    Some(most_violated(&mut multi).unwrap_or(limit))
+}
+
+/// The two children of a violated split: the most demanding type z at most t, or the others
+/// at most limit - t, with t halfway between limit - (others' usage) and z's usage.
+pub(super) fn branch(sols: &[&TypeSolution], s: Split) -> [Split; 2] {
+    let mut z = 0;
+    let mut uz = f64::NEG_INFINITY;
+    for y in 0..sols.len() {
+        if s.types >> y & 1 == 1 {
+            let u = usage(sols, s.uav, s.resource, 1 << y);
+            if u > uz {
+                uz = u;
+                z = y;
+            }
+        }
+    }
+    let others = s.types & !(1 << z);
+    let rest = usage(sols, s.uav, s.resource, others);
+    // Between limit - rest and uz, and never negative (no type uses less than nothing).
+    let t = (0.5 * ((s.limit - rest) + uz)).max(0.0);
+    [
+        Split {
+            types: 1 << z,
+            limit: t,
+            ..s
+        },
+        Split {
+            types: others,
+            limit: s.limit - t,
+            ..s
+        },
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sol(load0: f64) -> TypeSolution {
+        TypeSolution {
+            energy_j: 1.0,
+            value: 1.0,
+            parent: vec![0],
+            load_bits: vec![load0],
+            uav_energy_j: vec![0.0],
+        }
+    }
+
+    #[test]
+    fn both_children_exclude_the_combination() {
+        // Loads 6 and 5 bit against a limit of 10: z = 0 (the larger) at most 5.5, or type 1
+        // at most 4.5; neither child admits (6, 5).
+        let (a, b) = (sol(6.0), sol(5.0));
+        let s = Split {
+            uav: 0,
+            resource: Resource::Load,
+            types: 0b11,
+            limit: 10.0,
+        };
+        let [first, second] = branch(&[&a, &b], s);
+        assert_eq!((first.types, first.limit), (0b01, 5.5));
+        assert_eq!((second.types, second.limit), (0b10, 4.5));
+    }
+
+    #[test]
+    fn split_never_goes_negative() {
+        // Three types using 5, 4 and 4 bit against a limit of 2: halfway between 2 - 8 and 5 is
+        // below zero, so type 0 gets at most 0 and the two others together at most 2.
+        let (a, b, c) = (sol(5.0), sol(4.0), sol(4.0));
+        let s = Split {
+            uav: 0,
+            resource: Resource::Load,
+            types: 0b111,
+            limit: 2.0,
+        };
+        let [first, second] = branch(&[&a, &b, &c], s);
+        assert_eq!((first.types, first.limit), (0b001, 0.0));
+        assert_eq!((second.types, second.limit), (0b110, 2.0));
+    }
+
+    #[test]
+    fn the_worst_violation_prefers_the_node_splits() {
+        let costs_limit = |sols: &[&TypeSolution], splits: &[Split]| {
+            let p = uavflow_model::Problem::new(
+                vec![uavflow_model::Uav {
+                    position: [1.0, 0.0],
+                    battery_j: None,
+                }],
+                [0.0, 0.0],
+                vec![
+                    uavflow_model::DataType {
+                        gamma: 1.0,
+                        sensing_rate: 1.0,
+                    };
+                    3
+                ],
+                uavflow_model::Sensing::Fixed(vec![vec![0, 1, 2]]),
+                uavflow_model::Radio {
+                    bandwidth_bps: 10.0,
+                    ..uavflow_model::Radio::PAPER_TRACKING
+                },
+            )
+            .unwrap();
+            worst_violation(&Costs::new(&p), sols, splits)
+        };
+        let (a, b, c) = (sol(3.0), sol(3.0), sol(3.0));
+        // 9 bit of 10: no violation.
+        assert!(costs_limit(&[&a, &b, &c], &[]).is_none());
+        let d = sol(5.0);
+        // 11 bit of 10: the UAV's own limit, unless a split over two types is broken too.
+        let own = costs_limit(&[&a, &b, &d], &[]).unwrap();
+        assert_eq!(own.types, 0b111);
+        let pair = Split {
+            uav: 0,
+            resource: Resource::Load,
+            types: 0b110,
+            limit: 6.0,
+        };
+        assert_eq!(costs_limit(&[&a, &b, &d], &[pair]).unwrap().types, 0b110);
+    }
+}

@@ -1,0 +1,491 @@
+//! The dynamic programme over subsets of the *tracked* UAVs for one data type.
+//!
+//! A subtree is summarised by its energy (everything spent inside it except its root's
+//! transmission) and its root's outflow; everything an ancestor pays or checks grows with the
+//! outflow, so per (root, node set) only the Pareto front of (energy, outflow) matters (plus the
+//! root's own energy when the root is a non-sensor with a finite energy cap: a relay and an
+//! aggregator with the same outflow spend differently, and the root's battery check waits until
+//! its parent is known).
+//!
+//! Sets range over the tracked UAVs: every sensor, plus the non-sensors the caller tracks. An
+//! untracked non-sensor may appear any number of times in the structure, each copy checked on
+//! its own: a relaxation, whose optimum bounds the true one from below and *is* the true one
+//! when no untracked UAV appears twice ([`SubsetDp::conflicts`] says which did; the caller
+//! tracks them and runs again). With every UAV tracked it is the exact subset DP.
+//!
+//! States, built set by set in increasing order of the bit mask (every state of a set depends
+//! only on states of its subsets, and on the same set for relays):
+//!
+//! - **tree** (u, A): root u with the tracked set A below it (u in A when tracked); the root's
+//!   (bw) load and its energy so far are checked here. An untracked root with one child relays a
+//!   tree on the same set: those come from a closure over the roots (`closure.rs`).
+//! - **attach** (p, A): trees on A hung under parent p (a UAV or the base), over all roots,
+//!   with the root's transmission and battery check included.
+//! - **hang** (p, B): trees hung under p whose sets partition B, with p's inflow and whether p
+//!   has one child or several (a non-sensor relays one child and aggregates several). Each
+//!   partition is generated once: the part holding B's lowest bit comes first (`hang.rs`).
+//!
+//! The forests are the hang states of the base whose set holds every sensor. A state whose lower
+//! bound (its energy, plus [`Bounds`] for what it still has to send and for the sensors outside
+//! it) exceeds the threshold is dropped, so a run finds the optimum of the relaxation when it is
+//! below the threshold, and proves that none is otherwise.
+
+mod closure;
+mod hang;
+
+use super::bound::Bounds;
+use super::costs::{Costs, NO_LINK};
+use super::forest::TypeData;
+use super::front::Point;
+use super::Budget;
+
+/// Index meaning "none" in the arenas and slot tables.
+const NONE: u32 = u32::MAX;
+/// The hang entry of the empty set, shared by all parents.
+const EMPTY: u32 = 0;
+/// Marks a back-pointer to an attach entry that forms a one-part hang state on its own.
+const SINGLE: u32 = 1 << 31;
+/// Bit of an untracked UAV.
+const NO_BIT: u8 = u8::MAX;
+/// Most tracked UAVs a run handles (the slot tables hold (n + 1) 2^bits entries each).
+pub(super) const MAX_TRACKED: usize = 18;
+
+/// Summary of a subtree without its root's transmission.
+#[derive(Debug, Clone, Copy)]
+struct TreeEntry {
+    cost: f64,
+    out: f64,
+    /// The root's energy so far (sensing, processing, receiving), J.
+    local: f64,
+    /// The root's children: a hang entry, `SINGLE | attach` for one child, [`NONE`] for a leaf.
+    from: u32,
+}
+
+impl Point for TreeEntry {
+    fn cost(&self) -> f64 {
+        self.cost
+    }
+    fn flow(&self) -> f64 {
+        self.out
+    }
+    fn extra(&self) -> f64 {
+        self.local
+    }
+}
+
+/// A subtree hung under a known parent, its root's transmission included.
+#[derive(Debug, Clone, Copy)]
+struct AttachEntry {
+    cost: f64,
+    out: f64,
+    tree: u32,
+    root: u8,
+}
+
+impl Point for HangEntry {
+    fn cost(&self) -> f64 {
+        self.cost
+    }
+    fn flow(&self) -> f64 {
+        self.inflow
+    }
+}
+
+impl Point for AttachEntry {
+    fn cost(&self) -> f64 {
+        self.cost
+    }
+    fn flow(&self) -> f64 {
+        self.out
+    }
+}
+
+/// The subtrees hung under one parent on a set, before the parent's own costs.
+#[derive(Debug, Clone, Copy)]
+struct HangEntry {
+    cost: f64,
+    inflow: f64,
+    /// 0: sensor or base parent (or the empty set); 1: one child; 2: several children.
+    class: u8,
+    attach: u32,
+    /// The rest of the partition: a hang entry, or `SINGLE | attach` for one more part.
+    prev: u32,
+}
+
+/// A state's entries in its arena.
+#[derive(Debug, Clone, Copy)]
+struct Range {
+    start: u32,
+    len: u32,
+}
+
+impl Range {
+    fn indices(self) -> std::ops::Range<u32> {
+        self.start..self.start + self.len
+    }
+}
+
+/// Per-UAV limits and prices of one type in one run.
+///
+/// The DP minimises sum_i energy_weight[i] * E_i + load_price[i] * load_i (weights >= 1, prices
+/// >= 0, both 1 and 0 for plain energy), which keeps every cost increasing in the flows.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Caps<'a> {
+    /// Most bits UAV i may send plus receive in this type.
+    pub load_bits: &'a [f64],
+    /// Most energy UAV i may spend in this type, J.
+    pub energy_j: &'a [f64],
+    /// Weight of UAV i's energy in the objective (at least 1).
+    pub energy_weight: &'a [f64],
+    /// Price of one bit of UAV i's load in the objective, J/bit (at least 0).
+    pub load_price: &'a [f64],
+}
+
+/// What a run found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum RunOutcome {
+    /// The optimum of the relaxation (J) among structures below the threshold; read it with
+    /// [`SubsetDp::parents`] after checking [`SubsetDp::conflicts`].
+    Found(f64),
+    /// No structure within the caps costs less than the threshold.
+    NoneBelow,
+    /// The budget ran out.
+    Stopped,
+}
+
+/// The instance of one run.
+struct Run<'a> {
+    costs: &'a Costs,
+    t: &'a TypeData,
+    caps: Caps<'a>,
+    thr: f64,
+    /// Bits of the sensors.
+    sensor_bits: u32,
+    /// 2^(tracked bits).
+    full: usize,
+}
+
+/// Arenas and slot tables of the DP, reused from run to run (no allocation once warm).
+#[derive(Debug, Default)]
+pub(super) struct SubsetDp {
+    bounds: Bounds,
+    bit_uav: Vec<u8>,
+    uav_bit: Vec<u8>,
+    untracked: Vec<u8>,
+    rest_lo: Vec<f64>,
+    rest_hi: Vec<f64>,
+    half: u32,
+    trees: Vec<TreeEntry>,
+    attach: Vec<AttachEntry>,
+    hang: Vec<HangEntry>,
+    /// `attach_slot[p * full + set]`, `hang_slot[..]`: the state's range index, or NONE.
+    attach_slot: Vec<u32>,
+    hang_slot: Vec<u32>,
+    /// Slots written by the last run (reset at the start of the next one, instead of the whole
+    /// tables, when the table size is unchanged).
+    touched_attach: Vec<u32>,
+    touched_hang: Vec<u32>,
+    ranges: Vec<Range>,
+    /// Trees on the current set: `(root, range)`.
+    set_trees: Vec<(u8, Range)>,
+    tree_cands: Vec<TreeEntry>,
+    attach_cands: Vec<AttachEntry>,
+    hang_fronts: [Vec<HangEntry>; 3],
+    closure: closure::Scratch,
+    best: Option<(f64, u32)>,
+    uses: Vec<u8>,
+    /// Entries created over all runs (the search-node count reported in the statistics).
+    pub entries: u64,
+}
+
+impl SubsetDp {
+    /// A lower bound on every forest of the type last given to [`SubsetDp::compute_bounds`]:
+    /// what its sensors spend at least on their own data, J.
+    pub fn forest_bound(&self) -> f64 {
+        self.bounds.own_lb.iter().sum()
+    }
+
+    /// Computes the bounds of type `t`; needed before [`SubsetDp::run`] on that type.
+    pub fn compute_bounds(&mut self, costs: &Costs, t: &TypeData) {
+        self.bounds.compute(costs, t);
+    }
+
+    /// Least energy (J) the sensors outside the tracked-bit set `set` still need.
+    #[inline]
+    fn rest(&self, set: u32) -> f64 {
+        let lo = (set & ((1u32 << self.half) - 1)) as usize;
+        self.rest_lo[lo] + self.rest_hi[(set >> self.half) as usize]
+    }
+
+    /// Finds the cheapest structure of type `t` within `caps` below `threshold` (J) in which
+    /// the UAVs of `tracked` (a mask, extended by every sensor; at most [`MAX_TRACKED`] UAVs)
+    /// appear at most once.
+    pub fn run(
+        &mut self,
+        costs: &Costs,
+        t: &TypeData,
+        caps: Caps<'_>,
+        tracked: u32,
+        threshold: f64,
+        budget: &mut Budget<'_>,
+    ) -> RunOutcome {
+        let n = costs.n;
+        let tracked = tracked | t.sensors;
+        self.bit_uav.clear();
+        self.uav_bit.clear();
+        self.untracked.clear();
+        let mut sensor_bits = 0u32;
+        for i in 0..n {
+            if tracked >> i & 1 == 1 {
+                if t.sensors >> i & 1 == 1 {
+                    sensor_bits |= 1 << self.bit_uav.len();
+                }
+                self.uav_bit.push(self.bit_uav.len() as u8);
+                self.bit_uav.push(i as u8);
+            } else {
+                self.uav_bit.push(NO_BIT);
+                self.untracked.push(i as u8);
+            }
+        }
+        let bits = self.bit_uav.len();
+        debug_assert!(bits <= MAX_TRACKED);
+        let full = 1usize << bits;
+        self.rest_tables(bits);
+        self.trees.clear();
+        self.attach.clear();
+        self.hang.clear();
+        self.ranges.clear();
+        self.best = None;
+        let size = (n + 1) * full;
+        if self.attach_slot.len() == size {
+            for &k in &self.touched_attach {
+                self.attach_slot[k as usize] = NONE;
+            }
+            for &k in &self.touched_hang {
+                self.hang_slot[k as usize] = NONE;
+            }
+        } else {
+            self.attach_slot.clear();
+            self.attach_slot.resize(size, NONE);
+            self.hang_slot.clear();
+            self.hang_slot.resize(size, NONE);
+        }
+        self.touched_attach.clear();
+        self.touched_hang.clear();
+        self.hang.push(HangEntry {
+            cost: 0.0,
+            inflow: 0.0,
+            class: 0,
+            attach: NONE,
+            prev: NONE,
+        });
+        self.ranges.push(Range {
+            start: EMPTY,
+            len: 1,
+        });
+        for p in 0..=n {
+            self.hang_slot[p * full] = 0;
+            self.touched_hang.push((p * full) as u32);
+        }
+        let run = Run {
+            costs,
+            t,
+            caps,
+            // Slack so that a structure whose bound is rounded differently is never lost.
+            thr: threshold + 1e-12 * threshold.abs(),
+            sensor_bits,
+            full,
+        };
+        for set in 1..full as u32 {
+            for wi in 0..self.untracked.len() {
+                let w = usize::from(self.untracked[wi]);
+                self.build_hang(&run, set, w, true);
+            }
+            self.build_trees(&run, set);
+            if !self.set_trees.is_empty() {
+                self.close(&run, set);
+                self.attach_set(&run, set);
+            }
+            for p in 0..=n {
+                let bit = if p < n { self.uav_bit[p] } else { NO_BIT };
+                if bit == NO_BIT && p < n {
+                    continue; // untracked: several parts above, one part = its attach state
+                }
+                if bit != NO_BIT && set >> bit & 1 == 1 {
+                    continue;
+                }
+                self.build_hang(&run, set, p, false);
+            }
+            // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
+            let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;
+            if budget.tick_many(units) {
+                return RunOutcome::Stopped;
+            }
+        }
+        self.entries += (self.trees.len() + self.attach.len() + self.hang.len()) as u64;
+        match self.best {
+            Some((e, _)) => RunOutcome::Found(e),
+            None => RunOutcome::NoneBelow,
+        }
+    }
+
+    /// The rest-bound tables over the two halves of the tracked bits.
+    fn rest_tables(&mut self, bits: usize) {
+        let half = (bits as u32).div_ceil(2);
+        self.half = half;
+        let own = &self.bounds.own_lb;
+        let bit_uav = &self.bit_uav;
+        let table = |lo: usize, width: u32, out: &mut Vec<f64>| {
+            out.clear();
+            out.extend((0..1usize << width).map(|m| {
+                (0..width as usize)
+                    .filter(|&b| m >> b & 1 == 0)
+                    .map(|b| own[usize::from(bit_uav[lo + b])])
+                    .sum::<f64>()
+            }));
+        };
+        table(0, half, &mut self.rest_lo);
+        table(half as usize, bits as u32 - half, &mut self.rest_hi);
+    }
+
+    /// The trees on `set` before relaying, into `set_trees`: a leaf (a sensor alone), tracked
+    /// roots over their hang states of the set without them, untracked roots over their
+    /// several-part hang states of the set.
+    fn build_trees(&mut self, run: &Run<'_>, set: u32) {
+        let (costs, t, caps) = (run.costs, run.t, run.caps);
+        self.set_trees.clear();
+        if set.is_power_of_two() {
+            let s = usize::from(self.bit_uav[set.trailing_zeros() as usize]);
+            let o = t.own[s];
+            let local = costs.sense_pp * o;
+            let load = costs.packet_bits * o;
+            let cost = caps.energy_weight[s] * local + caps.load_price[s] * load;
+            if o > 0.0
+                && load <= caps.load_bits[s]
+                && local <= caps.energy_j[s]
+                && cost + o * self.bounds.reach[s] + self.rest(set) <= run.thr
+            {
+                let start = self.trees.len() as u32;
+                self.trees.push(TreeEntry {
+                    cost,
+                    out: o,
+                    local,
+                    from: NONE,
+                });
+                self.set_trees.push((s as u8, Range { start, len: 1 }));
+            }
+        }
+        let mut rest = set;
+        while rest != 0 {
+            let b = rest.trailing_zeros();
+            rest &= rest - 1;
+            let below = set & !(1 << b);
+            if below != 0 {
+                self.tree_over(run, usize::from(self.bit_uav[b as usize]), set, below);
+            }
+        }
+        for wi in 0..self.untracked.len() {
+            let w = usize::from(self.untracked[wi]);
+            self.tree_over(run, w, set, set);
+        }
+    }
+
+    /// Adds the tree of root `v` on `set` over its hang state of `below`, if any entry survives.
+    fn tree_over(&mut self, run: &Run<'_>, v: usize, set: u32, below: u32) {
+        let slot = self.hang_slot[v * run.full + below as usize];
+        if slot == NONE {
+            return;
+        }
+        let (costs, t, caps) = (run.costs, run.t, run.caps);
+        let o = t.own[v];
+        let sensor = o > 0.0;
+        let (lcap, ecap) = (caps.load_bits[v], caps.energy_j[v]);
+        let (weight, price) = (caps.energy_weight[v], caps.load_price[v]);
+        let rest = self.rest(set);
+        let reach = self.bounds.reach[v];
+        self.tree_cands.clear();
+        for h in self.ranges[slot as usize].indices() {
+            let he = self.hang[h as usize];
+            let x = he.inflow;
+            let agg = sensor || he.class == 2;
+            let (out, process) = if agg {
+                (t.gamma * (o + x), costs.process_pp * (o + x))
+            } else {
+                (o + x, 0.0)
+            };
+            let local = costs.sense_pp * o + process + costs.receive_pp * x;
+            let load = costs.packet_bits * (x + out);
+            let cost = he.cost + weight * local + price * load;
+            if load > lcap || local > ecap || cost + out * reach + rest > run.thr {
+                continue;
+            }
+            self.tree_cands.push(TreeEntry {
+                cost,
+                out,
+                local,
+                from: h,
+            });
+        }
+        let kept = super::front::pareto(&mut self.tree_cands, !sensor && ecap.is_finite());
+        if kept > 0 {
+            let start = self.trees.len() as u32;
+            self.trees.extend_from_slice(&self.tree_cands[..kept]);
+            self.set_trees.push((
+                v as u8,
+                Range {
+                    start,
+                    len: kept as u32,
+                },
+            ));
+        }
+    }
+
+    /// Untracked UAVs that appear more than once in the best structure of the last run, as a
+    /// mask (0: the structure is a forest).
+    pub fn conflicts(&mut self) -> u32 {
+        let n = self.uav_bit.len();
+        let mut uses = std::mem::take(&mut self.uses);
+        uses.clear();
+        uses.resize(n, 0);
+        self.walk(|root, _| uses[root] = uses[root].saturating_add(1));
+        let mask = (0..n)
+            .filter(|&i| uses[i] > 1)
+            .fold(0u32, |m, i| m | 1 << i);
+        self.uses = uses;
+        mask
+    }
+
+    /// Parent codes of the best structure of the last run (a forest when
+    /// [`SubsetDp::conflicts`] is 0).
+    pub fn parents(&self, parent: &mut [u8]) {
+        parent.iter_mut().for_each(|c| *c = NO_LINK);
+        self.walk(|root, owner| parent[root] = owner);
+    }
+
+    /// Calls `visit(root, parent code)` for every tree of the best structure.
+    fn walk(&self, mut visit: impl FnMut(usize, u8)) {
+        let Some((_, top)) = self.best else {
+            return;
+        };
+        let n = self.uav_bit.len();
+        let mut stack = vec![(top, n as u8)];
+        while let Some((mut link, owner)) = stack.pop() {
+            // `link` is a hang entry or SINGLE | attach; each names one part (an attach entry).
+            while link != EMPTY && link != NONE {
+                let (a, next) = if link & SINGLE != 0 {
+                    (link & !SINGLE, NONE)
+                } else {
+                    let e = self.hang[link as usize];
+                    (e.attach, e.prev)
+                };
+                let a = self.attach[a as usize];
+                visit(usize::from(a.root), owner);
+                let tree = self.trees[a.tree as usize];
+                if tree.from != NONE {
+                    stack.push((tree.from, a.root));
+                }
+                link = next;
+            }
+        }
+    }
+}

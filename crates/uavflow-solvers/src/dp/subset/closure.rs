@@ -1,0 +1,226 @@
+//! Per set of one level: the relay closure (an untracked UAV with a single child relays a tree
+//! on the same set, so those trees depend on each other and are found by rounds of relaxation)
+//! and then the attach states of the set under every parent.
+
+use super::{AttachEntry, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
+use crate::dp::front::{pareto, Point};
+
+/// A candidate tree of an untracked root: an existing entry, or a relay of a source entry.
+#[derive(Debug, Clone, Copy)]
+struct RelayCand {
+    entry: TreeEntry,
+    /// Tree index of the existing entry, or of the relayed source.
+    tree: u32,
+    /// Root of the relayed source (unused for an existing entry).
+    src_root: u8,
+    /// Energy of the source with its transmission to the relay, J (the attach entry's cost).
+    sent: f64,
+    existing: bool,
+}
+
+impl Point for RelayCand {
+    fn cost(&self) -> f64 {
+        self.entry.cost
+    }
+    fn flow(&self) -> f64 {
+        self.entry.out
+    }
+    fn extra(&self) -> f64 {
+        self.entry.local
+    }
+    fn rank(&self) -> u32 {
+        u32::from(!self.existing)
+    }
+}
+
+/// Scratch space of the closure, reused across sets.
+#[derive(Debug, Default)]
+pub(super) struct Scratch {
+    /// `(root, tree index)` of every tree on the current set, sorted by root.
+    entries: Vec<(u8, u32)>,
+    /// Per untracked UAV (by position in `untracked`): its current front and what is new in it.
+    front: Vec<Vec<u32>>,
+    fresh: Vec<Vec<u32>>,
+    next_fresh: Vec<Vec<u32>>,
+    cands: Vec<RelayCand>,
+    sources: Vec<(u8, u32)>,
+}
+
+impl SubsetDp {
+    /// Fills `closure.entries` with every tree on `set`: those of `set_trees`, with the
+    /// untracked roots' fronts extended by relays (chains of up to one relay per untracked UAV).
+    pub(super) fn close(&mut self, run: &Run<'_>, set: u32) {
+        let (costs, caps) = (run.costs, run.caps);
+        let w_count = self.untracked.len();
+        let mut s = std::mem::take(&mut self.closure);
+        s.front.resize_with(w_count, Vec::new);
+        s.fresh.resize_with(w_count, Vec::new);
+        s.next_fresh.resize_with(w_count, Vec::new);
+        for wi in 0..w_count {
+            s.front[wi].clear();
+            s.fresh[wi].clear();
+        }
+        s.entries.clear();
+        // Tracked roots are final; an untracked root's several-children trees seed its front.
+        // Round 0's sources are all of them.
+        let mut sources = std::mem::take(&mut s.sources);
+        sources.clear();
+        for &(owner, range) in &self.set_trees {
+            let wi = self.untracked.iter().position(|&w| w == owner);
+            for ti in range.indices() {
+                sources.push((owner, ti));
+                match wi {
+                    Some(wi) => s.front[wi].push(ti),
+                    None => s.entries.push((owner, ti)),
+                }
+            }
+        }
+        let rest = self.rest(set);
+        for _round in 0..w_count {
+            if sources.is_empty() {
+                break;
+            }
+            for wi in 0..w_count {
+                s.next_fresh[wi].clear();
+            }
+            for wi in 0..w_count {
+                let w = usize::from(self.untracked[wi]);
+                let (lcap, ecap) = (caps.load_bits[w], caps.energy_j[w]);
+                let (weight, price) = (caps.energy_weight[w], caps.load_price[w]);
+                let reach = self.bounds.reach[w];
+                s.cands.clear();
+                for &ti in &s.front[wi] {
+                    s.cands.push(RelayCand {
+                        entry: self.trees[ti as usize],
+                        tree: ti,
+                        src_root: 0,
+                        sent: 0.0,
+                        existing: true,
+                    });
+                }
+                for &(r, ti) in &sources {
+                    let r = usize::from(r);
+                    if r == w {
+                        continue;
+                    }
+                    let e = self.trees[ti as usize];
+                    let send = costs.tx(r, w) * e.out;
+                    let sent = e.cost + caps.energy_weight[r] * send;
+                    let x = e.out;
+                    let local = costs.receive_pp * x;
+                    let load = costs.packet_bits * (x + x);
+                    let cost = sent + weight * local + price * load;
+                    if e.local + send > caps.energy_j[r]
+                        || load > lcap
+                        || local > ecap
+                        || cost + x * reach + rest > run.thr
+                    {
+                        continue;
+                    }
+                    s.cands.push(RelayCand {
+                        entry: TreeEntry {
+                            cost,
+                            out: x,
+                            local,
+                            from: NONE,
+                        },
+                        tree: ti,
+                        src_root: r as u8,
+                        sent,
+                        existing: false,
+                    });
+                }
+                let kept = pareto(&mut s.cands, ecap.is_finite());
+                s.front[wi].clear();
+                for c in &s.cands[..kept] {
+                    if c.existing {
+                        s.front[wi].push(c.tree);
+                        continue;
+                    }
+                    let a = self.attach.len() as u32;
+                    self.attach.push(AttachEntry {
+                        cost: c.sent,
+                        out: c.entry.out,
+                        tree: c.tree,
+                        root: c.src_root,
+                    });
+                    let ti = self.trees.len() as u32;
+                    self.trees.push(TreeEntry {
+                        from: SINGLE | a,
+                        ..c.entry
+                    });
+                    s.front[wi].push(ti);
+                    s.next_fresh[wi].push(ti);
+                }
+            }
+            sources.clear();
+            for wi in 0..w_count {
+                for &ti in &s.next_fresh[wi] {
+                    sources.push((self.untracked[wi], ti));
+                }
+            }
+        }
+        for wi in 0..w_count {
+            for &ti in &s.front[wi] {
+                s.entries.push((self.untracked[wi], ti));
+            }
+        }
+        s.entries.sort_unstable();
+        s.sources = sources;
+        self.closure = s;
+    }
+
+    /// The attach states of `set` under every parent, from `closure.entries`.
+    pub(super) fn attach_set(&mut self, run: &Run<'_>, set: u32) {
+        let (costs, caps) = (run.costs, run.caps);
+        let n = costs.n;
+        let s = std::mem::take(&mut self.closure);
+        for p in 0..=n {
+            let bit = if p < n { self.uav_bit[p] } else { NO_BIT };
+            if bit != NO_BIT && set >> bit & 1 == 1 {
+                continue;
+            }
+            // What the parent still spends on this flow and on its own data, and the rest.
+            let (per_packet, fixed) = if p == n {
+                (0.0, self.rest(set))
+            } else {
+                let pbit = if bit == NO_BIT { 0 } else { 1u32 << bit };
+                let b = &self.bounds;
+                (b.arrive[p], b.own_agg_lb[p] + self.rest(set | pbit))
+            };
+            self.attach_cands.clear();
+            for &(u, ti) in &s.entries {
+                let u = usize::from(u);
+                if u == p {
+                    continue;
+                }
+                let e = self.trees[ti as usize];
+                let send = costs.tx(u, p) * e.out;
+                let cost = e.cost + caps.energy_weight[u] * send;
+                if e.local + send > caps.energy_j[u] || cost + e.out * per_packet + fixed > run.thr
+                {
+                    continue;
+                }
+                self.attach_cands.push(AttachEntry {
+                    cost,
+                    out: e.out,
+                    tree: ti,
+                    root: u as u8,
+                });
+            }
+            let kept = pareto(&mut self.attach_cands, false);
+            if kept == 0 {
+                continue;
+            }
+            let k = p * run.full + set as usize;
+            self.attach_slot[k] = self.ranges.len() as u32;
+            self.touched_attach.push(k as u32);
+            self.ranges.push(Range {
+                start: self.attach.len() as u32,
+                len: kept as u32,
+            });
+            self.attach.extend_from_slice(&self.attach_cands[..kept]);
+        }
+        self.closure = s;
+    }
+}

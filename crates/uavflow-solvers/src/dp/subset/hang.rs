@@ -1,0 +1,125 @@
+//! Hang states: the partitions of a set into trees under one parent, as an attach state (the
+//! part with the set's lowest bit) plus the hang state of the rest; and the answers, the hang
+//! states of the base that cover every sensor.
+
+use super::{HangEntry, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
+use crate::dp::front::insert;
+
+impl SubsetDp {
+    /// Builds the hang state of `set` under parent `p` (n = the base). With `multi_only` (an
+    /// untracked parent) only partitions into two or more parts: its one-part states are its
+    /// attach states, read directly where needed.
+    pub(super) fn build_hang(&mut self, run: &Run<'_>, set: u32, p: usize, multi_only: bool) {
+        let (costs, t) = (run.costs, run.t);
+        let n = costs.n;
+        let full = run.full;
+        let base = p == n;
+        let untracked = !base && self.uav_bit[p] == NO_BIT;
+        let sensor = !base && t.own[p] > 0.0;
+        // The parent's completion: its own data (if a sensor) plus a per-packet cost of its
+        // inflow, by class after the new child; and the sensors outside the set and the parent.
+        let (own_fixed, per_one, per_many, pbit) = if base {
+            (0.0, 0.0, 0.0, 0u32)
+        } else {
+            let b = &self.bounds;
+            let many = costs.receive_pp + costs.process_pp + t.gamma * b.reach[p];
+            let bit = self.uav_bit[p];
+            let pbit = if bit == NO_BIT { 0 } else { 1u32 << bit };
+            (b.own_agg_lb[p], b.arrive[p], many, pbit)
+        };
+        let fixed = own_fixed + self.rest(set | pbit);
+        let low = set & set.wrapping_neg();
+        let others = set ^ low;
+        let mut fronts = std::mem::take(&mut self.hang_fronts);
+        fronts.iter_mut().for_each(Vec::clear);
+        let mut sub = others;
+        loop {
+            let part = low | sub;
+            let rest = others & !sub;
+            let a_slot = self.attach_slot[p * full + part as usize];
+            if a_slot != NONE && !(multi_only && rest == 0) {
+                let a_range = self.ranges[a_slot as usize];
+                // The rest: its hang entries, and for an untracked parent its attach entries as
+                // one-part states.
+                let h_slot = self.hang_slot[p * full + rest as usize];
+                let single = if untracked && rest != 0 {
+                    self.attach_slot[p * full + rest as usize]
+                } else {
+                    NONE
+                };
+                for a in a_range.indices() {
+                    let ae = self.attach[a as usize];
+                    let mut push = |cost: f64, inflow: f64, prev_class: u8, prev: u32| {
+                        let cost = ae.cost + cost;
+                        let inflow = if base { 0.0 } else { ae.out + inflow };
+                        let class = if base || sensor {
+                            0
+                        } else if prev_class == 0 {
+                            1
+                        } else {
+                            2
+                        };
+                        let per = if class == 1 { per_one } else { per_many };
+                        if cost + inflow * per + fixed <= run.thr {
+                            insert(
+                                &mut fronts[usize::from(class)],
+                                HangEntry {
+                                    cost,
+                                    inflow,
+                                    class,
+                                    attach: a,
+                                    prev,
+                                },
+                            );
+                        }
+                    };
+                    if h_slot != NONE {
+                        for h in self.ranges[h_slot as usize].indices() {
+                            let he = self.hang[h as usize];
+                            push(he.cost, he.inflow, he.class, h);
+                        }
+                    }
+                    if single != NONE {
+                        for s in self.ranges[single as usize].indices() {
+                            let se = self.attach[s as usize];
+                            push(se.cost, se.out, 1, SINGLE | s);
+                        }
+                    }
+                }
+            }
+            if sub == 0 {
+                break;
+            }
+            sub = (sub - 1) & others;
+        }
+        if fronts.iter().any(|f| !f.is_empty()) {
+            self.store_hang(run, set, p, &fronts);
+        }
+        self.hang_fronts = fronts;
+    }
+
+    /// Stores the fronts of each class as the hang state of (p, set), or as an answer when p
+    /// is the base and the set covers every sensor.
+    fn store_hang(&mut self, run: &Run<'_>, set: u32, p: usize, fronts: &[Vec<HangEntry>; 3]) {
+        let start = self.hang.len() as u32;
+        for f in fronts {
+            self.hang.extend_from_slice(f);
+        }
+        let n = run.costs.n;
+        if p == n && set & run.sensor_bits == run.sensor_bits {
+            // A complete forest: nothing can be added to it (a tree without a sensor has no
+            // leaf), so it is an answer, not a state.
+            let e = self.hang[start as usize].cost;
+            if self.best.is_none_or(|(b, _)| e < b) {
+                self.best = Some((e, start));
+            }
+            return;
+        }
+        let len = self.hang.len() as u32 - start;
+        let k = p * run.full + set as usize;
+        self.hang_slot[k] = self.ranges.len() as u32;
+        self.touched_hang.push(k as u32);
+        self.ranges.push(Range { start, len });
+        debug_assert!(start != EMPTY);
+    }
+}

@@ -1,0 +1,251 @@
+//! Unit tests of the dp backend on instances whose optimum is worked out by hand below, and on
+//! a few whose reference is the enumerate backend (an independent method).
+//!
+//! Constants: the paper's tracking radio (L = 1024 bit, eps_s = 50, eps_p = 10, eps_r = 135,
+//! eps_t = 45 nJ/bit, eps_rf = 0.1 nJ/bit/m^2, beta = 2). A link over d metres costs
+//! 45 + 0.1 d^2 nJ/bit: 1045 over 100 m, 2295 over 150 m, 4045 over 200 m, 9045 over 300 m.
+//! Every sensor senses 4 packets (4096 bit) per interval.
+
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
+use uavflow_model::{evaluate, DataType, Node, Problem, Radio, Sensing, SensorChoice, Uav};
+
+use super::*;
+use crate::enumerate::Enumerate;
+use crate::Status;
+
+/// 4096 bit times `nj` nanojoules per bit, in J.
+fn packets4(nj: f64) -> f64 {
+    4096.0 * nj * 1e-9
+}
+
+fn problem(
+    positions: &[[f64; 2]],
+    gammas: &[f64],
+    sensing: Sensing,
+    bandwidth_bps: f64,
+    battery_j: Option<f64>,
+) -> Problem {
+    let uavs = positions
+        .iter()
+        .map(|&position| Uav {
+            position,
+            battery_j,
+        })
+        .collect();
+    let types = gammas
+        .iter()
+        .map(|&gamma| DataType {
+            gamma,
+            sensing_rate: 4.0,
+        })
+        .collect();
+    let radio = Radio {
+        bandwidth_bps,
+        ..Radio::PAPER_TRACKING
+    };
+    Problem::new(uavs, [0.0, 0.0], types, sensing, radio).unwrap()
+}
+
+fn solve(p: &Problem) -> Solution {
+    Dp::default().solve(p, &SolveOptions::default()).unwrap()
+}
+
+fn assert_optimal(s: &Solution, energy_j: f64) {
+    assert_eq!(s.status(), Status::Optimal, "{:?}", s.reason());
+    let e = s.energy_j().unwrap();
+    assert!(
+        (e - energy_j).abs() <= 1e-12,
+        "energy {e} J, expected {energy_j} J"
+    );
+}
+
+fn parent(s: &Solution, i: usize, z: usize) -> Option<Node> {
+    let plan = s.plan().unwrap().plan();
+    plan.routing(plan.sensors.len(), z + 1).get(i, z)
+}
+
+#[test]
+fn two_sensors_aggregate_at_the_nearer() {
+    // 0 at 100 m, 1 at 200 m on a line, both sense, gamma 0.5. Direct: 4096 (50 + 1045) +
+    // 4096 (50 + 4045) nJ = 21.258 mJ. 1 -> 0 -> base: UAV 1 4096 (50 + 1045); UAV 0 senses
+    // 4096 * 50, receives 4096 * 135, processes 8192 * 10, sends 0.5 * 8 packets over 100 m:
+    // 4096 * 1045. Total 9.60512 mJ. 0 -> 1 -> base costs 21.893 mJ.
+    let p = problem(
+        &[[100.0, 0.0], [200.0, 0.0]],
+        &[0.5],
+        Sensing::Fixed(vec![vec![0], vec![0]]),
+        1e6,
+        None,
+    );
+    let s = solve(&p);
+    let expected = packets4(50.0 + 1045.0)
+        + packets4(50.0)
+        + packets4(135.0)
+        + 2.0 * packets4(10.0)
+        + packets4(1045.0);
+    assert!((expected - 9.60512e-3).abs() < 1e-12);
+    assert_optimal(&s, expected);
+    assert_eq!(parent(&s, 1, 0), Some(Node::Uav(0)));
+    assert_eq!(parent(&s, 0, 0), Some(Node::Base));
+}
+
+/// Sensor 0 at 300 m, non-sensor 1 halfway, non-sensor 2 far off the path.
+fn relay_problem(bandwidth_bps: f64, types: usize) -> Problem {
+    problem(
+        &[[300.0, 0.0], [150.0, 0.0], [0.0, 3000.0]],
+        &vec![1.0; types],
+        Sensing::Fixed(vec![(0..types).collect(), vec![], vec![]]),
+        bandwidth_bps,
+        None,
+    )
+}
+
+/// Energy of one stream relayed 0 -> 1 -> base: UAV 0 senses and sends 150 m, UAV 1 receives
+/// and sends 150 m: 4096 (50 + 2295) + 4096 (135 + 2295) nJ = 19.5584 mJ.
+fn relayed() -> f64 {
+    packets4(50.0 + 2295.0) + packets4(135.0 + 2295.0)
+}
+
+/// One stream sent straight from 300 m: 4096 (50 + 9045) nJ = 37.25312 mJ.
+fn direct() -> f64 {
+    packets4(50.0 + 9045.0)
+}
+
+#[test]
+fn a_non_sensor_relays() {
+    let s = solve(&relay_problem(1e6, 1));
+    assert_optimal(&s, relayed());
+    assert_eq!(parent(&s, 0, 0), Some(Node::Uav(1)));
+    assert_eq!(parent(&s, 1, 0), Some(Node::Base));
+    assert_eq!(parent(&s, 2, 0), None);
+}
+
+#[test]
+fn bandwidth_forbids_the_relay() {
+    // The relay would send and receive 8 packets = 8192 bit; B*h = 8000 bit.
+    let s = solve(&relay_problem(8000.0, 1));
+    assert_optimal(&s, direct());
+    assert_eq!(parent(&s, 0, 0), Some(Node::Base));
+}
+
+#[test]
+fn two_types_share_the_relay_bandwidth() {
+    // B*h = 12288 bit: UAV 0 sends its two streams (8192 bit), the relay can carry one stream
+    // (8192 bit) but not two (16384 bit): one type is relayed, the other goes straight.
+    let s = solve(&relay_problem(12288.0, 2));
+    assert_optimal(&s, relayed() + direct());
+    let via_relay = (0..2)
+        .filter(|&z| parent(&s, 0, z) == Some(Node::Uav(1)))
+        .count();
+    assert_eq!(via_relay, 1);
+    // With room for both, both are relayed.
+    assert_optimal(&solve(&relay_problem(1e6, 2)), 2.0 * relayed());
+}
+
+#[test]
+fn sensor_choice_picks_the_cheapest_admissible_set() {
+    // Gains 1 (UAV 0 at 100 m) and 2 (UAV 1 at 200 m), min_info 1.5: UAV 1 must sense. Alone,
+    // relayed by UAV 0: 4096 (50 + 1045) + 4096 (135 + 1045) nJ = 9.3184 mJ, cheaper than both
+    // sensing (9.60512 mJ, above) or UAV 1 straight to the base (16.77 mJ).
+    let choice = SensorChoice {
+        info_gain: vec![1.0, 2.0],
+        min_info: 1.5,
+        eligible: vec![true, true],
+    };
+    let p = problem(
+        &[[100.0, 0.0], [200.0, 0.0]],
+        &[0.5],
+        Sensing::Choice(choice),
+        1e6,
+        None,
+    );
+    let s = solve(&p);
+    assert_optimal(&s, packets4(50.0 + 1045.0) + packets4(135.0 + 1045.0));
+    assert_eq!(s.plan().unwrap().plan().sensors, vec![vec![], vec![0]]);
+}
+
+#[test]
+fn an_empty_battery_is_infeasible_with_a_reason() {
+    let p = problem(
+        &[[100.0, 0.0]],
+        &[0.5],
+        Sensing::Fixed(vec![vec![0]]),
+        1e6,
+        Some(1e-6),
+    );
+    let s = solve(&p);
+    assert_eq!(s.status(), Status::Infeasible);
+    assert!(s.reason().is_some_and(|r| !r.is_empty()));
+}
+
+#[test]
+fn a_relay_wanted_twice_is_tracked_and_used_once() {
+    // Two sensors 20 m apart at 300 m, one relay halfway with room for one stream only
+    // (B*h = 10240 bit, a relayed stream is 8192 bit, two are 16384): the relaxation first
+    // uses the relay for both; tracking it makes the answer a forest. The reference is the
+    // enumerate backend.
+    let p = problem(
+        &[[300.0, 10.0], [300.0, -10.0], [150.0, 0.0]],
+        &[1.0],
+        Sensing::Fixed(vec![vec![0], vec![0], vec![]]),
+        10240.0,
+        None,
+    );
+    let s = solve(&p);
+    let r = Enumerate::default()
+        .solve(&p, &SolveOptions::default())
+        .unwrap();
+    assert_optimal(&s, r.energy_j().unwrap());
+    assert!(evaluate(&p, s.plan().unwrap().plan()).is_feasible());
+}
+
+#[test]
+fn a_stop_request_ends_a_large_search_with_a_valid_answer() {
+    // 20 UAVs, 16 of them sensing both types: far beyond an instant answer.
+    let n = 20;
+    let positions: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            [
+                100.0 + 37.0 * (i * 7 % 20) as f64,
+                100.0 + 41.0 * (i * 11 % 20) as f64,
+            ]
+        })
+        .collect();
+    let p = problem(
+        &positions,
+        &[0.5, 0.7],
+        Sensing::Fixed(
+            (0..n)
+                .map(|i| if i < 16 { vec![0, 1] } else { vec![] })
+                .collect(),
+        ),
+        1e6,
+        None,
+    );
+    let options = SolveOptions::default().with_stop_flag(Arc::new(AtomicBool::new(true)));
+    let s = Dp::default().solve(&p, &options).unwrap();
+    assert_ne!(s.status(), Status::Infeasible);
+    if let (Some(e), Some(b)) = (s.energy_j(), s.bound_j()) {
+        assert!(b <= e);
+    }
+}
+
+#[test]
+fn too_many_sensors_are_refused_before_any_work() {
+    let n = MAX_TRACKED + 1;
+    let positions: Vec<[f64; 2]> = (0..n).map(|i| [100.0 + i as f64, 50.0]).collect();
+    let p = problem(
+        &positions,
+        &[0.5],
+        Sensing::Fixed(vec![vec![0]; n]),
+        1e6,
+        None,
+    );
+    let err = Dp::default()
+        .solve(&p, &SolveOptions::default())
+        .unwrap_err();
+    assert!(matches!(err, SolveError::TooLarge { .. }), "{err}");
+    assert!(err.to_string().contains("at most"), "{err}");
+}
