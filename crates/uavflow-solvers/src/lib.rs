@@ -8,6 +8,7 @@
 mod backend;
 #[cfg(feature = "clarabel")]
 pub mod bnb;
+mod budget;
 pub mod dp;
 pub mod enumerate;
 mod error;

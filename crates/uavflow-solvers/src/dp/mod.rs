@@ -18,7 +18,6 @@
 //! `README.md` beside this file has the profile and where the time goes.
 
 mod bound;
-mod budget;
 mod choice;
 mod costs;
 mod couple;
@@ -37,8 +36,8 @@ use std::time::Instant;
 
 use uavflow_model::{Plan, Problem, Routing, Sensing, SensorChoice};
 
+use crate::budget::Budget;
 use crate::{Solution, SolveError, SolveOptions, SolveStats, Solver};
-use budget::Budget;
 use costs::Costs;
 use forest::{set_routing, TypeData};
 use single::{TypeSolution, TypeSolver};

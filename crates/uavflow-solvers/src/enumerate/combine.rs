@@ -6,8 +6,8 @@
 //! reaches the incumbent minus the gap. A forest is skipped when some UAV's load (or energy) so
 //! far, plus this forest's, plus the least that UAV needs in every later type, exceeds its limit.
 
-use super::budget::Budget;
 use super::forest::{Costs, Forest};
+use crate::budget::Budget;
 
 /// The forests of one data type that fit every UAV's limits on their own, sorted by energy.
 #[derive(Debug, Clone)]

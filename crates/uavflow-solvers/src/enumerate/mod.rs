@@ -15,7 +15,6 @@
 //! Limits are applied with half the checker's tolerance ([`uavflow_model::REL_TOL`]), so every
 //! plan returned passes the checker; sensor sets meet min_info exactly as the checker decides.
 
-mod budget;
 mod combine;
 mod forest;
 mod reason;
@@ -28,8 +27,8 @@ use std::time::Instant;
 
 use uavflow_model::{Problem, Sensing};
 
+use crate::budget::Budget;
 use crate::{Solution, SolveError, SolveOptions, Solver};
-use budget::Budget;
 use forest::Costs;
 use search::Search;
 pub use size::{InstanceSize, MAX_COMBINATIONS, MAX_FORESTS};

@@ -6,12 +6,12 @@ use std::ops::ControlFlow;
 
 use uavflow_model::{Plan, Problem, Routing, SensorChoice};
 
-use super::budget::Budget;
 use super::combine::{combine, Combination, TypeTable};
 use super::forest::{code_to_node, Costs, ForestEnumerator};
 use super::reason::{explain, Minima};
 use super::size::{info_of, meets_min_info};
 use super::NAME;
+use crate::budget::Budget;
 use crate::{Solution, SolveError, SolveStats};
 
 /// The cheapest fitting forest found so far by a one-type search.

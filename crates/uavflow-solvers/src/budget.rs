@@ -1,4 +1,5 @@
-//! The search budget: wall-clock limit and stop flag, looked at every few thousand units of work.
+//! The search budget of the combinatorial backends (`enumerate`, `dp`): wall-clock limit and
+//! stop flag, looked at every thousand units of work.
 
 use std::time::Instant;
 
@@ -9,7 +10,7 @@ const CHECK_EVERY: u32 = 1024;
 
 /// Tracks the deadline and the stop flag of one solve.
 #[derive(Debug)]
-pub(super) struct Budget<'o> {
+pub(crate) struct Budget<'o> {
     options: &'o SolveOptions,
     start: Instant,
     deadline: Option<Instant>,
@@ -28,6 +29,12 @@ impl<'o> Budget<'o> {
             countdown: CHECK_EVERY,
             stopped: false,
         }
+    }
+
+    /// Counts one unit of work; true once the time limit has passed or a stop was requested.
+    #[inline]
+    pub fn tick(&mut self) -> bool {
+        self.tick_many(1)
     }
 
     /// Counts `units` of work; true once the time limit has passed or a stop was requested.
@@ -61,7 +68,7 @@ impl<'o> Budget<'o> {
     }
 
     /// The largest energy (J) a candidate may have and still improve on `incumbent_j` by more
-    /// than the options' gaps.
+    /// than the options' gaps; a subtree whose lower bound reaches it can be pruned.
     pub fn prune_at(&self, incumbent_j: f64) -> f64 {
         let o = self.options;
         incumbent_j - (o.relative_gap() * incumbent_j.abs()).max(o.absolute_gap_j())
