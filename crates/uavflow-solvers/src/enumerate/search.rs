@@ -9,7 +9,7 @@ use uavflow_model::{Plan, Problem, Routing, SensorChoice};
 use super::combine::{combine, Combination, TypeTable};
 use super::forest::{code_to_node, Costs, ForestEnumerator};
 use super::reason::{explain, Minima};
-use super::size::{info_of, meets_min_info};
+use super::size::admissible_sets;
 use super::NAME;
 use crate::budget::Budget;
 use crate::{Solution, SolveError, SolveStats};
@@ -140,16 +140,9 @@ impl<'a> Search<'a> {
         let eligible: Vec<usize> = (0..n).filter(|&i| choice.eligible[i]).collect();
         // Admissible sets (non-empty, meeting min_info) with a lower bound on their energy.
         let mut sets: Vec<(f64, u64)> = Vec::new();
-        for sub in 1u64..(1u64 << eligible.len()) {
-            let mask = eligible
-                .iter()
-                .enumerate()
-                .filter(|&(b, _)| sub >> b & 1 == 1)
-                .fold(0u64, |m, (_, &i)| m | 1 << i);
-            if meets_min_info(info_of(mask, &choice.info_gain), choice.min_info) {
-                let members = (0..n).filter(|&i| mask >> i & 1 == 1);
-                sets.push((costs.forest_lower_bound(members, t.sensing_rate), mask));
-            }
+        for mask in admissible_sets(choice) {
+            let members = (0..n).filter(|&i| mask >> i & 1 == 1);
+            sets.push((costs.forest_lower_bound(members, t.sensing_rate), mask));
         }
         sets.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let mut forests = ForestEnumerator::new(costs);

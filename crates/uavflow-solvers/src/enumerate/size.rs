@@ -81,6 +81,25 @@ pub(super) fn meets_min_info(info: f64, min_info: f64) -> bool {
     min_info <= info + uavflow_model::REL_TOL * info.abs().max(1.0)
 }
 
+/// The admissible sensor sets of `choice` as masks (bit i: UAV i senses): non-empty sets of
+/// eligible UAVs meeting min_info, in increasing order of their index among the eligible.
+pub(super) fn admissible_sets(
+    choice: &uavflow_model::SensorChoice,
+) -> impl Iterator<Item = u64> + '_ {
+    let eligible: Vec<usize> = (0..choice.eligible.len())
+        .filter(|&i| choice.eligible[i])
+        .collect();
+    (1u64..(1u64 << eligible.len()))
+        .map(move |sub| {
+            eligible
+                .iter()
+                .enumerate()
+                .filter(|&(b, _)| sub >> b & 1 == 1)
+                .fold(0u64, |m, (_, &i)| m | 1 << i)
+        })
+        .filter(|&mask| meets_min_info(info_of(mask, &choice.info_gain), choice.min_info))
+}
+
 /// The information contribution of the sensor set `mask` (bit i: UAV i senses), summed in UAV
 /// index order like the checker.
 pub(super) fn info_of(mask: u64, info_gain: &[f64]) -> f64 {
@@ -116,18 +135,9 @@ impl InstanceSize {
             Sensing::Choice(c) => {
                 let eligible: Vec<usize> = (0..n).filter(|&i| c.eligible[i]).collect();
                 let forests = if n <= MAX_N_COUNTED_SUBSETS {
-                    let mut total = 0.0;
-                    for sub in 1u64..(1u64 << eligible.len()) {
-                        let mask = eligible
-                            .iter()
-                            .enumerate()
-                            .filter(|&(b, _)| sub >> b & 1 == 1)
-                            .fold(0u64, |m, (_, &i)| m | 1 << i);
-                        if meets_min_info(info_of(mask, &c.info_gain), c.min_info) {
-                            total += forests_with_sensors(n, mask.count_ones() as usize);
-                        }
-                    }
-                    total
+                    admissible_sets(c)
+                        .map(|mask| forests_with_sensors(n, mask.count_ones() as usize))
+                        .sum()
                 } else {
                     (1..=eligible.len())
                         .map(|s| binomial(eligible.len(), s) * forests_with_sensors(n, s))
