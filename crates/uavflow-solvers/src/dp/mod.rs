@@ -25,6 +25,8 @@ mod forest;
 mod front;
 mod greedy;
 mod lagrange;
+mod master;
+mod memo;
 mod reason;
 mod single;
 mod split;

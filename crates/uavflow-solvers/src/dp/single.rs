@@ -1,6 +1,11 @@
 //! The exact optimum of one data type within per-UAV caps: the subset DP over the sensors,
 //! re-run with every untracked UAV that its optimum used twice now tracked, until the optimum is
 //! a forest (then it is the optimum of the type, since every run is a relaxation of the type).
+//!
+//! Every solve starts again from the sensors alone: which non-sensors need tracking depends on
+//! the caps and prices, and a DP over s tracked UAVs costs about 3^s, so carrying the UAVs
+//! tracked by earlier solves over made the coupled search's solves several times slower
+//! (n10-t2-tightbw-nobat-s2 of the bench: 0.43 s with them carried over, 0.19 s without).
 
 use super::costs::Costs;
 use super::forest::{ForestCost, TypeData};
@@ -34,14 +39,13 @@ pub(super) enum TypeOutcome {
     Stopped(Option<f64>),
 }
 
-/// Solves one data type repeatedly (under different caps and thresholds), keeping its bounds,
-/// the UAVs found worth tracking, and the DP's arenas.
+/// Solves one data type repeatedly (under different caps and thresholds), keeping its bounds
+/// and the DP's arenas.
 #[derive(Debug)]
 pub(super) struct TypeSolver {
     /// The type.
     pub data: TypeData,
     dp: SubsetDp,
-    tracked: u32,
     eval: ForestCost,
     parent: Vec<u8>,
 }
@@ -52,7 +56,6 @@ impl TypeSolver {
         let mut dp = SubsetDp::default();
         dp.compute_bounds(costs, &data);
         TypeSolver {
-            tracked: data.sensors,
             data,
             dp,
             eval: ForestCost::new(costs.n),
@@ -79,13 +82,14 @@ impl TypeSolver {
         budget: &mut Budget<'_>,
     ) -> TypeOutcome {
         let mut bound = None;
+        let mut tracked = self.data.sensors;
         loop {
-            if self.tracked.count_ones() as usize > MAX_TRACKED {
+            if tracked.count_ones() as usize > MAX_TRACKED {
                 return TypeOutcome::Stopped(bound);
             }
             match self
                 .dp
-                .run(costs, &self.data, caps, self.tracked, threshold, budget)
+                .run(costs, &self.data, caps, tracked, threshold, budget)
             {
                 RunOutcome::Stopped => return TypeOutcome::Stopped(bound),
                 RunOutcome::NoneBelow => return TypeOutcome::NoneBelow,
@@ -94,7 +98,7 @@ impl TypeSolver {
                     if c != 0 {
                         // A relaxation: its optimum bounds the type's from below.
                         bound = Some(value);
-                        self.tracked |= c;
+                        tracked |= c;
                         continue;
                     }
                     self.dp.parents(&mut self.parent);

@@ -91,8 +91,14 @@ pub(super) fn worst_violation(
     Some(most_violated(&mut multi).unwrap_or(limit))
 }
 
+/// Where between limit - (others' usage) (0) and z's usage (1) a violated split is cut.
+/// Measured on the bench's coupled tight-bandwidth instances at 8 and 10 UAVs (n10-t3-tightbw-
+/// nobat-s2: 0.1 -> 14.9 s, 0.3 -> 5.1 s, 0.5 -> 7.7 s, 0.7 -> 1.3 s, 0.9 -> 1.8 s): closer to z's
+/// usage, so the child that caps z stays near its forest and the other child is tight.
+const SPLIT_AT: f64 = 0.7;
+
 /// The two children of a violated split: the most demanding type z at most t, or the others
-/// at most limit - t, with t halfway between limit - (others' usage) and z's usage.
+/// at most limit - t, with t at [`SPLIT_AT`] between limit - (others' usage) and z's usage.
 pub(super) fn branch(sols: &[&TypeSolution], s: Split) -> [Split; 2] {
     let mut z = 0;
     let mut uz = f64::NEG_INFINITY;
@@ -108,7 +114,7 @@ pub(super) fn branch(sols: &[&TypeSolution], s: Split) -> [Split; 2] {
     let others = s.types & !(1 << z);
     let rest = usage(sols, s.uav, s.resource, others);
     // Between limit - rest and uz, and never negative (no type uses less than nothing).
-    let t = (0.5 * ((s.limit - rest) + uz)).max(0.0);
+    let t = ((s.limit - rest) + SPLIT_AT * (uz - (s.limit - rest))).max(0.0);
     [
         Split {
             types: 1 << z,
@@ -139,8 +145,9 @@ mod tests {
 
     #[test]
     fn both_children_exclude_the_combination() {
-        // Loads 6 and 5 bit against a limit of 10: z = 0 (the larger) at most 5.5, or type 1
-        // at most 4.5; neither child admits (6, 5).
+        // Loads 6 and 5 bit against a limit of 10: z = 0 (the larger); 10 - 5 = 5, so
+        // t = 5 + 0.7 * (6 - 5) = 5.7: type 0 at most 5.7, or type 1 at most 4.3; neither child
+        // admits (6, 5).
         let (a, b) = (sol(6.0), sol(5.0));
         let s = Split {
             uav: 0,
@@ -149,24 +156,28 @@ mod tests {
             limit: 10.0,
         };
         let [first, second] = branch(&[&a, &b], s);
-        assert_eq!((first.types, first.limit), (0b01, 5.5));
-        assert_eq!((second.types, second.limit), (0b10, 4.5));
+        assert_eq!(first.types, 0b01);
+        assert!((first.limit - 5.7).abs() < 1e-12, "{}", first.limit);
+        assert_eq!(second.types, 0b10);
+        assert!((second.limit - 4.3).abs() < 1e-12, "{}", second.limit);
     }
 
     #[test]
     fn split_never_goes_negative() {
-        // Three types using 5, 4 and 4 bit against a limit of 2: halfway between 2 - 8 and 5 is
-        // below zero, so type 0 gets at most 0 and the two others together at most 2.
-        let (a, b, c) = (sol(5.0), sol(4.0), sol(4.0));
+        // Five types using 2 bit each against a limit of 0: z = 0, the others use 8, and
+        // 0.3 * (0 - 8) + 0.7 * 2 = -1 is below zero, so type 0 gets at most 0 and the four
+        // others together at most 0.
+        let sols: Vec<TypeSolution> = (0..5).map(|_| sol(2.0)).collect();
+        let refs: Vec<&TypeSolution> = sols.iter().collect();
         let s = Split {
             uav: 0,
             resource: Resource::Load,
-            types: 0b111,
-            limit: 2.0,
+            types: 0b11111,
+            limit: 0.0,
         };
-        let [first, second] = branch(&[&a, &b, &c], s);
-        assert_eq!((first.types, first.limit), (0b001, 0.0));
-        assert_eq!((second.types, second.limit), (0b110, 2.0));
+        let [first, second] = branch(&refs, s);
+        assert_eq!((first.types, first.limit), (0b00001, 0.0));
+        assert_eq!((second.types, second.limit), (0b11110, 0.0));
     }
 
     #[test]

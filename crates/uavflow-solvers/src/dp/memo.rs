@@ -1,0 +1,127 @@
+//! Memo of one type's exact unpriced solves: the optimum within caps c, using l <= c, is the
+//! optimum within every caps c' with l <= c' <= c, and "nothing below T within c" holds for
+//! every c' <= c and T' <= T. The coupled search asks for many such nested caps.
+
+use std::collections::VecDeque;
+
+use super::single::TypeSolution;
+
+/// One remembered solve: the caps (load bit, energy J per UAV) and what it found.
+#[derive(Debug)]
+struct Entry {
+    load: Vec<f64>,
+    energy: Vec<f64>,
+    /// Index of the optimal forest in the search's pool, or `None` when nothing was below
+    /// `threshold`.
+    found: Option<usize>,
+    threshold: f64,
+}
+
+/// What the memo knows of a solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Recall {
+    /// The optimum within the caps is this pooled forest.
+    Optimum(usize),
+    /// No forest within the caps costs less than the threshold.
+    NoneBelow,
+    /// Not known.
+    Unknown,
+}
+
+/// Remembered solves of one type, newest last, at most [`CAPACITY`].
+#[derive(Debug, Default)]
+pub(super) struct Memo {
+    entries: VecDeque<Entry>,
+}
+
+/// Most entries kept per type (a scan costs about 2n comparisons per entry).
+const CAPACITY: usize = 4096;
+
+fn within(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x <= y)
+}
+
+impl Memo {
+    /// What is known of the solve within caps (`load`, `energy`) below `threshold`; `pool`
+    /// holds the forests the entries refer to.
+    pub fn recall(
+        &self,
+        load: &[f64],
+        energy: &[f64],
+        threshold: f64,
+        pool: &[TypeSolution],
+    ) -> Recall {
+        for e in self.entries.iter().rev() {
+            if !(within(load, &e.load) && within(energy, &e.energy)) {
+                continue;
+            }
+            match e.found {
+                None if threshold <= e.threshold => return Recall::NoneBelow,
+                None => {}
+                Some(k) => {
+                    let s = &pool[k];
+                    if within(&s.load_bits, load) && within(&s.uav_energy_j, energy) {
+                        return if s.energy_j < threshold {
+                            Recall::Optimum(k)
+                        } else {
+                            Recall::NoneBelow
+                        };
+                    }
+                }
+            }
+        }
+        Recall::Unknown
+    }
+
+    /// Remembers a solve within (`load`, `energy`) below `threshold` that found pooled forest
+    /// `found` (or nothing).
+    pub fn remember(&mut self, load: &[f64], energy: &[f64], threshold: f64, found: Option<usize>) {
+        if self.entries.len() >= CAPACITY {
+            self.entries.pop_front();
+        }
+        self.entries.push_back(Entry {
+            load: load.to_vec(),
+            energy: energy.to_vec(),
+            found,
+            threshold,
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn forest(load: f64, energy_j: f64) -> TypeSolution {
+        TypeSolution {
+            energy_j,
+            value: energy_j,
+            parent: vec![0],
+            load_bits: vec![load],
+            uav_energy_j: vec![energy_j],
+        }
+    }
+
+    #[test]
+    fn an_optimum_holds_between_its_use_and_its_caps() {
+        let pool = [forest(4.0, 1.0)];
+        let mut memo = Memo::default();
+        memo.remember(&[10.0], &[5.0], f64::INFINITY, Some(0));
+        // Caps 6 >= use 4 and <= 10: the same forest, also under a lower threshold above 1.
+        assert_eq!(memo.recall(&[6.0], &[5.0], 2.0, &pool), Recall::Optimum(0));
+        // Below its energy: nothing cheaper than the threshold.
+        assert_eq!(memo.recall(&[6.0], &[5.0], 1.0, &pool), Recall::NoneBelow);
+        // Caps 3 < use 4, or looser than the solve's: not known.
+        assert_eq!(memo.recall(&[3.0], &[5.0], 2.0, &pool), Recall::Unknown);
+        assert_eq!(memo.recall(&[11.0], &[5.0], 2.0, &pool), Recall::Unknown);
+    }
+
+    #[test]
+    fn nothing_below_holds_for_tighter_caps_and_lower_thresholds() {
+        let mut memo = Memo::default();
+        memo.remember(&[10.0], &[5.0], 3.0, None);
+        assert_eq!(memo.recall(&[8.0], &[5.0], 2.5, &[]), Recall::NoneBelow);
+        assert_eq!(memo.recall(&[8.0], &[5.0], 3.5, &[]), Recall::Unknown);
+        assert_eq!(memo.recall(&[12.0], &[5.0], 2.5, &[]), Recall::Unknown);
+    }
+}
