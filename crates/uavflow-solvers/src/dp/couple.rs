@@ -753,6 +753,8 @@ pub(super) fn solve(
         cols: Vec::new(),
     });
     let mut next_id = 0u64;
+    // Least bound of the nodes that could not be evaluated (a type beyond the tracking limit).
+    let mut unresolved = f64::INFINITY;
     // Best first; a node is evaluated when it is taken from the heap (children inherit their
     // parent's bound), so that a better incumbent found meanwhile prunes it unevaluated.
     while let Some(mut node) = heap.pop() {
@@ -766,7 +768,13 @@ pub(super) fn solve(
             Err(Halt::Dead) => continue,
             Err(Halt::Stopped(known)) => {
                 let b = known.map_or(node.bound_j, |k| k.max(node.bound_j));
-                return stopped(search.best, &heap, b);
+                if search.budget.exhausted() {
+                    return stopped(search.best, &heap, b.min(unresolved));
+                }
+                // A type beyond the DP's tracking limit: the node keeps its bound and the
+                // search goes on with the others.
+                unresolved = unresolved.min(b);
+                continue;
             }
         };
         let mut bound = node.bound_j.max(plain.iter().map(|s| s.energy_j).sum());
@@ -782,7 +790,10 @@ pub(super) fn solve(
                 // exact sequential ones do not).
                 let _ = search.first_plans(None, true);
             }
-            if let Err(Halt::Stopped(_)) = search.first_plans(None, false) {
+            // A stop that is not the budget's is a type beyond the tracking limit: the plans
+            // of this heuristic are skipped, the search goes on.
+            let halted = search.first_plans(None, false).is_err();
+            if halted && search.budget.exhausted() {
                 return stopped(search.best, &heap, bound);
             }
         }
@@ -795,11 +806,16 @@ pub(super) fn solve(
         match search.generate(&mut node, &plain, &mut bound, iterations) {
             Ok(()) => {}
             Err(Halt::Dead) => continue,
-            Err(Halt::Stopped(_)) => return stopped(search.best, &heap, bound),
+            Err(Halt::Stopped(_)) if search.budget.exhausted() => {
+                return stopped(search.best, &heap, bound.min(unresolved))
+            }
+            // Beyond the tracking limit while pricing: the bound reached so far stands.
+            Err(Halt::Stopped(_)) => {}
         }
         if search.best.as_ref().map(|b| b.0) != before {
-            if let Err(Halt::Stopped(_)) = search.polish() {
-                return stopped(search.best, &heap, bound);
+            let halted = search.polish().is_err();
+            if halted && search.budget.exhausted() {
+                return stopped(search.best, &heap, bound.min(unresolved));
             }
         }
         for child in branch(&refs, split) {
@@ -815,8 +831,11 @@ pub(super) fn solve(
             });
         }
         if search.budget.exhausted() {
-            return stopped(search.best, &heap, f64::INFINITY);
+            return stopped(search.best, &heap, unresolved);
         }
+    }
+    if unresolved < search.target() {
+        return stopped(search.best, &heap, unresolved);
     }
     finished(search.best)
 }
