@@ -3,15 +3,17 @@
 //!
 //! A node holds constraints "the types in Y together use at most c of UAV i's load (or
 //! energy)". Its relaxation solves every type exactly and independently, each within the
-//! tightest cap any constraint puts on it alone, so the sum of the optima is a lower bound of
-//! the node; Lagrangian prices ([`Prices`]) on the UAVs' limits strengthen the bound. If the
-//! types' forests together respect every UAV's limits, the node is solved; otherwise the most
-//! violated constraint (i, Y, c), with usage u_z of the most demanding type z and U of the
-//! others, splits at t between c - U and u_z: "z uses at most t" or "the others use at most
-//! c - t". Every plan lies in one child and the current combination in neither (the second
-//! child may need further splits of its own, over fewer types), so the search is exact and
-//! finite. Incumbents come from the nodes and from solving the types one after another within
-//! the capacity the earlier ones left (`first_plans`).
+//! tightest cap any constraint puts on it alone, lowered by what the other types must use
+//! there in every forest (their reserve), so the sum of the optima is a lower bound of the
+//! node; at the root, column generation ([`master`], [`Prices`]) raises it to the Lagrangian
+//! dual of the UAVs' limits. If the types' forests together respect every UAV's limits, the
+//! node is solved; otherwise the most violated constraint (i, Y, c), with usage u_z of the most
+//! demanding type z and U of the others, splits at t between c - U and u_z: "z uses at most t"
+//! or "the others use at most c - t". Every plan lies in one child and the current combination
+//! in neither (the second child may need further splits of its own, over fewer types), so the
+//! search is exact and finite. Incumbents come from the nodes, from solving the types one after
+//! another within the capacity the earlier ones left (`first_plans`), from the best fitting
+//! combination of known forests (`combine`), and from polishing each new one type by type.
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
