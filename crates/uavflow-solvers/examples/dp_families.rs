@@ -44,7 +44,7 @@ fn main() {
             std::process::exit(2);
         }
     };
-    println!("| UAVs | instances | dp median | dp worst | worst instance | stopped by the limit |");
+    println!("| UAVs | instances | dp median | dp worst | over 200 ms | stopped by the limit |");
     println!("|---|---|---|---|---|---|");
     for &n in &sizes {
         let mut times: Vec<(f64, String)> = Vec::new();
@@ -94,12 +94,23 @@ fn main() {
         times.sort_by(|a, b| a.0.total_cmp(&b.0));
         let ms = |t: f64| format!("{:.2} ms", 1e3 * t);
         let median = times.get(times.len() / 2).map_or(0.0, |t| t.0);
-        let (worst, worst_name) = times.last().cloned().unwrap_or_default();
+        let worst = times.last().map_or(0.0, |t| t.0);
+        let slow: Vec<String> = times
+            .iter()
+            .rev()
+            .filter(|t| t.0 > 0.2)
+            .map(|(t, name)| format!("{name} {:.2} s", t))
+            .collect();
         println!(
-            "| {n} | {} | {} | {} | {worst_name} | {} |",
+            "| {n} | {} | {} | {} | {} | {} |",
             times.len(),
             ms(median),
             ms(worst),
+            if slow.is_empty() {
+                "none".to_string()
+            } else {
+                slow.join("; ")
+            },
             if stopped.is_empty() {
                 "none".to_string()
             } else {

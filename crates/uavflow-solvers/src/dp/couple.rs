@@ -759,7 +759,13 @@ pub(super) fn solve(
     let mut unresolved = f64::INFINITY;
     // Best first; a node is evaluated when it is taken from the heap (children inherit their
     // parent's bound), so that a better incumbent found meanwhile prunes it unevaluated.
-    while let Some(mut node) = heap.pop() {
+    // Until there is an incumbent the search dives: one child of every node is taken next.
+    let mut dive: Option<Node> = None;
+    let mut dives = 0usize;
+    while let Some(mut node) = dive.take().or_else(|| {
+        dives += 1;
+        heap.pop()
+    }) {
         if node.bound_j >= search.target() {
             continue;
         }
@@ -820,20 +826,29 @@ pub(super) fn solve(
                 return stopped(search.best, &heap, bound.min(unresolved));
             }
         }
-        for child in branch(&refs, split) {
+        let diving = search.best.is_none();
+        // Dives alternate which child they follow (they often end in a dead child).
+        let first = dives % 2;
+        for (k, child) in branch(&refs, split).into_iter().enumerate() {
             let mut splits = node.splits.clone();
             splits.push(child);
             next_id += 1;
-            heap.push(Node {
+            let child = Node {
                 bound_j: bound,
                 id: next_id,
                 splits,
                 sols: plain.clone(),
                 cols: node.cols.clone(),
-            });
+            };
+            if diving && k == first {
+                dive = Some(child);
+            } else {
+                heap.push(child);
+            }
         }
         if search.budget.exhausted() {
-            return stopped(search.best, &heap, unresolved);
+            let diving_j = dive.as_ref().map_or(f64::INFINITY, |d| d.bound_j);
+            return stopped(search.best, &heap, unresolved.min(diving_j));
         }
     }
     if unresolved < search.target() {
