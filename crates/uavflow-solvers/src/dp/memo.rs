@@ -1,5 +1,6 @@
 //! Memo of one type's exact unpriced solves: the optimum within caps c, using l <= c, is the
-//! optimum within every caps c' with l <= c' <= c, and "nothing below T within c" holds for
+//! optimum within every caps c' with l <= c' <= c, and a lower bound of the optimum within
+//! every c' <= c (tighter caps cost at least as much); "nothing below T within c" holds for
 //! every c' <= c and T' <= T. The coupled search asks for many such nested caps.
 
 use std::collections::VecDeque;
@@ -67,6 +68,10 @@ impl Memo {
                             Recall::NoneBelow
                         };
                     }
+                    // It does not fit the tighter caps, but their optimum costs at least as much.
+                    if s.energy_j >= threshold {
+                        return Recall::NoneBelow;
+                    }
                 }
             }
         }
@@ -113,6 +118,8 @@ mod tests {
         assert_eq!(memo.recall(&[6.0], &[5.0], 1.0, &pool), Recall::NoneBelow);
         // Caps 3 < use 4, or looser than the solve's: not known.
         assert_eq!(memo.recall(&[3.0], &[5.0], 2.0, &pool), Recall::Unknown);
+        // But within caps 3 nothing costs less than the optimum within 10: nothing below 1.
+        assert_eq!(memo.recall(&[3.0], &[5.0], 1.0, &pool), Recall::NoneBelow);
         assert_eq!(memo.recall(&[11.0], &[5.0], 2.0, &pool), Recall::Unknown);
     }
 
