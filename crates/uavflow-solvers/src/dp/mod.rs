@@ -7,7 +7,7 @@
 //!    (a relaxation, so a lower bound). When its optimum uses some non-sensor twice, those
 //!    UAVs are tracked (put into the sets) and the DP runs again; an optimum that uses every
 //!    untracked UAV at most once is a forest, hence optimal. About n 3^s work for s sensors.
-//! 2. Several types (`couple.rs`): they share only each UAV's bandwidth and battery. When the
+//! 2. Several types (`couple/`): they share only each UAV's bandwidth and battery. When the
 //!    independent optima fit together they are optimal; otherwise a best-first branch and bound
 //!    splits the violated UAV's resource between the types and re-solves the affected types
 //!    exactly within their new caps.

@@ -1,0 +1,169 @@
+//! Per-type caps of the coupled search: every UAV's limits, lowered by the other types'
+//! reserves (what they must use there in every forest) and by the node's splits, and the
+//! weights of the prices.
+
+use super::super::costs::Costs;
+use super::super::forest::TypeData;
+use super::super::lagrange::Prices;
+use super::super::single::TypeSolver;
+use super::super::split::{Resource, Split};
+use super::super::subset::Caps;
+
+/// The least outflow (packets) of any subtree of type `t` in a fleet of `n`: by induction on
+/// the height h, every subtree sends at least F_h, with F_0 the least sensor's own packets (a
+/// leaf) and F_h = min(F_(h-1) (a relay), gamma (o_min + F_(h-1)) (an aggregating sensor),
+/// 2 gamma F_(h-1) (an aggregator of two subtrees)); heights stay below n.
+pub(super) fn least_outflow(t: &TypeData, n: usize) -> f64 {
+    let o_min = t
+        .own
+        .iter()
+        .copied()
+        .filter(|&o| o > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    if !o_min.is_finite() {
+        return 0.0;
+    }
+    let g = t.gamma;
+    let mut f = o_min;
+    for _ in 0..n {
+        f = f.min(g * (o_min + f)).min(2.0 * g * f);
+    }
+    f
+}
+
+/// Per-type caps and weights, rebuilt for every solve.
+pub(super) struct Scratch {
+    /// `reserve_load[z][i]`, `reserve_energy[z][i]`: the least load (bit) and energy (J) type z
+    /// needs at UAV i in every forest (a sensor is a leaf, or aggregates at least one child's
+    /// least outflow with its own data, and sends over its cheapest link); the other types'
+    /// caps at i are lowered by it.
+    pub(super) reserve_load: Vec<Vec<f64>>,
+    pub(super) reserve_energy: Vec<Vec<f64>>,
+    pub(super) load: Vec<f64>,
+    pub(super) energy: Vec<f64>,
+    pub(super) weight: Vec<f64>,
+    pub(super) price: Vec<f64>,
+}
+
+impl Scratch {
+    pub(super) fn new(costs: &Costs, solvers: &[TypeSolver]) -> Scratch {
+        let n = costs.n;
+        let mut reserve_load = Vec::new();
+        let mut reserve_energy = Vec::new();
+        for s in solvers {
+            let t = &s.data;
+            let floor = least_outflow(t, n);
+            let mut rl = vec![0.0; n];
+            let mut re = vec![0.0; n];
+            for i in 0..n {
+                let o = t.own[i];
+                if o <= 0.0 {
+                    continue;
+                }
+                let cheapest = (0..=n)
+                    .filter(|&j| j != i)
+                    .map(|j| costs.tx(i, j))
+                    .fold(f64::INFINITY, f64::min);
+                // A sensor is a leaf (sends o) or, with a child (at least `floor` packets in),
+                // an aggregator (sends gamma (o + in)).
+                let agg_out = t.gamma * (o + floor);
+                rl[i] = costs.packet_bits * o.min(floor + agg_out);
+                let leaf = costs.sense_pp * o + cheapest * o;
+                let agg = costs.sense_pp * o
+                    + costs.process_pp * (o + floor)
+                    + costs.receive_pp * floor
+                    + cheapest * agg_out;
+                re[i] = leaf.min(agg);
+            }
+            reserve_load.push(rl);
+            reserve_energy.push(re);
+        }
+        Scratch {
+            reserve_load,
+            reserve_energy,
+            load: vec![0.0; n],
+            energy: vec![0.0; n],
+            weight: vec![1.0; n],
+            price: vec![0.0; n],
+        }
+    }
+
+    pub(super) fn caps(&self) -> Caps<'_> {
+        Caps {
+            load_bits: &self.load,
+            energy_j: &self.energy,
+            energy_weight: &self.weight,
+            load_price: &self.price,
+        }
+    }
+
+    /// The caps of type z under `splits`: the UAVs' limits, lowered by every split that
+    /// contains z; and the weights of `prices` (none when `None`).
+    pub(super) fn set(
+        &mut self,
+        costs: &Costs,
+        splits: &[Split],
+        z: usize,
+        prices: Option<&Prices>,
+    ) {
+        self.load.iter_mut().for_each(|c| *c = costs.capacity_limit);
+        self.energy.copy_from_slice(&costs.battery_limit);
+        for (y, (rl, re)) in self
+            .reserve_load
+            .iter()
+            .zip(&self.reserve_energy)
+            .enumerate()
+        {
+            if y != z {
+                for i in 0..self.load.len() {
+                    self.load[i] -= rl[i];
+                    self.energy[i] -= re[i];
+                }
+            }
+        }
+        for s in splits.iter().filter(|s| s.types >> z & 1 == 1) {
+            // The split's other types need their reserves too.
+            let others = s.types & !(1 << z);
+            let reserved: f64 = (0..self.reserve_load.len())
+                .filter(|&y| others >> y & 1 == 1)
+                .map(|y| match s.resource {
+                    Resource::Load => self.reserve_load[y][s.uav],
+                    Resource::Energy => self.reserve_energy[y][s.uav],
+                })
+                .sum();
+            let cap = match s.resource {
+                Resource::Load => &mut self.load[s.uav],
+                Resource::Energy => &mut self.energy[s.uav],
+            };
+            *cap = cap.min(s.limit - reserved);
+        }
+        match prices {
+            Some(p) => p.weights(z, &mut self.weight, &mut self.price),
+            None => {
+                self.weight.iter_mut().for_each(|w| *w = 1.0);
+                self.price.iter_mut().for_each(|p| *p = 0.0);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn least_outflow_by_hand() {
+        // Sensors send 5 packets. gamma = 0.6: an aggregating sensor sends at least
+        // 0.6 * (5 + 5) = 6 and an aggregator of two subtrees 2 * 0.6 * 5 = 6, both above a
+        // leaf's 5, so 5 at every height.
+        let t = TypeData::new(10, 0b1011, 5.0, 0.6);
+        assert!((least_outflow(&t, 10) - 5.0).abs() < 1e-12);
+        // gamma = 0.4: two subtrees of 5 aggregate to 0.8 * 5 = 4 (below 0.4 * (5 + 5) = 4 too),
+        // and every further height multiplies by 0.8 (0.8 f < 0.4 (5 + f) while f < 5): with 3
+        // UAVs, 5 * 0.8^3 = 2.56.
+        let t = TypeData::new(3, 0b111, 5.0, 0.4);
+        assert!((least_outflow(&t, 3) - 2.56).abs() < 1e-12);
+        // No sensor: nothing flows.
+        assert_eq!(least_outflow(&TypeData::new(3, 0, 5.0, 0.4), 3), 0.0);
+    }
+}
