@@ -41,5 +41,6 @@ pub use problem::{
 };
 pub use settings::{
     BranchingRule, NodeSelection, PseudoCostInit, RelaxationSettings, Settings, SettingsBuilder,
+    StopFlag,
 };
 pub use solve::{solve, solve_with, Outcome, Status};

@@ -1,6 +1,8 @@
 //! Solver settings: limits, gaps, tolerances, branching and node-selection rules, the builder
 //! and validation.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::Duration;
 
 use crate::error::SettingsError;
@@ -77,6 +79,25 @@ impl Default for RelaxationSettings {
     }
 }
 
+/// A flag that, once raised (set to true) from another thread, ends the search as its time
+/// limit would: the answer keeps the incumbent and the bound reached. Equal when it is the
+/// same flag.
+#[derive(Debug, Clone)]
+pub struct StopFlag(pub Arc<AtomicBool>);
+
+impl StopFlag {
+    /// Whether the flag has been raised.
+    pub fn raised(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+impl PartialEq for StopFlag {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
 /// Branch-and-bound settings. Construct with [`Settings::default`] or [`Settings::builder`];
 /// [`crate::solve`] calls [`Settings::validate`].
 #[derive(Debug, Clone, PartialEq)]
@@ -85,6 +106,8 @@ pub struct Settings {
     pub time_limit: Option<Duration>,
     /// Maximum number of explored nodes. Default `None` (unlimited).
     pub node_limit: Option<u64>,
+    /// Stop request, checked wherever the time limit is. Default `None`.
+    pub stop: Option<StopFlag>,
     /// Relative gap: a node is pruned when `bound >= incumbent - max(abs_gap, rel_gap*|incumbent|)`.
     /// Default `1e-6`.
     pub rel_gap: f64,
@@ -119,6 +142,7 @@ impl Default for Settings {
         Self {
             time_limit: None,
             node_limit: None,
+            stop: None,
             rel_gap: 1e-6,
             abs_gap: 1e-9,
             integrality_tol: 1e-6,
@@ -228,6 +252,11 @@ impl SettingsBuilder {
     /// Sets [`Settings::time_limit`].
     pub fn time_limit(mut self, limit: Duration) -> Self {
         self.s.time_limit = Some(limit);
+        self
+    }
+    /// Sets [`Settings::stop`].
+    pub fn stop_flag(mut self, flag: Arc<AtomicBool>) -> Self {
+        self.s.stop = Some(StopFlag(flag));
         self
     }
     /// Sets [`Settings::node_limit`].

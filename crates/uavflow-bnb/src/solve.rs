@@ -21,7 +21,9 @@ use crate::node::{BranchInfo, Node, NodeQueue};
 use crate::problem::Problem;
 use crate::propagate::{PropStatus, Propagator};
 use crate::relax::{RelaxModel, RelaxWorkspace, Relaxation};
-use crate::settings::{BranchingRule, NodeSelection, PseudoCostInit, RelaxationSettings, Settings};
+use crate::settings::{
+    BranchingRule, NodeSelection, PseudoCostInit, RelaxationSettings, Settings, StopFlag,
+};
 
 /// Tightest tolerance a sharpening re-solve asks Clarabel for.
 const SHARPEST: f64 = 1e-14;
@@ -224,6 +226,7 @@ impl<'a, 'h> Search<'a, 'h> {
 
     fn out_of_time(&self) -> bool {
         self.s.time_limit.is_some_and(|t| self.start.elapsed() >= t)
+            || self.s.stop.as_ref().is_some_and(StopFlag::raised)
     }
 
     /// Verifies `x` (integers snapped first when that stays feasible) and keeps it if better.

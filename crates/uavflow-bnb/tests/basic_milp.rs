@@ -1,5 +1,7 @@
 //! Mixed-integer linear programs with hand-computed optima.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::Duration;
 
 use approx::assert_abs_diff_eq;
@@ -348,6 +350,28 @@ fn node_limit_returns_feasible_with_valid_bound() {
         out.bound <= -90.0 + 1e-9 && -90.0 <= out.objective.unwrap() + 1e-9,
         "{out:?}"
     );
+}
+
+#[test]
+fn a_raised_stop_flag_ends_the_search_like_a_time_limit() {
+    // The flag is raised before the solve: as with zero time, the feasible seed (items {1, 4},
+    // value 60) comes back with a bound at most the optimum -90, and without a seed nothing.
+    let p = five_item_knapsack();
+    let flag = Arc::new(AtomicBool::new(true));
+    let s = Settings::builder()
+        .stop_flag(Arc::clone(&flag))
+        .build()
+        .unwrap();
+    let out = solve(&p, &s, &[vec![1.0, 0.0, 0.0, 1.0, 0.0]]).unwrap();
+    assert_eq!(out.status, Status::Feasible, "{out:?}");
+    assert_eq!(out.objective, Some(-60.0));
+    assert!(out.bound <= -90.0, "{out:?}");
+    assert_eq!(solve(&p, &s, &[]).unwrap().status, Status::LimitNoSolution);
+    // Lowered again, the same settings solve to the optimum.
+    flag.store(false, Ordering::Relaxed);
+    let out = solve(&p, &s, &[]).unwrap();
+    assert_eq!(out.status, Status::Optimal, "{out:?}");
+    assert_abs_diff_eq!(out.objective.unwrap(), -90.0, epsilon = TOL);
 }
 
 #[test]

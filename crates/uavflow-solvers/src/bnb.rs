@@ -87,6 +87,7 @@ impl Solver for Bnb {
                 .time_limit()
                 .map(|t| t.saturating_sub(start.elapsed())),
             node_limit: self.settings.node_limit,
+            stop: options.stop_flag().cloned().map(uavflow_bnb::StopFlag),
             rel_gap: options.relative_gap(),
             abs_gap: options.absolute_gap_j(),
             ..Settings::default()

@@ -108,6 +108,11 @@ impl SolveOptions {
         self.threads
     }
 
+    /// The stop flag, if one was set (for backends that poll it themselves).
+    pub fn stop_flag(&self) -> Option<&Arc<AtomicBool>> {
+        self.stop.as_ref()
+    }
+
     /// Whether the stop flag has been raised.
     pub fn stop_requested(&self) -> bool {
         self.stop

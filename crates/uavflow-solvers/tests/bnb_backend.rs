@@ -2,11 +2,23 @@
 //! optimum (found by the `enumerate` reference), and paper examples worked out by hand.
 #![cfg(feature = "clarabel")]
 
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
 use uavflow_model::{Node, Snapshot};
 use uavflow_solvers::bnb::Bnb;
 use uavflow_solvers::enumerate::Enumerate;
 use uavflow_solvers::{SolveOptions, Solver, Status};
 use uavflow_testkit::{seeded_problem, BandwidthRegime, Family};
+
+/// The optimum of the exhaustive reference, J.
+fn reference_optimum(problem: &uavflow_model::Problem) -> f64 {
+    Enumerate::default()
+        .solve(problem, &SolveOptions::default())
+        .unwrap()
+        .energy_j()
+        .unwrap()
+}
 
 #[test]
 fn time_limit_gives_a_feasible_plan_with_a_valid_bound() {
@@ -21,11 +33,7 @@ fn time_limit_gives_a_feasible_plan_with_a_valid_bound() {
     let mut limited = 0;
     for seed in 0..6 {
         let problem = seeded_problem(family, seed);
-        let optimum = Enumerate::default()
-            .solve(&problem, &SolveOptions::default())
-            .unwrap()
-            .energy_j()
-            .unwrap();
+        let optimum = reference_optimum(&problem);
         let s = Bnb::default().solve(&problem, &short).unwrap();
         match s.status() {
             Status::Feasible => {
@@ -51,6 +59,42 @@ fn time_limit_gives_a_feasible_plan_with_a_valid_bound() {
         limited > 0,
         "3 ms never stopped the search: the test does not test the limit"
     );
+}
+
+#[test]
+fn a_raised_stop_flag_returns_the_seed_plan_with_a_valid_bound() {
+    // Raised before the solve: the search stops at its first check, so every answer is the
+    // baseline or greedy seed (feasible) or no plan, never a proof, and the bound stays at
+    // most the optimum of the exhaustive reference.
+    let family = Family {
+        uavs: 6,
+        types: 2,
+        sensor_choice: false,
+        bandwidth: BandwidthRegime::Tight,
+        binding_batteries: false,
+    };
+    let flag = Arc::new(AtomicBool::new(true));
+    let stopped = SolveOptions::default().with_stop_flag(Arc::clone(&flag));
+    for seed in 1..4 {
+        let problem = seeded_problem(family, seed);
+        let optimum = reference_optimum(&problem);
+        let s = Bnb::default().solve(&problem, &stopped).unwrap();
+        match s.status() {
+            Status::Feasible => {
+                let (e, b) = (s.energy_j().unwrap(), s.bound_j().unwrap());
+                assert!(
+                    b <= optimum * (1.0 + 1e-9),
+                    "seed {seed}: bound {b} > {optimum}"
+                );
+                assert!(
+                    e >= optimum * (1.0 - 1e-9),
+                    "seed {seed}: plan {e} < {optimum}"
+                );
+            }
+            Status::LimitReached => assert!(s.energy_j().is_none()),
+            other => panic!("seed {seed}: {other} with the stop flag raised"),
+        }
+    }
 }
 
 #[test]
