@@ -22,6 +22,8 @@ mod options;
 pub mod report;
 mod solution;
 mod solver;
+#[cfg(test)]
+mod test_support;
 
 pub use backend::Backend;
 pub use error::{BackendError, SolveError};

@@ -5,40 +5,20 @@
 
 use super::costs::Costs;
 use super::single::TypeSolution;
-use super::split::{Resource, Split};
+use super::split::{own_limits, used, Resource, Split};
 
 /// The coupling rows of a node: every UAV's finite load and energy limit over all `types`
 /// data types, then the node's splits over two or more types (a split over one type is a cap
 /// of that type's DP instead).
 pub(super) fn rows(costs: &Costs, types: usize, splits: &[Split]) -> Vec<Split> {
-    let all = (1u32 << types) - 1;
-    let mut rows = Vec::with_capacity(2 * costs.n + splits.len());
-    for i in 0..costs.n {
-        rows.push(Split {
-            uav: i,
-            resource: Resource::Load,
-            types: all,
-            limit: costs.capacity_limit,
-        });
-        if costs.battery_limit[i].is_finite() {
-            rows.push(Split {
-                uav: i,
-                resource: Resource::Energy,
-                types: all,
-                limit: costs.battery_limit[i],
-            });
-        }
-    }
-    rows.extend(splits.iter().filter(|s| s.types.count_ones() > 1));
-    rows
+    own_limits(costs, types)
+        .chain(splits.iter().copied().filter(|s| s.types.count_ones() > 1))
+        .collect()
 }
 
 /// What forest `sol` uses of `row`'s resource at its UAV (bit or J).
 pub(super) fn usage(sol: &TypeSolution, row: &Split) -> f64 {
-    match row.resource {
-        Resource::Load => sol.load_bits[row.uav],
-        Resource::Energy => sol.uav_energy_j[row.uav],
-    }
+    used(sol, row.uav, row.resource)
 }
 
 /// Prices of a node's rows.

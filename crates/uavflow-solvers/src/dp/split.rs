@@ -32,18 +32,42 @@ pub(super) fn fits(sol: &TypeSolution, load: &[f64], energy: &[f64]) -> bool {
     (0..load.len()).all(|i| sol.load_bits[i] <= load[i] && sol.uav_energy_j[i] <= energy[i])
 }
 
+/// What forest `sol` uses of `resource` at UAV `i` (bit or J).
+pub(super) fn used(sol: &TypeSolution, i: usize, resource: Resource) -> f64 {
+    match resource {
+        Resource::Load => sol.load_bits[i],
+        Resource::Energy => sol.uav_energy_j[i],
+    }
+}
+
 /// Usage of `resource` at UAV `i` by the types of `types`.
 fn usage(sols: &[&TypeSolution], i: usize, resource: Resource, types: u32) -> f64 {
-    let mut u = 0.0;
-    for (z, s) in sols.iter().enumerate() {
-        if types >> z & 1 == 1 {
-            u += match resource {
-                Resource::Load => s.load_bits[i],
-                Resource::Energy => s.uav_energy_j[i],
-            };
-        }
-    }
-    u
+    sols.iter()
+        .enumerate()
+        .filter(|(z, _)| types >> z & 1 == 1)
+        .map(|(_, s)| used(s, i, resource))
+        .sum()
+}
+
+/// Every UAV's own limits over the `types` data types: its load (B h) and, when finite, its
+/// battery.
+pub(super) fn own_limits(costs: &Costs, types: usize) -> impl Iterator<Item = Split> + '_ {
+    let all = (1u32 << types) - 1;
+    (0..costs.n).flat_map(move |i| {
+        let load = Split {
+            uav: i,
+            resource: Resource::Load,
+            types: all,
+            limit: costs.capacity_limit,
+        };
+        let energy = Split {
+            uav: i,
+            resource: Resource::Energy,
+            types: all,
+            limit: costs.battery_limit[i],
+        };
+        std::iter::once(load).chain(energy.limit.is_finite().then_some(energy))
+    })
 }
 
 /// The constraint to branch on, or `None` when the combination respects every UAV's own
@@ -55,23 +79,7 @@ pub(super) fn worst_violation(
     sols: &[&TypeSolution],
     splits: &[Split],
 ) -> Option<Split> {
-    let all = (1u32 << sols.len()) - 1;
-    let mut own = (0..costs.n).flat_map(|i| {
-        [
-            Split {
-                uav: i,
-                resource: Resource::Load,
-                types: all,
-                limit: costs.capacity_limit,
-            },
-            Split {
-                uav: i,
-                resource: Resource::Energy,
-                types: all,
-                limit: costs.battery_limit[i],
-            },
-        ]
-    });
+    let mut own = own_limits(costs, sols.len());
     let most_violated = |list: &mut dyn Iterator<Item = Split>| {
         let mut worst: Option<(f64, Split)> = None;
         for s in list {

@@ -13,6 +13,7 @@ use uavflow_model::{evaluate, DataType, Node, Problem, Radio, Sensing, SensorCho
 
 use super::*;
 use crate::enumerate::Enumerate;
+use crate::test_support::{assert_optimal, parent};
 use crate::Status;
 
 /// 4096 bit times `nj` nanojoules per bit, in J.
@@ -50,20 +51,6 @@ fn problem(
 
 fn solve(p: &Problem) -> Solution {
     Dp::default().solve(p, &SolveOptions::default()).unwrap()
-}
-
-fn assert_optimal(s: &Solution, energy_j: f64) {
-    assert_eq!(s.status(), Status::Optimal, "{:?}", s.reason());
-    let e = s.energy_j().unwrap();
-    assert!(
-        (e - energy_j).abs() <= 1e-12,
-        "energy {e} J, expected {energy_j} J"
-    );
-}
-
-fn parent(s: &Solution, i: usize, z: usize) -> Option<Node> {
-    let plan = s.plan().unwrap().plan();
-    plan.routing(plan.sensors.len(), z + 1).get(i, z)
 }
 
 #[test]

@@ -15,6 +15,7 @@ use uavflow_model::{
 };
 
 use super::*;
+use crate::test_support::{assert_optimal, parent};
 use crate::Status;
 
 fn radio(bandwidth_bps: f64) -> Radio {
@@ -63,23 +64,6 @@ fn solve(p: &Problem) -> Solution {
     Enumerate::default()
         .solve(p, &SolveOptions::default())
         .unwrap()
-}
-
-fn assert_optimal(s: &Solution, energy_j: f64) {
-    assert_eq!(s.status(), Status::Optimal, "{:?}", s.reason());
-    let e = s.energy_j().unwrap();
-    assert!(
-        (e - energy_j).abs() <= 1e-12,
-        "energy {e} J, expected {energy_j} J"
-    );
-}
-
-fn parent(s: &Solution, i: usize, z: usize) -> Option<Node> {
-    s.plan()
-        .unwrap()
-        .plan()
-        .routing(s.plan().unwrap().plan().sensors.len(), z + 1)
-        .get(i, z)
 }
 
 /// UAV 0 at 200 m senses 5 packets, UAV 1 sits half way.
