@@ -79,24 +79,38 @@ pub(super) fn worst_violation(
     sols: &[&TypeSolution],
     splits: &[Split],
 ) -> Option<Split> {
-    let mut own = own_limits(costs, sols.len());
-    let most_violated = |list: &mut dyn Iterator<Item = Split>| {
-        let mut worst: Option<(f64, Split)> = None;
+    best_violation(costs, sols, splits, |_, excess| excess).map(|(s, _)| s)
+}
+
+/// As [`worst_violation`], but among the violated UAV limits the one of highest
+/// `score(limit, relative excess)`; with the relative excess (excess / limit) of the one chosen.
+pub(super) fn best_violation(
+    costs: &Costs,
+    sols: &[&TypeSolution],
+    splits: &[Split],
+    score: impl Fn(&Split, f64) -> f64,
+) -> Option<(Split, f64)> {
+    let pick = |list: &mut dyn Iterator<Item = Split>, score: &dyn Fn(&Split, f64) -> f64| {
+        let mut best: Option<(f64, Split, f64)> = None;
         for s in list {
             if !s.limit.is_finite() {
                 continue;
             }
             let u = usage(sols, s.uav, s.resource, s.types);
+            if u <= s.limit {
+                continue;
+            }
             let excess = (u - s.limit) / s.limit.abs().max(f64::MIN_POSITIVE);
-            if u > s.limit && worst.is_none_or(|(w, _)| excess > w) {
-                worst = Some((excess, s));
+            let v = score(&s, excess);
+            if best.is_none_or(|(b, _, _)| v > b) {
+                best = Some((v, s, excess));
             }
         }
-        worst.map(|(_, s)| s)
+        best.map(|(_, s, excess)| (s, excess))
     };
-    let limit = most_violated(&mut own)?;
+    let limit = pick(&mut own_limits(costs, sols.len()), &score)?;
     let mut multi = splits.iter().copied().filter(|s| s.types.count_ones() > 1);
-    Some(most_violated(&mut multi).unwrap_or(limit))
+    Some(pick(&mut multi, &|_, excess| excess).unwrap_or(limit))
 }
 
 /// Where between limit - (others' usage) (0) and z's usage (1) a violated split is cut.
@@ -188,29 +202,38 @@ mod tests {
         assert_eq!((second.types, second.limit), (0b11110, 0.0));
     }
 
+    /// `n` UAVs 1 m from the base sensing every one of `m` types (gamma 1, 1 packet), with
+    /// B h = 10 bit.
+    fn problem(n: usize, m: usize) -> uavflow_model::Problem {
+        uavflow_model::Problem::new(
+            vec![
+                uavflow_model::Uav {
+                    position: [1.0, 0.0],
+                    battery_j: None,
+                };
+                n
+            ],
+            [0.0, 0.0],
+            vec![
+                uavflow_model::DataType {
+                    gamma: 1.0,
+                    sensing_rate: 1.0,
+                };
+                m
+            ],
+            uavflow_model::Sensing::Fixed(vec![(0..m).collect(); n]),
+            uavflow_model::Radio {
+                bandwidth_bps: 10.0,
+                ..uavflow_model::Radio::PAPER_TRACKING
+            },
+        )
+        .unwrap()
+    }
+
     #[test]
     fn the_worst_violation_prefers_the_node_splits() {
         let costs_limit = |sols: &[&TypeSolution], splits: &[Split]| {
-            let p = uavflow_model::Problem::new(
-                vec![uavflow_model::Uav {
-                    position: [1.0, 0.0],
-                    battery_j: None,
-                }],
-                [0.0, 0.0],
-                vec![
-                    uavflow_model::DataType {
-                        gamma: 1.0,
-                        sensing_rate: 1.0,
-                    };
-                    3
-                ],
-                uavflow_model::Sensing::Fixed(vec![vec![0, 1, 2]]),
-                uavflow_model::Radio {
-                    bandwidth_bps: 10.0,
-                    ..uavflow_model::Radio::PAPER_TRACKING
-                },
-            )
-            .unwrap();
+            let p = problem(1, 3);
             worst_violation(&Costs::new(&p), sols, splits)
         };
         let (a, b, c) = (sol(3.0), sol(3.0), sol(3.0));
@@ -227,5 +250,27 @@ mod tests {
             limit: 6.0,
         };
         assert_eq!(costs_limit(&[&a, &b, &d], &[pair]).unwrap().types, 0b110);
+    }
+
+    #[test]
+    fn the_score_picks_among_violated_limits() {
+        let p = problem(2, 2);
+        let costs = Costs::new(&p);
+        let two = |l0: f64, l1: f64| TypeSolution {
+            energy_j: 1.0,
+            value: 1.0,
+            parent: vec![0, 0],
+            load_bits: vec![l0, l1],
+            uav_energy_j: vec![0.0, 0.0],
+        };
+        // UAV 0 carries 14 bit of 10 (excess 0.4), UAV 1 12 of 10 (0.2).
+        let (a, b) = (two(7.0, 6.0), two(7.0, 6.0));
+        let (most, ex) = best_violation(&costs, &[&a, &b], &[], |_, e| e).unwrap();
+        assert_eq!(most.uav, 0);
+        assert!((ex - 0.4).abs() < 1e-6, "{ex}");
+        // A score that favours UAV 1 picks it, with its own excess.
+        let (s, ex) = best_violation(&costs, &[&a, &b], &[], |s, e| e + s.uav as f64).unwrap();
+        assert_eq!(s.uav, 1);
+        assert!((ex - 0.2).abs() < 1e-6, "{ex}");
     }
 }

@@ -7,9 +7,11 @@
 //! there in every forest (their reserve, `scratch.rs`), so the sum of the optima is a lower
 //! bound of the node; at the root, column generation (`columns.rs`, over the dense simplex of
 //! `master.rs`) raises it to the Lagrangian dual of the UAVs' limits. If the types' forests
-//! together respect every UAV's limits, the node is solved; otherwise the most violated
-//! constraint (i, Y, c), with usage u_z of the most demanding type z and U of the others,
-//! splits at t between c - U and u_z: "z uses at most t" or "the others use at most c - t".
+//! together respect every UAV's limits, the node is solved; otherwise a violated constraint
+//! (i, Y, c) (the most violated of the node's splits over several types, else the UAV limit
+//! whose splits have raised the bounds most: pseudo-costs, `pseudo.rs`), with usage u_z of the
+//! most demanding type z and U of the others, splits at t between c - U and u_z: "z uses at
+//! most t" or "the others use at most c - t".
 //! Every plan lies in one child and the current combination in neither (the second child may
 //! need further splits of its own, over fewer types), so the search is exact and finite.
 //! Incumbents (`plans.rs`, `columns.rs`) come from the nodes, from solving the types one after
@@ -18,6 +20,7 @@
 
 mod columns;
 mod plans;
+mod pseudo;
 mod scratch;
 
 use std::cmp::Ordering;
@@ -27,8 +30,9 @@ use super::costs::Costs;
 use super::lagrange::Prices;
 use super::memo::{Memo, Recall};
 use super::single::{TypeOutcome, TypeSolution, TypeSolver};
-use super::split::{branch, fits, worst_violation, Split};
+use super::split::{best_violation, branch, fits, worst_violation, Split};
 use super::Budget;
+use pseudo::{Origin, PseudoCosts};
 use scratch::Scratch;
 
 /// Most column-generation rounds (master LP, then one priced DP per type) at the root and at
@@ -55,6 +59,8 @@ const QUICK_PLAN_SENSORS: usize = 10;
 struct Node {
     bound_j: f64,
     id: u64,
+    /// The branching that made the node (none at the root).
+    origin: Option<Origin>,
     splits: Vec<Split>,
     sols: Vec<TypeSolution>,
     cols: Vec<(usize, usize)>,
@@ -261,11 +267,13 @@ pub(super) fn solve(
     heap.push(Node {
         bound_j: search.solvers.iter().map(TypeSolver::forest_bound).sum(),
         id: 0,
+        origin: None,
         splits: Vec::new(),
         sols: Vec::new(),
         cols: Vec::new(),
     });
     let mut next_id = 0u64;
+    let mut pseudo = PseudoCosts::new(costs.n);
     // Least bound of the nodes that could not be evaluated (a type beyond the tracking limit).
     let mut unresolved = f64::INFINITY;
     // Best first; a node is evaluated when it is taken from the heap (children inherit their
@@ -284,7 +292,15 @@ pub(super) fn solve(
         let root = node.id == 0;
         let plain = match search.relax(&node) {
             Ok(s) => s,
-            Err(Halt::Dead) => continue,
+            Err(Halt::Dead) => {
+                // Dead: the child's bound reached the target (twice its parent's bound
+                // stands in before there is an incumbent).
+                if let Some(origin) = node.origin {
+                    let reached = search.target().min(2.0 * node.bound_j);
+                    pseudo.record(origin, reached - node.bound_j);
+                }
+                continue;
+            }
             Err(Halt::Stopped(known)) => {
                 let b = known.map_or(node.bound_j, |k| k.max(node.bound_j));
                 if search.budget.exhausted() {
@@ -297,8 +313,14 @@ pub(super) fn solve(
             }
         };
         let mut bound = node.bound_j.max(plain.iter().map(|s| s.energy_j).sum());
+        if let Some(origin) = node.origin {
+            pseudo.record(origin, bound - node.bound_j);
+        }
         let refs: Vec<&TypeSolution> = plain.iter().collect();
-        let Some(split) = worst_violation(costs, &refs, &node.splits) else {
+        let chosen = best_violation(costs, &refs, &node.splits, |s, excess| {
+            pseudo.score(s, excess)
+        });
+        let Some((split, excess)) = chosen else {
             // The plain relaxation's combination is a plan: the node is solved.
             search.offer(&refs);
             continue;
@@ -347,6 +369,7 @@ pub(super) fn solve(
             let child = Node {
                 bound_j: bound,
                 id: next_id,
+                origin: Some(PseudoCosts::origin(&split, k, excess)),
                 splits,
                 sols: plain.clone(),
                 cols: node.cols.clone(),
