@@ -12,6 +12,8 @@ use super::single::TypeSolution;
 struct Entry {
     load: Vec<f64>,
     energy: Vec<f64>,
+    /// Bits the load had to exceed per UAV.
+    floor: Vec<f64>,
     /// Index of the optimal forest in the search's pool, or `None` when nothing was below
     /// `threshold`.
     found: Option<usize>,
@@ -43,17 +45,16 @@ fn within(a: &[f64], b: &[f64]) -> bool {
 }
 
 impl Memo {
-    /// What is known of the solve within caps (`load`, `energy`) below `threshold`; `pool`
-    /// holds the forests the entries refer to.
+    /// What is known of the solve within caps (`load`, `energy`) and above `floor` below
+    /// `threshold`; `pool` holds the forests the entries refer to.
     pub fn recall(
         &self,
-        load: &[f64],
-        energy: &[f64],
+        (load, energy, floor): (&[f64], &[f64], &[f64]),
         threshold: f64,
         pool: &[TypeSolution],
     ) -> Recall {
         for e in self.entries.iter().rev() {
-            if !(within(load, &e.load) && within(energy, &e.energy)) {
+            if !(within(load, &e.load) && within(energy, &e.energy) && within(&e.floor, floor)) {
                 continue;
             }
             match e.found {
@@ -61,7 +62,8 @@ impl Memo {
                 None => {}
                 Some(k) => {
                     let s = &pool[k];
-                    if within(&s.load_bits, load) && within(&s.uav_energy_j, energy) {
+                    let above = s.load_bits.iter().zip(floor).all(|(l, f)| l > f);
+                    if within(&s.load_bits, load) && within(&s.uav_energy_j, energy) && above {
                         return if s.energy_j < threshold {
                             Recall::Optimum(k)
                         } else {
@@ -78,15 +80,21 @@ impl Memo {
         Recall::Unknown
     }
 
-    /// Remembers a solve within (`load`, `energy`) below `threshold` that found pooled forest
-    /// `found` (or nothing).
-    pub fn remember(&mut self, load: &[f64], energy: &[f64], threshold: f64, found: Option<usize>) {
+    /// Remembers a solve within (`load`, `energy`) and above `floor` below `threshold` that
+    /// found pooled forest `found` (or nothing).
+    pub fn remember(
+        &mut self,
+        (load, energy, floor): (&[f64], &[f64], &[f64]),
+        threshold: f64,
+        found: Option<usize>,
+    ) {
         if self.entries.len() >= CAPACITY {
             self.entries.pop_front();
         }
         self.entries.push_back(Entry {
             load: load.to_vec(),
             energy: energy.to_vec(),
+            floor: floor.to_vec(),
             found,
             threshold,
         });
@@ -96,6 +104,9 @@ impl Memo {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// No floor on the one UAV.
+    const NONE: [f64; 1] = [f64::NEG_INFINITY];
 
     fn forest(load: f64, energy_j: f64) -> TypeSolution {
         TypeSolution {
@@ -111,24 +122,82 @@ mod tests {
     fn an_optimum_holds_between_its_use_and_its_caps() {
         let pool = [forest(4.0, 1.0)];
         let mut memo = Memo::default();
-        memo.remember(&[10.0], &[5.0], f64::INFINITY, Some(0));
+        memo.remember((&[10.0], &[5.0], &NONE), f64::INFINITY, Some(0));
         // Caps 6 >= use 4 and <= 10: the same forest, also under a lower threshold above 1.
-        assert_eq!(memo.recall(&[6.0], &[5.0], 2.0, &pool), Recall::Optimum(0));
+        assert_eq!(
+            memo.recall((&[6.0], &[5.0], &NONE), 2.0, &pool),
+            Recall::Optimum(0)
+        );
         // Below its energy: nothing cheaper than the threshold.
-        assert_eq!(memo.recall(&[6.0], &[5.0], 1.0, &pool), Recall::NoneBelow);
+        assert_eq!(
+            memo.recall((&[6.0], &[5.0], &NONE), 1.0, &pool),
+            Recall::NoneBelow
+        );
         // Caps 3 < use 4, or looser than the solve's: not known.
-        assert_eq!(memo.recall(&[3.0], &[5.0], 2.0, &pool), Recall::Unknown);
+        assert_eq!(
+            memo.recall((&[3.0], &[5.0], &NONE), 2.0, &pool),
+            Recall::Unknown
+        );
         // But within caps 3 nothing costs less than the optimum within 10: nothing below 1.
-        assert_eq!(memo.recall(&[3.0], &[5.0], 1.0, &pool), Recall::NoneBelow);
-        assert_eq!(memo.recall(&[11.0], &[5.0], 2.0, &pool), Recall::Unknown);
+        assert_eq!(
+            memo.recall((&[3.0], &[5.0], &NONE), 1.0, &pool),
+            Recall::NoneBelow
+        );
+        assert_eq!(
+            memo.recall((&[11.0], &[5.0], &NONE), 2.0, &pool),
+            Recall::Unknown
+        );
     }
 
     #[test]
     fn nothing_below_holds_for_tighter_caps_and_lower_thresholds() {
         let mut memo = Memo::default();
-        memo.remember(&[10.0], &[5.0], 3.0, None);
-        assert_eq!(memo.recall(&[8.0], &[5.0], 2.5, &[]), Recall::NoneBelow);
-        assert_eq!(memo.recall(&[8.0], &[5.0], 3.5, &[]), Recall::Unknown);
-        assert_eq!(memo.recall(&[12.0], &[5.0], 2.5, &[]), Recall::Unknown);
+        memo.remember((&[10.0], &[5.0], &NONE), 3.0, None);
+        assert_eq!(
+            memo.recall((&[8.0], &[5.0], &NONE), 2.5, &[]),
+            Recall::NoneBelow
+        );
+        assert_eq!(
+            memo.recall((&[8.0], &[5.0], &NONE), 3.5, &[]),
+            Recall::Unknown
+        );
+        assert_eq!(
+            memo.recall((&[12.0], &[5.0], &NONE), 2.5, &[]),
+            Recall::Unknown
+        );
+    }
+
+    #[test]
+    fn floors_tighten_the_problem() {
+        // A solve within 10 with no floor found a forest using 4.
+        let pool = [forest(4.0, 1.0)];
+        let mut memo = Memo::default();
+        memo.remember((&[10.0], &[5.0], &NONE), f64::INFINITY, Some(0));
+        // Above a floor of 3 the forest still qualifies: the optimum.
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &[3.0]), 2.0, &pool),
+            Recall::Optimum(0)
+        );
+        // Above a floor of 4 (the load must exceed 4) it does not: a tighter problem whose
+        // optimum costs at least 1, so nothing below 1, and not known below 2.
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &[4.0]), 1.0, &pool),
+            Recall::NoneBelow
+        );
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &[4.0]), 2.0, &pool),
+            Recall::Unknown
+        );
+        // A solve above a floor says nothing of a problem without it.
+        let mut memo = Memo::default();
+        memo.remember((&[10.0], &[5.0], &[3.0]), 3.0, None);
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &[3.0]), 2.0, &[]),
+            Recall::NoneBelow
+        );
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &NONE), 2.0, &[]),
+            Recall::Unknown
+        );
     }
 }

@@ -190,8 +190,10 @@ fn chosen(
     let t = problem.data_types()[0];
     let load = vec![costs.capacity_limit; n];
     let (weight, price) = (vec![1.0; n], vec![0.0; n]);
+    let floor = vec![f64::NEG_INFINITY; n];
     let caps = Caps {
         load_bits: &load,
+        load_floor_bits: &floor,
         energy_j: &costs.battery_limit,
         energy_weight: &weight,
         load_price: &price,

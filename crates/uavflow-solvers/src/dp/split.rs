@@ -27,9 +27,26 @@ pub(super) struct Split {
     pub limit: f64,
 }
 
-/// Whether a forest respects the caps.
-pub(super) fn fits(sol: &TypeSolution, load: &[f64], energy: &[f64]) -> bool {
-    (0..load.len()).all(|i| sol.load_bits[i] <= load[i] && sol.uav_energy_j[i] <= energy[i])
+/// "Type `z` puts more than `bits` on UAV `uav`'s load": the child of a split that capped the
+/// other types also excludes what the split's first child (z at most `bits`) holds, so the two
+/// children do not overlap. Imposed by the DP where z senses (a sensor is in every forest, once).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Floor {
+    /// The data type.
+    pub z: usize,
+    /// The UAV.
+    pub uav: usize,
+    /// The load the type must exceed there, bit.
+    pub bits: f64,
+}
+
+/// Whether a forest respects the caps and puts more than `floor` (bit) on every UAV's load.
+pub(super) fn fits(sol: &TypeSolution, load: &[f64], energy: &[f64], floor: &[f64]) -> bool {
+    (0..load.len()).all(|i| {
+        sol.load_bits[i] <= load[i]
+            && sol.uav_energy_j[i] <= energy[i]
+            && sol.load_bits[i] > floor[i]
+    })
 }
 
 /// What forest `sol` uses of `resource` at UAV `i` (bit or J).

@@ -133,6 +133,9 @@ impl Range {
 pub(super) struct Caps<'a> {
     /// Most bits UAV i may send plus receive in this type.
     pub load_bits: &'a [f64],
+    /// Bits a tracked UAV i's load must exceed (`f64::NEG_INFINITY`: none); untracked UAVs
+    /// ignore it (they may appear several times, or not at all).
+    pub load_floor_bits: &'a [f64],
     /// Most energy UAV i may spend in this type, J.
     pub energy_j: &'a [f64],
     /// Weight of UAV i's energy in the objective (at least 1).
@@ -362,6 +365,7 @@ impl SubsetDp {
             let cost = caps.energy_weight[s] * local + caps.load_price[s] * load;
             if o > 0.0
                 && load <= caps.load_bits[s]
+                && load > caps.load_floor_bits[s]
                 && local <= caps.energy_j[s]
                 && cost + o * self.bounds.reach[s] + self.rest(set) <= run.thr
             {
@@ -400,6 +404,11 @@ impl SubsetDp {
         let o = t.own[v];
         let sensor = o > 0.0;
         let (lcap, ecap) = (caps.load_bits[v], caps.energy_j[v]);
+        let lfloor = if self.uav_bit[v] == NO_BIT {
+            f64::NEG_INFINITY
+        } else {
+            caps.load_floor_bits[v]
+        };
         let (weight, price) = (caps.energy_weight[v], caps.load_price[v]);
         let rest = self.rest(set);
         let reach = self.bounds.reach[v];
@@ -416,7 +425,8 @@ impl SubsetDp {
             let local = costs.sense_pp * o + process + costs.receive_pp * x;
             let load = costs.packet_bits * (x + out);
             let cost = he.cost + weight * local + price * load;
-            if load > lcap || local > ecap || cost + out * reach + rest > run.thr {
+            if load > lcap || load <= lfloor || local > ecap || cost + out * reach + rest > run.thr
+            {
                 continue;
             }
             self.tree_cands.push(TreeEntry {

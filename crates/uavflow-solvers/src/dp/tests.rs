@@ -53,19 +53,24 @@ fn solve(p: &Problem) -> Solution {
     Dp::default().solve(p, &SolveOptions::default()).unwrap()
 }
 
+/// Two sensors on a line at 100 and 200 m from the base, gamma 0.5, loose bandwidth.
+fn two_on_a_line() -> Problem {
+    problem(
+        &[[100.0, 0.0], [200.0, 0.0]],
+        &[0.5],
+        Sensing::Fixed(vec![vec![0], vec![0]]),
+        1e6,
+        None,
+    )
+}
+
 #[test]
 fn two_sensors_aggregate_at_the_nearer() {
     // 0 at 100 m, 1 at 200 m on a line, both sense, gamma 0.5. Direct: 4096 (50 + 1045) +
     // 4096 (50 + 4045) nJ = 21.258 mJ. 1 -> 0 -> base: UAV 1 4096 (50 + 1045); UAV 0 senses
     // 4096 * 50, receives 4096 * 135, processes 8192 * 10, sends 0.5 * 8 packets over 100 m:
     // 4096 * 1045. Total 9.60512 mJ. 0 -> 1 -> base costs 21.893 mJ.
-    let p = problem(
-        &[[100.0, 0.0], [200.0, 0.0]],
-        &[0.5],
-        Sensing::Fixed(vec![vec![0], vec![0]]),
-        1e6,
-        None,
-    );
+    let p = two_on_a_line();
     let s = solve(&p);
     let expected = packets4(50.0 + 1045.0)
         + packets4(50.0)
@@ -235,4 +240,49 @@ fn too_many_sensors_are_refused_before_any_work() {
         .unwrap_err();
     assert!(matches!(err, SolveError::TooLarge { .. }), "{err}");
     assert!(err.to_string().contains("at most"), "{err}");
+}
+
+#[test]
+fn a_floor_forces_the_sensor_to_receive() {
+    // The instance of `two_sensors_aggregate_at_the_nearer`: the optimum 1 -> 0 -> base
+    // (9.60512 mJ) leaves UAV 1 a leaf with a load of 4096 bit. A floor of 4096 bit at UAV 1
+    // (its load must exceed it) forces 0 -> 1 -> base: UAV 0 senses and sends over 100 m,
+    // 4096 (50 + 1045); UAV 1 senses, receives, processes 8 packets and sends 4 over 200 m,
+    // 4096 (50 + 135 + 20 + 4045); total 4096 * 5345 nJ = 21.89312 mJ.
+    let p = two_on_a_line();
+    let costs = Costs::new(&p);
+    let mut solver = TypeSolver::new(&costs, TypeData::new(2, 0b11, 4.0, 0.5));
+    let options = SolveOptions::default();
+    let mut budget = Budget::new(&options, std::time::Instant::now());
+    let (load, energy) = (vec![1e6; 2], vec![f64::INFINITY; 2]);
+    let (weight, price) = (vec![1.0; 2], vec![0.0; 2]);
+    let mut solve_above = |floor: &[f64]| {
+        let caps = Caps {
+            load_bits: &load,
+            load_floor_bits: floor,
+            energy_j: &energy,
+            energy_weight: &weight,
+            load_price: &price,
+        };
+        match solver.solve(&costs, caps, f64::INFINITY, &mut budget) {
+            single::TypeOutcome::Solved(sol) => sol,
+            other => panic!("expected a forest, got {other:?}"),
+        }
+    };
+    let free = solve_above(&[f64::NEG_INFINITY; 2]);
+    assert!(
+        (free.energy_j - 9.60512e-3).abs() < 1e-12,
+        "{}",
+        free.energy_j
+    );
+    let forced = solve_above(&[f64::NEG_INFINITY, 4096.0]);
+    assert!((packets4(5345.0) - 21.89312e-3).abs() < 1e-12);
+    assert!(
+        (forced.energy_j - 21.89312e-3).abs() < 1e-12,
+        "{}",
+        forced.energy_j
+    );
+    assert!(forced.load_bits[1] > 4096.0);
+    // UAV 0's parent is UAV 1 and UAV 1's the base (parent codes: UAV index, n = the base).
+    assert_eq!(forced.parent, vec![1, 2]);
 }

@@ -39,9 +39,12 @@ impl Search<'_, '_, '_> {
         // The node's columns: the inherited ones that fit its caps, and its plain optima.
         let mut active: Vec<(usize, usize)> = Vec::new();
         for (z, plain_z) in plain.iter().enumerate() {
-            self.scratch.set(self.costs, &node.splits, z, None);
+            let own = &self.solvers[z].data.own;
+            self.scratch
+                .set(self.costs, &node.splits, &node.floors, (z, own), None);
             for &(y, k) in &node.cols {
-                let fit = fits(&self.pool[y][k], &self.scratch.load, &self.scratch.energy);
+                let sc = &self.scratch;
+                let fit = fits(&self.pool[y][k], &sc.load, &sc.energy, &sc.floor);
                 if y == z && fit {
                     active.push((y, k));
                 }
@@ -81,7 +84,8 @@ impl Search<'_, '_, '_> {
                 // The other types' priced values are at least their plain optima.
                 let others = plain_sum - plain_z.energy_j;
                 let threshold = target + charge - others;
-                match self.solve_type(z, &node.splits, Some(&prices), threshold) {
+                let within = (node.splits.as_slice(), node.floors.as_slice());
+                match self.solve_type(z, within, Some(&prices), threshold) {
                     TypeOutcome::Solved(sol) => {
                         values += sol.value;
                         priced.push(sol);

@@ -11,7 +11,8 @@
 //! (i, Y, c) (the most violated of the node's splits over several types, else the UAV limit
 //! whose splits have raised the bounds most: pseudo-costs, `pseudo.rs`), with usage u_z of the
 //! most demanding type z and U of the others, splits at t between c - U and u_z: "z uses at
-//! most t" or "the others use at most c - t".
+//! most t" or "the others use at most c - t" (for a load, also "z more than t", a floor the DP
+//! imposes where z senses, so that the children do not overlap).
 //! Every plan lies in one child and the current combination in neither (the second child may
 //! need further splits of its own, over fewer types), so the search is exact and finite.
 //! Incumbents (`plans.rs`, `columns.rs`) come from the nodes, from solving the types one after
@@ -30,7 +31,7 @@ use super::costs::Costs;
 use super::lagrange::Prices;
 use super::memo::{Memo, Recall};
 use super::single::{TypeOutcome, TypeSolution, TypeSolver};
-use super::split::{best_violation, branch, fits, worst_violation, Split};
+use super::split::{best_violation, branch, fits, worst_violation, Floor, Resource, Split};
 use super::Budget;
 use pseudo::{Origin, PseudoCosts};
 use scratch::Scratch;
@@ -61,6 +62,8 @@ struct Node {
     id: u64,
     /// The branching that made the node (none at the root).
     origin: Option<Origin>,
+    /// Loads the types must exceed (from the splits that capped the other types).
+    floors: Vec<Floor>,
     splits: Vec<Split>,
     sols: Vec<TypeSolution>,
     cols: Vec<(usize, usize)>,
@@ -147,15 +150,18 @@ impl Search<'_, '_, '_> {
         }
     }
 
-    /// Solves type z within `splits` (priced by `prices`) below `threshold`.
+    /// Solves type z within `splits` and above `floors` (priced by `prices`) below
+    /// `threshold`.
     fn solve_type(
         &mut self,
         z: usize,
-        splits: &[Split],
+        (splits, floors): (&[Split], &[Floor]),
         prices: Option<&Prices>,
         threshold: f64,
     ) -> TypeOutcome {
-        self.scratch.set(self.costs, splits, z, prices);
+        let own = &self.solvers[z].data.own;
+        self.scratch
+            .set(self.costs, splits, floors, (z, own), prices);
         let caps = self.scratch.caps();
         self.solvers[z].solve(self.costs, caps, threshold, self.budget)
     }
@@ -166,10 +172,13 @@ impl Search<'_, '_, '_> {
         let m = self.solvers.len();
         let mut sols: Vec<TypeSolution> = node.sols.clone();
         for z in 0..m {
-            self.scratch.set(self.costs, &node.splits, z, None);
+            let own = &self.solvers[z].data.own;
+            self.scratch
+                .set(self.costs, &node.splits, &node.floors, (z, own), None);
+            let sc = &self.scratch;
             if sols
                 .get(z)
-                .is_some_and(|s| fits(s, &self.scratch.load, &self.scratch.energy))
+                .is_some_and(|s| fits(s, &sc.load, &sc.energy, &sc.floor))
             {
                 continue;
             }
@@ -179,8 +188,11 @@ impl Search<'_, '_, '_> {
                 .sum();
             let threshold = self.target() - others;
             let recalled = self.memo[z].recall(
-                &self.scratch.load,
-                &self.scratch.energy,
+                (
+                    &self.scratch.load,
+                    &self.scratch.energy,
+                    &self.scratch.floor,
+                ),
                 threshold,
                 &self.pool[z],
             );
@@ -188,7 +200,7 @@ impl Search<'_, '_, '_> {
                 Recall::Optimum(k) => TypeOutcome::Solved(self.pool[z][k].clone()),
                 Recall::NoneBelow => TypeOutcome::NoneBelow,
                 Recall::Unknown => {
-                    let outcome = self.solve_type(z, &node.splits, None, threshold);
+                    let outcome = self.solve_type(z, (&node.splits, &node.floors), None, threshold);
                     let found = match &outcome {
                         TypeOutcome::Solved(sol) => Some(Some(self.pooled(z, sol).0)),
                         TypeOutcome::NoneBelow => Some(None),
@@ -196,12 +208,8 @@ impl Search<'_, '_, '_> {
                     };
                     if let Some(found) = found {
                         // solve_type left the node's caps for z in the scratch.
-                        self.memo[z].remember(
-                            &self.scratch.load,
-                            &self.scratch.energy,
-                            threshold,
-                            found,
-                        );
+                        let sc = &self.scratch;
+                        self.memo[z].remember((&sc.load, &sc.energy, &sc.floor), threshold, found);
                     }
                     outcome
                 }
@@ -268,6 +276,7 @@ pub(super) fn solve(
         bound_j: search.solvers.iter().map(TypeSolver::forest_bound).sum(),
         id: 0,
         origin: None,
+        floors: Vec::new(),
         splits: Vec::new(),
         sols: Vec::new(),
         cols: Vec::new(),
@@ -364,12 +373,24 @@ pub(super) fn solve(
         let first = dives % 2;
         for (k, child) in branch(&refs, split).into_iter().enumerate() {
             let mut splits = node.splits.clone();
+            let mut floors = node.floors.clone();
+            if k == 1 && split.resource == Resource::Load {
+                // The others capped: the type the first child capped exceeds its cap there, so
+                // the children do not overlap.
+                let z = (!child.types & split.types).trailing_zeros() as usize;
+                floors.push(Floor {
+                    z,
+                    uav: split.uav,
+                    bits: split.limit - child.limit,
+                });
+            }
             splits.push(child);
             next_id += 1;
             let child = Node {
                 bound_j: bound,
                 id: next_id,
                 origin: Some(PseudoCosts::origin(&split, k, excess)),
+                floors,
                 splits,
                 sols: plain.clone(),
                 cols: node.cols.clone(),

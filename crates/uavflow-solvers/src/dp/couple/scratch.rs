@@ -6,7 +6,7 @@ use super::super::costs::Costs;
 use super::super::forest::TypeData;
 use super::super::lagrange::Prices;
 use super::super::single::TypeSolver;
-use super::super::split::{Resource, Split};
+use super::super::split::{Floor, Resource, Split};
 use super::super::subset::Caps;
 
 /// The least outflow (packets) of any subtree of type `t` in a fleet of `n`: by induction on
@@ -41,6 +41,8 @@ pub(super) struct Scratch {
     pub(super) reserve_energy: Vec<Vec<f64>>,
     pub(super) load: Vec<f64>,
     pub(super) energy: Vec<f64>,
+    /// Bits the type's load must exceed per UAV (`f64::NEG_INFINITY`: none).
+    pub(super) floor: Vec<f64>,
     pub(super) weight: Vec<f64>,
     pub(super) price: Vec<f64>,
 }
@@ -83,6 +85,7 @@ impl Scratch {
             reserve_energy,
             load: vec![0.0; n],
             energy: vec![0.0; n],
+            floor: vec![f64::NEG_INFINITY; n],
             weight: vec![1.0; n],
             price: vec![0.0; n],
         }
@@ -91,6 +94,7 @@ impl Scratch {
     pub(super) fn caps(&self) -> Caps<'_> {
         Caps {
             load_bits: &self.load,
+            load_floor_bits: &self.floor,
             energy_j: &self.energy,
             energy_weight: &self.weight,
             load_price: &self.price,
@@ -98,14 +102,20 @@ impl Scratch {
     }
 
     /// The caps of type z under `splits`: the UAVs' limits, lowered by every split that
-    /// contains z; and the weights of `prices` (none when `None`).
+    /// contains z; its `floors` where z senses (`own`: its packets per UAV); and the weights of
+    /// `prices` (none when `None`).
     pub(super) fn set(
         &mut self,
         costs: &Costs,
         splits: &[Split],
-        z: usize,
+        floors: &[Floor],
+        (z, own): (usize, &[f64]),
         prices: Option<&Prices>,
     ) {
+        self.floor.iter_mut().for_each(|f| *f = f64::NEG_INFINITY);
+        for f in floors.iter().filter(|f| f.z == z && own[f.uav] > 0.0) {
+            self.floor[f.uav] = self.floor[f.uav].max(f.bits);
+        }
         self.load.iter_mut().for_each(|c| *c = costs.capacity_limit);
         self.energy.copy_from_slice(&costs.battery_limit);
         for (y, (rl, re)) in self
