@@ -44,6 +44,76 @@ impl TypeData {
             sensors: mask,
         }
     }
+
+    /// The least outflow (packets) of any subtree of the type in its fleet of n: by induction on
+    /// the height h, every subtree sends at least F_h, with F_0 the least sensor's own packets (a
+    /// leaf) and F_h = min(F_(h-1) (a relay), gamma (o_min + F_(h-1)) (an aggregating sensor),
+    /// 2 gamma F_(h-1) (an aggregator of two subtrees)); heights stay below n.
+    pub fn least_outflow(&self) -> f64 {
+        let (t, n) = (self, self.own.len());
+        let o_min = t
+            .own
+            .iter()
+            .copied()
+            .filter(|&o| o > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        if !o_min.is_finite() {
+            return 0.0;
+        }
+        let g = t.gamma;
+        let mut f = o_min;
+        for _ in 0..n {
+            f = f.min(g * (o_min + f)).min(2.0 * g * f);
+        }
+        f
+    }
+}
+
+/// Least inflows of a parent, by the number of sensors below it: `any[k]` over one or more
+/// parts covering k sensors, `several[k]` over two or more, packets.
+#[derive(Debug, Clone, Default)]
+pub(super) struct LeastInflow {
+    /// One or more parts.
+    pub any: Vec<f64>,
+    /// Two or more parts.
+    pub several: Vec<f64>,
+}
+
+impl TypeData {
+    /// The least inflows for up to `k_max` sensors. A subtree with k sensors sends at least
+    /// f(k): a leaf sends o (k = 1); a sensor root aggregates its own packets with parts
+    /// covering k - 1 sensors, gamma (o + any[k - 1]); a non-sensor aggregates two or more
+    /// parts, gamma several[k]; a relay passes a subtree's f(k) on. Parts cover sensors
+    /// disjointly: any[j] = min over i <= j of f(i) + any[j - i], several[j] the same with
+    /// i < j (every part holds a sensor: a tree without one has no leaf).
+    pub fn least_inflows(&self, k_max: usize) -> LeastInflow {
+        let o = self
+            .own
+            .iter()
+            .copied()
+            .filter(|&o| o > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        let g = self.gamma;
+        let mut f = vec![f64::INFINITY; k_max + 1];
+        let mut any = vec![f64::INFINITY; k_max + 1];
+        let mut several = vec![f64::INFINITY; k_max + 1];
+        any[0] = 0.0;
+        if !o.is_finite() {
+            return LeastInflow { any, several };
+        }
+        for k in 1..=k_max {
+            several[k] = (1..k)
+                .map(|i| f[i] + any[k - i])
+                .fold(f64::INFINITY, f64::min);
+            f[k] = if k == 1 {
+                o
+            } else {
+                (g * (o + any[k - 1])).min(g * several[k])
+            };
+            any[k] = several[k].min(f[k]);
+        }
+        LeastInflow { any, several }
+    }
 }
 
 /// Per-UAV load and energy of one forest of one type.
@@ -129,5 +199,43 @@ impl ForestCost {
         let linked = parent.iter().filter(|&&p| p != NO_LINK).count();
         self.total_j = self.energy_j.iter().sum();
         done == linked
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn least_outflow_by_hand() {
+        // Sensors send 5 packets. gamma = 0.6: an aggregating sensor sends at least
+        // 0.6 * (5 + 5) = 6 and an aggregator of two subtrees 2 * 0.6 * 5 = 6, both above a
+        // leaf's 5, so 5 at every height.
+        let t = TypeData::new(10, 0b1011, 5.0, 0.6);
+        assert!((t.least_outflow() - 5.0).abs() < 1e-12);
+        // gamma = 0.4: two subtrees of 5 aggregate to 0.8 * 5 = 4 (below 0.4 * (5 + 5) = 4 too),
+        // and every further height multiplies by 0.8 (0.8 f < 0.4 (5 + f) while f < 5): with 3
+        // UAVs, 5 * 0.8^3 = 2.56.
+        let t = TypeData::new(3, 0b111, 5.0, 0.4);
+        assert!((t.least_outflow() - 2.56).abs() < 1e-12);
+        // No sensor: nothing flows.
+        assert_eq!(TypeData::new(3, 0, 5.0, 0.4).least_outflow(), 0.0);
+    }
+
+    #[test]
+    fn least_inflows_by_hand() {
+        // 5 packets, gamma 0.6. f(1) = 5; f(2) = 0.6 (5 + 5) = 6 (a sensor over a leaf, or a
+        // non-sensor over two leaves); any(2) = min(6, 5 + 5) = 6, several(2) = 10.
+        // f(3) = min(0.6 (5 + 6), 0.6 several(3)) with several(3) = min(f1 + any2, f2 + any1)
+        // = 11: 6.6; any(3) = 6.6.
+        let t = TypeData::new(4, 0b1111, 5.0, 0.6);
+        let l = t.least_inflows(3);
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert!(close(l.any[1], 5.0) && l.several[1].is_infinite());
+        assert!(close(l.any[2], 6.0) && close(l.several[2], 10.0));
+        assert!(close(l.several[3], 11.0) && close(l.any[3], 6.6));
+        // gamma 1 (no reduction): k sensors send 5 k whatever the structure.
+        let l = TypeData::new(4, 0b1111, 5.0, 1.0).least_inflows(4);
+        assert!((1..=4).all(|k| close(l.any[k], 5.0 * k as f64)));
     }
 }

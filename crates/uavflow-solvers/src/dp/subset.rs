@@ -35,7 +35,7 @@ mod hang;
 
 use super::bound::Bounds;
 use super::costs::{Costs, NO_LINK};
-use super::forest::TypeData;
+use super::forest::{LeastInflow, TypeData};
 use super::front::Point;
 use super::Budget;
 
@@ -166,6 +166,52 @@ struct Run<'a> {
     sensor_bits: u32,
     /// 2^(tracked bits).
     full: usize,
+    /// Least inflow of a parent by the number of sensors below it, packets.
+    least_in: &'a LeastInflow,
+}
+
+/// What a parent can take in: no tree of parent p within its load and energy caps has an
+/// inflow above a limit, and a hang state only gains inflow as parts join it, so states that
+/// would pass it are dropped when they are built.
+#[derive(Debug, Clone, Copy)]
+struct Intake {
+    /// Most packets the parent's trees can receive (infinite for the base).
+    max_packets: f64,
+}
+
+impl Intake {
+    /// The intake of parent p (n = the base, which takes anything): the inflow x at which its
+    /// tree's own checks in `tree_over` fail. As an aggregator (a sensor aggregates whenever
+    /// it has children) its load is L (x + gamma (o + x)) and its energy eps_s o + eps_p (o +
+    /// x) + eps_r x; a non-sensor may relay one child instead, load 2 L x, energy eps_r x.
+    fn of(run: &Run<'_>, p: usize) -> Intake {
+        let (costs, t) = (run.costs, run.t);
+        if p == costs.n {
+            return Intake {
+                max_packets: f64::INFINITY,
+            };
+        }
+        let o = t.own[p];
+        let (load, energy) = (run.caps.load_bits[p], run.caps.energy_j[p]);
+        let (bits, g) = (costs.packet_bits, t.gamma);
+        let (rx, proc) = (costs.receive_pp, costs.process_pp);
+        let aggregator = ((load / bits - g * o) / (1.0 + g))
+            .min((energy - costs.sense_pp * o - proc * o) / (proc + rx));
+        let relay = if o > 0.0 {
+            f64::NEG_INFINITY
+        } else {
+            (load / (2.0 * bits)).min(energy / rx)
+        };
+        Intake {
+            max_packets: aggregator.max(relay),
+        }
+    }
+
+    /// Whether no tree of the parent can take an inflow of `x` packets (with a relative slack
+    /// of 1e-12 against rounding: a state kept in doubt is checked again by its tree).
+    fn refuses(&self, x: f64) -> bool {
+        x > self.max_packets + 1e-12 * self.max_packets.abs().max(1.0)
+    }
 }
 
 /// Arenas and slot tables of the DP, reused from run to run (no allocation once warm).
@@ -195,6 +241,8 @@ pub(super) struct SubsetDp {
     attach_cands: Vec<AttachEntry>,
     hang_fronts: [Vec<HangEntry>; 3],
     closure: closure::Scratch,
+    /// Least inflows of the type last given to [`SubsetDp::compute_bounds`].
+    least_in: LeastInflow,
     best: Option<(f64, u32)>,
     uses: Vec<u8>,
     /// Entries created over all runs (the search-node count reported in the statistics).
@@ -211,6 +259,7 @@ impl SubsetDp {
     /// Computes the bounds of type `t`; needed before [`SubsetDp::run`] on that type.
     pub fn compute_bounds(&mut self, costs: &Costs, t: &TypeData) {
         self.bounds.compute(costs, t);
+        self.least_in = t.least_inflows(t.sensors.count_ones() as usize);
     }
 
     /// Least energy (J) the sensors outside the tracked-bit set `set` still need.
@@ -290,6 +339,8 @@ impl SubsetDp {
             self.hang_slot[p * full] = 0;
             self.touched_hang.push((p * full) as u32);
         }
+        // Taken out of self while the run borrows it (put back below).
+        let least_in = std::mem::take(&mut self.least_in);
         let run = Run {
             costs,
             t,
@@ -298,6 +349,7 @@ impl SubsetDp {
             thr: threshold + 1e-12 * threshold.abs(),
             sensor_bits,
             full,
+            least_in: &least_in,
         };
         for set in 1..full as u32 {
             for wi in 0..self.untracked.len() {
@@ -322,9 +374,11 @@ impl SubsetDp {
             // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
             let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;
             if budget.tick_many(units) {
+                self.least_in = least_in;
                 return RunOutcome::Stopped;
             }
         }
+        self.least_in = least_in;
         self.entries += (self.trees.len() + self.attach.len() + self.hang.len()) as u64;
         match self.best {
             Some((e, _)) => RunOutcome::Found(e),

@@ -3,33 +3,10 @@
 //! weights of the prices.
 
 use super::super::costs::Costs;
-use super::super::forest::TypeData;
 use super::super::lagrange::Prices;
 use super::super::single::TypeSolver;
 use super::super::split::{Floor, Resource, Split};
 use super::super::subset::Caps;
-
-/// The least outflow (packets) of any subtree of type `t` in a fleet of `n`: by induction on
-/// the height h, every subtree sends at least F_h, with F_0 the least sensor's own packets (a
-/// leaf) and F_h = min(F_(h-1) (a relay), gamma (o_min + F_(h-1)) (an aggregating sensor),
-/// 2 gamma F_(h-1) (an aggregator of two subtrees)); heights stay below n.
-pub(super) fn least_outflow(t: &TypeData, n: usize) -> f64 {
-    let o_min = t
-        .own
-        .iter()
-        .copied()
-        .filter(|&o| o > 0.0)
-        .fold(f64::INFINITY, f64::min);
-    if !o_min.is_finite() {
-        return 0.0;
-    }
-    let g = t.gamma;
-    let mut f = o_min;
-    for _ in 0..n {
-        f = f.min(g * (o_min + f)).min(2.0 * g * f);
-    }
-    f
-}
 
 /// Per-type caps and weights, rebuilt for every solve.
 pub(super) struct Scratch {
@@ -54,7 +31,7 @@ impl Scratch {
         let mut reserve_energy = Vec::new();
         for s in solvers {
             let t = &s.data;
-            let floor = least_outflow(t, n);
+            let floor = t.least_outflow();
             let mut rl = vec![0.0; n];
             let mut re = vec![0.0; n];
             for i in 0..n {
@@ -154,26 +131,5 @@ impl Scratch {
                 self.price.iter_mut().for_each(|p| *p = 0.0);
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn least_outflow_by_hand() {
-        // Sensors send 5 packets. gamma = 0.6: an aggregating sensor sends at least
-        // 0.6 * (5 + 5) = 6 and an aggregator of two subtrees 2 * 0.6 * 5 = 6, both above a
-        // leaf's 5, so 5 at every height.
-        let t = TypeData::new(10, 0b1011, 5.0, 0.6);
-        assert!((least_outflow(&t, 10) - 5.0).abs() < 1e-12);
-        // gamma = 0.4: two subtrees of 5 aggregate to 0.8 * 5 = 4 (below 0.4 * (5 + 5) = 4 too),
-        // and every further height multiplies by 0.8 (0.8 f < 0.4 (5 + f) while f < 5): with 3
-        // UAVs, 5 * 0.8^3 = 2.56.
-        let t = TypeData::new(3, 0b111, 5.0, 0.4);
-        assert!((least_outflow(&t, 3) - 2.56).abs() < 1e-12);
-        // No sensor: nothing flows.
-        assert_eq!(least_outflow(&TypeData::new(3, 0, 5.0, 0.4), 3), 0.0);
     }
 }

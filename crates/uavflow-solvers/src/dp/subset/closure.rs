@@ -2,7 +2,7 @@
 //! on the same set, so those trees depend on each other and are found by rounds of relaxation)
 //! and then the attach states of the set under every parent.
 
-use super::{AttachEntry, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
+use super::{AttachEntry, Intake, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
 use crate::dp::front::{pareto, Point};
 
 /// A candidate tree of an untracked root: an existing entry, or a relay of a source entry.
@@ -188,6 +188,7 @@ impl SubsetDp {
                 let b = &self.bounds;
                 (b.arrive[p], b.own_agg_lb[p] + self.rest(set | pbit))
             };
+            let intake = Intake::of(run, p);
             self.attach_cands.clear();
             for &(u, ti) in &s.entries {
                 let u = usize::from(u);
@@ -195,6 +196,9 @@ impl SubsetDp {
                     continue;
                 }
                 let e = self.trees[ti as usize];
+                if intake.refuses(e.out) {
+                    continue;
+                }
                 let send = costs.tx(u, p) * e.out;
                 let cost = e.cost + caps.energy_weight[u] * send;
                 if e.local + send > caps.energy_j[u] || cost + e.out * per_packet + fixed > run.thr

@@ -2,7 +2,7 @@
 //! part with the set's lowest bit) plus the hang state of the rest; and the answers, the hang
 //! states of the base that cover every sensor.
 
-use super::{HangEntry, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
+use super::{HangEntry, Intake, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
 use crate::dp::front::insert;
 
 impl SubsetDp {
@@ -28,6 +28,17 @@ impl SubsetDp {
             (b.own_agg_lb[p], b.arrive[p], many, pbit)
         };
         let fixed = own_fixed + self.rest(set | pbit);
+        let intake = Intake::of(run, p);
+        // The parts below cover the set's sensors (an untracked parent takes two or more).
+        let k = (set & run.sensor_bits).count_ones() as usize;
+        let least = if multi_only {
+            run.least_in.several[k]
+        } else {
+            run.least_in.any[k]
+        };
+        if !base && intake.refuses(least) {
+            return;
+        }
         let low = set & set.wrapping_neg();
         let others = set ^ low;
         let mut fronts = std::mem::take(&mut self.hang_fronts);
@@ -52,6 +63,9 @@ impl SubsetDp {
                     let mut push = |cost: f64, inflow: f64, prev_class: u8, prev: u32| {
                         let cost = ae.cost + cost;
                         let inflow = if base { 0.0 } else { ae.out + inflow };
+                        if intake.refuses(inflow) {
+                            return;
+                        }
                         let class = if base || sensor {
                             0
                         } else if prev_class == 0 {
