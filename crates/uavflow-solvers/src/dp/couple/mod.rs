@@ -374,16 +374,7 @@ pub(super) fn solve(
         for (k, child) in branch(&refs, split).into_iter().enumerate() {
             let mut splits = node.splits.clone();
             let mut floors = node.floors.clone();
-            if k == 1 && split.resource == Resource::Load {
-                // The others capped: the type the first child capped exceeds its cap there, so
-                // the children do not overlap.
-                let z = (!child.types & split.types).trailing_zeros() as usize;
-                floors.push(Floor {
-                    z,
-                    uav: split.uav,
-                    bits: split.limit - child.limit,
-                });
-            }
+            floors.extend(floor_of(split, k, child));
             splits.push(child);
             next_id += 1;
             let child = Node {
@@ -410,6 +401,17 @@ pub(super) fn solve(
         return stopped(search.best, &heap, unresolved);
     }
     finished(search.best)
+}
+
+/// The floor of child `k` of `split` (`child` its constraint): the child that caps the other
+/// types of a load split also has the capped type exceed its cap there, so that the children
+/// do not overlap.
+fn floor_of(split: Split, k: usize, child: Split) -> Option<Floor> {
+    (k == 1 && split.resource == Resource::Load).then(|| Floor {
+        z: (!child.types & split.types).trailing_zeros() as usize,
+        uav: split.uav,
+        bits: split.limit - child.limit,
+    })
 }
 
 /// The outcome of a search that closed every node: the incumbent is optimal, or there is no
