@@ -36,7 +36,9 @@ impl Point for RelayCand {
 /// Scratch space of the closure, reused across sets.
 #[derive(Debug, Default)]
 pub(super) struct Scratch {
-    /// `(root, tree index)` of every tree on the current set, sorted by root.
+    /// `(root, tree index)` of every tree on the current set, by increasing outflow (then
+    /// root and index), so that a parent's attach states stop at the first tree it cannot
+    /// take in.
     entries: Vec<(u8, u32)>,
     /// Per untracked UAV (by position in `untracked`): its current front and what is new in it.
     front: Vec<Vec<u32>>,
@@ -165,7 +167,13 @@ impl SubsetDp {
                 s.entries.push((self.untracked[wi], ti));
             }
         }
-        s.entries.sort_unstable();
+        let trees = &self.trees;
+        s.entries.sort_unstable_by(|a, b| {
+            trees[a.1 as usize]
+                .out
+                .total_cmp(&trees[b.1 as usize].out)
+                .then(a.cmp(b))
+        });
         s.sources = sources;
         self.closure = s;
     }
@@ -197,7 +205,8 @@ impl SubsetDp {
                 }
                 let e = self.trees[ti as usize];
                 if intake.refuses(e.out) {
-                    continue;
+                    // Every later tree sends at least as much.
+                    break;
                 }
                 let send = costs.tx(u, p) * e.out;
                 let cost = e.cost + caps.energy_weight[u] * send;

@@ -39,6 +39,8 @@ impl SubsetDp {
         if !base && intake.refuses(least) {
             return;
         }
+        // When even two parts are too much, only the set as one part (the first submask).
+        let one_part = !base && intake.refuses(run.least_in.several[k]);
         let low = set & set.wrapping_neg();
         let others = set ^ low;
         let mut fronts = std::mem::take(&mut self.hang_fronts);
@@ -58,8 +60,13 @@ impl SubsetDp {
                 } else {
                     NONE
                 };
+                // The rest's parts send at least their least inflow.
+                let rest_least = run.least_in.any[(rest & run.sensor_bits).count_ones() as usize];
                 for a in a_range.indices() {
                     let ae = self.attach[a as usize];
+                    if !base && intake.refuses(ae.out + rest_least) {
+                        continue;
+                    }
                     let mut push = |cost: f64, inflow: f64, prev_class: u8, prev: u32| {
                         let cost = ae.cost + cost;
                         let inflow = if base { 0.0 } else { ae.out + inflow };
@@ -101,7 +108,7 @@ impl SubsetDp {
                     }
                 }
             }
-            if sub == 0 {
+            if sub == 0 || one_part {
                 break;
             }
             sub = (sub - 1) & others;
