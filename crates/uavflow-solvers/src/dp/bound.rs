@@ -11,7 +11,7 @@
 //! own * (eps_s L + min(reach, eps_p L + gamma reach)) (leaf, or aggregator of its own data).
 
 use super::costs::Costs;
-use super::forest::TypeData;
+use super::forest::{LeastInflow, TypeData};
 
 /// The bounds of one data type.
 #[derive(Debug, Clone, Default)]
@@ -24,6 +24,8 @@ pub(super) struct Bounds {
     pub own_lb: Vec<f64>,
     /// Same as `own_lb`, but for a sensor that has a child (so it aggregates), J.
     pub own_agg_lb: Vec<f64>,
+    /// Least inflow of a parent by the number of sensors below it, packets.
+    pub least_in: LeastInflow,
     walk: Vec<f64>,
 }
 
@@ -88,6 +90,7 @@ impl Bounds {
             self.own_lb.push(o * (costs.sense_pp + c.min(proc + g * c)));
             self.own_agg_lb.push(o * (costs.sense_pp + proc + g * c));
         }
+        self.least_in = t.least_inflows(t.sensors.count_ones() as usize);
     }
 }
 

@@ -50,22 +50,25 @@ impl TypeData {
     /// leaf) and F_h = min(F_(h-1) (a relay), gamma (o_min + F_(h-1)) (an aggregating sensor),
     /// 2 gamma F_(h-1) (an aggregator of two subtrees)); heights stay below n.
     pub fn least_outflow(&self) -> f64 {
-        let (t, n) = (self, self.own.len());
-        let o_min = t
-            .own
-            .iter()
-            .copied()
-            .filter(|&o| o > 0.0)
-            .fold(f64::INFINITY, f64::min);
+        let o_min = self.least_own();
         if !o_min.is_finite() {
             return 0.0;
         }
-        let g = t.gamma;
+        let g = self.gamma;
         let mut f = o_min;
-        for _ in 0..n {
+        for _ in 0..self.own.len() {
             f = f.min(g * (o_min + f)).min(2.0 * g * f);
         }
         f
+    }
+
+    /// The fewest packets any sensor of the type senses (infinite without a sensor).
+    fn least_own(&self) -> f64 {
+        self.own
+            .iter()
+            .copied()
+            .filter(|&o| o > 0.0)
+            .fold(f64::INFINITY, f64::min)
     }
 }
 
@@ -87,12 +90,7 @@ impl TypeData {
     /// disjointly: any[j] = min over i <= j of f(i) + any[j - i], several[j] the same with
     /// i < j (every part holds a sensor: a tree without one has no leaf).
     pub fn least_inflows(&self, k_max: usize) -> LeastInflow {
-        let o = self
-            .own
-            .iter()
-            .copied()
-            .filter(|&o| o > 0.0)
-            .fold(f64::INFINITY, f64::min);
+        let o = self.least_own();
         let g = self.gamma;
         let mut f = vec![f64::INFINITY; k_max + 1];
         let mut any = vec![f64::INFINITY; k_max + 1];

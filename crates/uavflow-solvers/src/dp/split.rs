@@ -40,6 +40,24 @@ pub(super) struct Floor {
     pub bits: f64,
 }
 
+impl Floor {
+    /// The negation of the first child of a load split, "type z at most t" (`capped`, over one
+    /// type): z puts more than t there. `None` for an energy split (a UAV's energy is known
+    /// only once its parent is, so the DP takes no energy floor).
+    pub fn above(capped: Split) -> Option<Floor> {
+        debug_assert_eq!(
+            capped.types.count_ones(),
+            1,
+            "a split's first child caps one type"
+        );
+        (capped.resource == Resource::Load).then(|| Floor {
+            z: capped.types.trailing_zeros() as usize,
+            uav: capped.uav,
+            bits: capped.limit,
+        })
+    }
+}
+
 /// Whether a forest respects the caps and puts more than `floor` (bit) on every UAV's load.
 pub(super) fn fits(sol: &TypeSolution, load: &[f64], energy: &[f64], floor: &[f64]) -> bool {
     (0..load.len()).all(|i| {
@@ -199,6 +217,15 @@ mod tests {
         assert!((first.limit - 5.7).abs() < 1e-12, "{}", first.limit);
         assert_eq!(second.types, 0b10);
         assert!((second.limit - 4.3).abs() < 1e-12, "{}", second.limit);
+        // The second child also has type 0 above 5.7 bit there; an energy split has no floor.
+        let f = Floor::above(first).unwrap();
+        assert_eq!((f.z, f.uav), (0, 0));
+        assert!((f.bits - 5.7).abs() < 1e-12, "{}", f.bits);
+        let energy = Split {
+            resource: Resource::Energy,
+            ..first
+        };
+        assert!(Floor::above(energy).is_none());
     }
 
     #[test]

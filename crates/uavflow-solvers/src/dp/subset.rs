@@ -35,7 +35,7 @@ mod hang;
 
 use super::bound::Bounds;
 use super::costs::{Costs, NO_LINK};
-use super::forest::{LeastInflow, TypeData};
+use super::forest::TypeData;
 use super::front::Point;
 use super::Budget;
 
@@ -166,8 +166,6 @@ struct Run<'a> {
     sensor_bits: u32,
     /// 2^(tracked bits).
     full: usize,
-    /// Least inflow of a parent by the number of sensors below it, packets.
-    least_in: &'a LeastInflow,
 }
 
 /// What a parent can take in: no tree of parent p within its load and energy caps has an
@@ -241,8 +239,8 @@ pub(super) struct SubsetDp {
     attach_cands: Vec<AttachEntry>,
     hang_fronts: [Vec<HangEntry>; 3],
     closure: closure::Scratch,
-    /// Least inflows of the type last given to [`SubsetDp::compute_bounds`].
-    least_in: LeastInflow,
+    /// What each parent can take in under the current run's caps (the base last).
+    intake: Vec<Intake>,
     best: Option<(f64, u32)>,
     uses: Vec<u8>,
     /// Entries created over all runs (the search-node count reported in the statistics).
@@ -259,7 +257,6 @@ impl SubsetDp {
     /// Computes the bounds of type `t`; needed before [`SubsetDp::run`] on that type.
     pub fn compute_bounds(&mut self, costs: &Costs, t: &TypeData) {
         self.bounds.compute(costs, t);
-        self.least_in = t.least_inflows(t.sensors.count_ones() as usize);
     }
 
     /// Least energy (J) the sensors outside the tracked-bit set `set` still need.
@@ -339,8 +336,6 @@ impl SubsetDp {
             self.hang_slot[p * full] = 0;
             self.touched_hang.push((p * full) as u32);
         }
-        // Taken out of self while the run borrows it (put back below).
-        let least_in = std::mem::take(&mut self.least_in);
         let run = Run {
             costs,
             t,
@@ -349,8 +344,9 @@ impl SubsetDp {
             thr: threshold + 1e-12 * threshold.abs(),
             sensor_bits,
             full,
-            least_in: &least_in,
         };
+        self.intake.clear();
+        self.intake.extend((0..=n).map(|p| Intake::of(&run, p)));
         for set in 1..full as u32 {
             for wi in 0..self.untracked.len() {
                 let w = usize::from(self.untracked[wi]);
@@ -374,11 +370,9 @@ impl SubsetDp {
             // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
             let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;
             if budget.tick_many(units) {
-                self.least_in = least_in;
                 return RunOutcome::Stopped;
             }
         }
-        self.least_in = least_in;
         self.entries += (self.trees.len() + self.attach.len() + self.hang.len()) as u64;
         match self.best {
             Some((e, _)) => RunOutcome::Found(e),

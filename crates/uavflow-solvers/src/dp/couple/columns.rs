@@ -39,9 +39,8 @@ impl Search<'_, '_, '_> {
         // The node's columns: the inherited ones that fit its caps, and its plain optima.
         let mut active: Vec<(usize, usize)> = Vec::new();
         for (z, plain_z) in plain.iter().enumerate() {
-            let own = &self.solvers[z].data.own;
             self.scratch
-                .set(self.costs, &node.splits, &node.floors, (z, own), None);
+                .set(self.costs, &node.splits, &node.floors, z, None);
             for &(y, k) in &node.cols {
                 let sc = &self.scratch;
                 let fit = fits(&self.pool[y][k], &sc.load, &sc.energy, &sc.floor);

@@ -31,7 +31,7 @@ use super::costs::Costs;
 use super::lagrange::Prices;
 use super::memo::{Memo, Recall};
 use super::single::{TypeOutcome, TypeSolution, TypeSolver};
-use super::split::{best_violation, branch, fits, worst_violation, Floor, Resource, Split};
+use super::split::{best_violation, branch, fits, worst_violation, Floor, Split};
 use super::Budget;
 use pseudo::{Origin, PseudoCosts};
 use scratch::Scratch;
@@ -159,9 +159,7 @@ impl Search<'_, '_, '_> {
         prices: Option<&Prices>,
         threshold: f64,
     ) -> TypeOutcome {
-        let own = &self.solvers[z].data.own;
-        self.scratch
-            .set(self.costs, splits, floors, (z, own), prices);
+        self.scratch.set(self.costs, splits, floors, z, prices);
         let caps = self.scratch.caps();
         self.solvers[z].solve(self.costs, caps, threshold, self.budget)
     }
@@ -172,9 +170,8 @@ impl Search<'_, '_, '_> {
         let m = self.solvers.len();
         let mut sols: Vec<TypeSolution> = node.sols.clone();
         for z in 0..m {
-            let own = &self.solvers[z].data.own;
             self.scratch
-                .set(self.costs, &node.splits, &node.floors, (z, own), None);
+                .set(self.costs, &node.splits, &node.floors, z, None);
             let sc = &self.scratch;
             if sols
                 .get(z)
@@ -371,10 +368,14 @@ pub(super) fn solve(
         let diving = search.best.is_none();
         // Dives alternate which child they follow (they often end in a dead child).
         let first = dives % 2;
-        for (k, child) in branch(&refs, split).into_iter().enumerate() {
+        let children = branch(&refs, split);
+        for (k, child) in children.into_iter().enumerate() {
             let mut splits = node.splits.clone();
             let mut floors = node.floors.clone();
-            floors.extend(floor_of(split, k, child));
+            if k == 1 {
+                // The children do not overlap: the second excludes what the first holds.
+                floors.extend(Floor::above(children[0]));
+            }
             splits.push(child);
             next_id += 1;
             let child = Node {
@@ -401,17 +402,6 @@ pub(super) fn solve(
         return stopped(search.best, &heap, unresolved);
     }
     finished(search.best)
-}
-
-/// The floor of child `k` of `split` (`child` its constraint): the child that caps the other
-/// types of a load split also has the capped type exceed its cap there, so that the children
-/// do not overlap.
-fn floor_of(split: Split, k: usize, child: Split) -> Option<Floor> {
-    (k == 1 && split.resource == Resource::Load).then(|| Floor {
-        z: (!child.types & split.types).trailing_zeros() as usize,
-        uav: split.uav,
-        bits: split.limit - child.limit,
-    })
 }
 
 /// The outcome of a search that closed every node: the incumbent is optimal, or there is no

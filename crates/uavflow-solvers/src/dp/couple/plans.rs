@@ -29,8 +29,7 @@ impl Search<'_, '_, '_> {
                     }
                 }
             }
-            let own = &self.solvers[z].data.own;
-            self.scratch.set(self.costs, &[], &[], (z, own), None);
+            self.scratch.set(self.costs, &[], &[], z, None);
             self.scratch.load.copy_from_slice(&load);
             self.scratch.energy.copy_from_slice(&energy);
             let caps = self.scratch.caps();
@@ -69,8 +68,7 @@ impl Search<'_, '_, '_> {
             let mut used_energy = vec![0.0; n];
             let mut sols: Vec<Option<TypeSolution>> = vec![None; m];
             for (k, &z) in order.iter().enumerate() {
-                let own = &self.solvers[z].data.own;
-                self.scratch.set(self.costs, &[], &[], (z, own), prices);
+                self.scratch.set(self.costs, &[], &[], z, prices);
                 for &y in &order[..k] {
                     for i in 0..n {
                         // Solved types count with what they use, not with their reserve.

@@ -16,6 +16,8 @@ pub(super) struct Scratch {
     /// caps at i are lowered by it.
     pub(super) reserve_load: Vec<Vec<f64>>,
     pub(super) reserve_energy: Vec<Vec<f64>>,
+    /// Bit i set when UAV i senses type z, per type (floors are imposed there only).
+    sensors: Vec<u32>,
     pub(super) load: Vec<f64>,
     pub(super) energy: Vec<f64>,
     /// Bits the type's load must exceed per UAV (`f64::NEG_INFINITY`: none).
@@ -60,6 +62,7 @@ impl Scratch {
         Scratch {
             reserve_load,
             reserve_energy,
+            sensors: solvers.iter().map(|s| s.data.sensors).collect(),
             load: vec![0.0; n],
             energy: vec![0.0; n],
             floor: vec![f64::NEG_INFINITY; n],
@@ -79,18 +82,21 @@ impl Scratch {
     }
 
     /// The caps of type z under `splits`: the UAVs' limits, lowered by every split that
-    /// contains z; its `floors` where z senses (`own`: its packets per UAV); and the weights of
-    /// `prices` (none when `None`).
+    /// contains z; its `floors` where z senses; and the weights of `prices` (none when `None`).
     pub(super) fn set(
         &mut self,
         costs: &Costs,
         splits: &[Split],
         floors: &[Floor],
-        (z, own): (usize, &[f64]),
+        z: usize,
         prices: Option<&Prices>,
     ) {
         self.floor.iter_mut().for_each(|f| *f = f64::NEG_INFINITY);
-        for f in floors.iter().filter(|f| f.z == z && own[f.uav] > 0.0) {
+        let sensors = self.sensors[z];
+        for f in floors
+            .iter()
+            .filter(|f| f.z == z && sensors >> f.uav & 1 == 1)
+        {
             self.floor[f.uav] = self.floor[f.uav].max(f.bits);
         }
         self.load.iter_mut().for_each(|c| *c = costs.capacity_limit);

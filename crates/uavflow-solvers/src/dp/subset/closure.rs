@@ -2,7 +2,7 @@
 //! on the same set, so those trees depend on each other and are found by rounds of relaxation)
 //! and then the attach states of the set under every parent.
 
-use super::{AttachEntry, Intake, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
+use super::{AttachEntry, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
 use crate::dp::front::{pareto, Point};
 
 /// A candidate tree of an untracked root: an existing entry, or a relay of a source entry.
@@ -196,7 +196,7 @@ impl SubsetDp {
                 let b = &self.bounds;
                 (b.arrive[p], b.own_agg_lb[p] + self.rest(set | pbit))
             };
-            let intake = Intake::of(run, p);
+            let intake = self.intake[p];
             self.attach_cands.clear();
             for &(u, ti) in &s.entries {
                 let u = usize::from(u);

@@ -2,7 +2,7 @@
 //! part with the set's lowest bit) plus the hang state of the rest; and the answers, the hang
 //! states of the base that cover every sensor.
 
-use super::{HangEntry, Intake, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
+use super::{HangEntry, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
 use crate::dp::front::insert;
 
 impl SubsetDp {
@@ -28,19 +28,20 @@ impl SubsetDp {
             (b.own_agg_lb[p], b.arrive[p], many, pbit)
         };
         let fixed = own_fixed + self.rest(set | pbit);
-        let intake = Intake::of(run, p);
+        // The base takes anything (its intake is unlimited).
+        let intake = self.intake[p];
+        let least = &self.bounds.least_in;
         // The parts below cover the set's sensors (an untracked parent takes two or more).
         let k = (set & run.sensor_bits).count_ones() as usize;
-        let least = if multi_only {
-            run.least_in.several[k]
+        if intake.refuses(if multi_only {
+            least.several[k]
         } else {
-            run.least_in.any[k]
-        };
-        if !base && intake.refuses(least) {
+            least.any[k]
+        }) {
             return;
         }
         // When even two parts are too much, only the set as one part (the first submask).
-        let one_part = !base && intake.refuses(run.least_in.several[k]);
+        let one_part = intake.refuses(least.several[k]);
         let low = set & set.wrapping_neg();
         let others = set ^ low;
         let mut fronts = std::mem::take(&mut self.hang_fronts);
@@ -61,10 +62,11 @@ impl SubsetDp {
                     NONE
                 };
                 // The rest's parts send at least their least inflow.
-                let rest_least = run.least_in.any[(rest & run.sensor_bits).count_ones() as usize];
+                let rest_k = (rest & run.sensor_bits).count_ones() as usize;
+                let rest_least = self.bounds.least_in.any[rest_k];
                 for a in a_range.indices() {
                     let ae = self.attach[a as usize];
-                    if !base && intake.refuses(ae.out + rest_least) {
+                    if intake.refuses(ae.out + rest_least) {
                         continue;
                     }
                     let mut push = |cost: f64, inflow: f64, prev_class: u8, prev: u32| {
