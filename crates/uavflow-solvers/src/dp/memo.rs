@@ -10,6 +10,10 @@ use super::single::TypeSolution;
 /// One remembered solve: the caps (load bit, energy J per UAV) and what it found.
 #[derive(Debug)]
 struct Entry {
+    /// Which caps lie below the reference (bit i: load of UAV i, bit 32 + i: its energy).
+    tight: u64,
+    /// Which UAVs carry a floor (bit i).
+    floored: u32,
     load: Vec<f64>,
     energy: Vec<f64>,
     /// Bits the load had to exceed per UAV.
@@ -35,6 +39,10 @@ pub(super) enum Recall {
 #[derive(Debug, Default)]
 pub(super) struct Memo {
     entries: VecDeque<Entry>,
+    /// The type's caps before any split (load bit, energy J per UAV): an entry tight where a
+    /// query is not (below the reference where the query is at or above it) cannot hold it,
+    /// which a mask test says before any comparison of values.
+    reference: (Vec<f64>, Vec<f64>),
 }
 
 /// Most entries kept per type (a scan costs about 2n comparisons per entry).
@@ -45,6 +53,33 @@ fn within(a: &[f64], b: &[f64]) -> bool {
 }
 
 impl Memo {
+    /// An empty memo whose caps are compared with the reference (`load`, `energy`) first.
+    pub fn new(load: &[f64], energy: &[f64]) -> Memo {
+        Memo {
+            entries: VecDeque::new(),
+            reference: (load.to_vec(), energy.to_vec()),
+        }
+    }
+
+    /// The tight and floored masks of caps (`load`, `energy`) and `floor`.
+    fn masks(&self, load: &[f64], energy: &[f64], floor: &[f64]) -> (u64, u32) {
+        let (rl, re) = (&self.reference.0, &self.reference.1);
+        let mut tight = 0u64;
+        let mut floored = 0u32;
+        for i in 0..load.len() {
+            if rl.get(i).is_some_and(|&r| load[i] < r) {
+                tight |= 1 << i;
+            }
+            if re.get(i).is_some_and(|&r| energy[i] < r) {
+                tight |= 1 << (32 + i);
+            }
+            if floor[i] > f64::NEG_INFINITY {
+                floored |= 1 << i;
+            }
+        }
+        (tight, floored)
+    }
+
     /// What is known of the solve within caps (`load`, `energy`) and above `floor` below
     /// `threshold`; `pool` holds the forests the entries refer to.
     pub fn recall(
@@ -53,7 +88,11 @@ impl Memo {
         threshold: f64,
         pool: &[TypeSolution],
     ) -> Recall {
+        let (tight, floored) = self.masks(load, energy, floor);
         for e in self.entries.iter().rev() {
+            if e.tight & !tight != 0 || e.floored & !floored != 0 {
+                continue;
+            }
             if !(within(load, &e.load) && within(energy, &e.energy) && within(&e.floor, floor)) {
                 continue;
             }
@@ -91,7 +130,10 @@ impl Memo {
         if self.entries.len() >= CAPACITY {
             self.entries.pop_front();
         }
+        let (tight, floored) = self.masks(load, energy, floor);
         self.entries.push_back(Entry {
+            tight,
+            floored,
             load: load.to_vec(),
             energy: energy.to_vec(),
             floor: floor.to_vec(),
@@ -163,6 +205,40 @@ mod tests {
         );
         assert_eq!(
             memo.recall((&[12.0], &[5.0], &NONE), 2.5, &[]),
+            Recall::Unknown
+        );
+    }
+
+    #[test]
+    fn the_mask_test_keeps_every_answer() {
+        // Reference caps 10 bit, 5 J. A solve within 6 (below the reference) found a forest
+        // using 4: it holds for caps 5 (tight too), and says nothing of caps 10 (looser).
+        let pool = [forest(4.0, 1.0)];
+        let mut memo = Memo::new(&[10.0], &[5.0]);
+        memo.remember((&[6.0], &[5.0], &NONE), f64::INFINITY, Some(0));
+        assert_eq!(
+            memo.recall((&[5.0], &[5.0], &NONE), 2.0, &pool),
+            Recall::Optimum(0)
+        );
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &NONE), 2.0, &pool),
+            Recall::Unknown
+        );
+        // A solve at the reference holds for tighter caps, with or without a floor; a solve
+        // above a floor holds only for queries with one.
+        memo.remember((&[10.0], &[5.0], &NONE), 0.5, None);
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &[1.0]), 0.4, &pool),
+            Recall::NoneBelow
+        );
+        let mut memo = Memo::new(&[10.0], &[5.0]);
+        memo.remember((&[10.0], &[5.0], &[1.0]), 0.5, None);
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &[2.0]), 0.4, &[]),
+            Recall::NoneBelow
+        );
+        assert_eq!(
+            memo.recall((&[10.0], &[5.0], &NONE), 0.4, &[]),
             Recall::Unknown
         );
     }

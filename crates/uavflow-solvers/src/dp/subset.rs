@@ -173,7 +173,8 @@ struct Run<'a> {
 /// would pass it are dropped when they are built.
 #[derive(Debug, Clone, Copy)]
 struct Intake {
-    /// Most packets the parent's trees can receive (infinite for the base).
+    /// Most packets the parent's trees can receive (infinite for the base), with a relative
+    /// slack of 1e-12 against rounding (a state kept in doubt is checked again by its tree).
     max_packets: f64,
 }
 
@@ -200,15 +201,16 @@ impl Intake {
         } else {
             (load / (2.0 * bits)).min(energy / rx)
         };
+        let max = aggregator.max(relay);
         Intake {
-            max_packets: aggregator.max(relay),
+            max_packets: max + 1e-12 * max.abs().max(1.0),
         }
     }
 
-    /// Whether no tree of the parent can take an inflow of `x` packets (with a relative slack
-    /// of 1e-12 against rounding: a state kept in doubt is checked again by its tree).
+    /// Whether no tree of the parent can take an inflow of `x` packets.
+    #[inline]
     fn refuses(&self, x: f64) -> bool {
-        x > self.max_packets + 1e-12 * self.max_packets.abs().max(1.0)
+        x > self.max_packets
     }
 }
 
@@ -236,7 +238,6 @@ pub(super) struct SubsetDp {
     /// Trees on the current set: `(root, range)`.
     set_trees: Vec<(u8, Range)>,
     tree_cands: Vec<TreeEntry>,
-    attach_cands: Vec<AttachEntry>,
     hang_fronts: [Vec<HangEntry>; 3],
     closure: closure::Scratch,
     /// What each parent can take in under the current run's caps (the base last).
@@ -460,6 +461,13 @@ impl SubsetDp {
         let (weight, price) = (caps.energy_weight[v], caps.load_price[v]);
         let rest = self.rest(set);
         let reach = self.bounds.reach[v];
+        // A sensor's hang entries (one class), or an untracked root's (several parts only),
+        // come by increasing inflow, so by increasing outflow: without a third coordinate
+        // the front is built as they come (as in `attach_set`), otherwise sorted after.
+        let extra = !sensor && ecap.is_finite();
+        let in_order = !extra && (sensor || self.uav_bit[v] == NO_BIT);
+        let start = self.trees.len();
+        let mut last_cost = f64::INFINITY;
         self.tree_cands.clear();
         for h in self.ranges[slot as usize].indices() {
             let he = self.hang[h as usize];
@@ -477,21 +485,35 @@ impl SubsetDp {
             {
                 continue;
             }
-            self.tree_cands.push(TreeEntry {
+            let entry = TreeEntry {
                 cost,
                 out,
                 local,
                 from: h,
-            });
+            };
+            if !in_order {
+                self.tree_cands.push(entry);
+                continue;
+            }
+            if cost >= last_cost {
+                continue;
+            }
+            if self.trees.len() > start && self.trees[self.trees.len() - 1].out == out {
+                self.trees.pop();
+            }
+            last_cost = cost;
+            self.trees.push(entry);
         }
-        let kept = super::front::pareto(&mut self.tree_cands, !sensor && ecap.is_finite());
-        if kept > 0 {
-            let start = self.trees.len() as u32;
+        if !in_order {
+            let kept = super::front::pareto(&mut self.tree_cands, extra);
             self.trees.extend_from_slice(&self.tree_cands[..kept]);
+        }
+        let kept = self.trees.len() - start;
+        if kept > 0 {
             self.set_trees.push((
                 v as u8,
                 Range {
-                    start,
+                    start: start as u32,
                     len: kept as u32,
                 },
             ));

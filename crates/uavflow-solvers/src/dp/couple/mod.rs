@@ -248,7 +248,13 @@ pub(super) fn solve(
     nodes: &mut u64,
 ) -> Coupled {
     let solvers_len = solvers.len();
-    let scratch = Scratch::new(costs, solvers);
+    let mut scratch = Scratch::new(costs, solvers);
+    let memo = (0..solvers_len)
+        .map(|z| {
+            scratch.set(costs, &[], &[], z, None);
+            Memo::new(&scratch.load, &scratch.energy)
+        })
+        .collect();
     let mut search = Search {
         costs,
         solvers,
@@ -257,7 +263,7 @@ pub(super) fn solve(
         best: None,
         pool: vec![Vec::new(); solvers_len],
         index: vec![HashMap::new(); solvers_len],
-        memo: (0..solvers_len).map(|_| Memo::default()).collect(),
+        memo,
     };
     // A quick incumbent before any exact work when that work may be long, and a bound that
     // holds before any DP finishes.

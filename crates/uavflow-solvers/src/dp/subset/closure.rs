@@ -197,7 +197,11 @@ impl SubsetDp {
                 (b.arrive[p], b.own_agg_lb[p] + self.rest(set | pbit))
             };
             let intake = self.intake[p];
-            self.attach_cands.clear();
+            // Trees come by increasing outflow, so the front (increasing outflow, decreasing
+            // cost) is built as they come: a tree costing at least the last kept one is beaten
+            // by it, one with the same outflow and a lower cost replaces it.
+            let start = self.attach.len();
+            let mut last_cost = f64::INFINITY;
             for &(u, ti) in &s.entries {
                 let u = usize::from(u);
                 if u == p {
@@ -210,18 +214,24 @@ impl SubsetDp {
                 }
                 let send = costs.tx(u, p) * e.out;
                 let cost = e.cost + caps.energy_weight[u] * send;
-                if e.local + send > caps.energy_j[u] || cost + e.out * per_packet + fixed > run.thr
+                if cost >= last_cost
+                    || e.local + send > caps.energy_j[u]
+                    || cost + e.out * per_packet + fixed > run.thr
                 {
                     continue;
                 }
-                self.attach_cands.push(AttachEntry {
+                if self.attach.len() > start && self.attach[self.attach.len() - 1].out == e.out {
+                    self.attach.pop();
+                }
+                last_cost = cost;
+                self.attach.push(AttachEntry {
                     cost,
                     out: e.out,
                     tree: ti,
                     root: u as u8,
                 });
             }
-            let kept = pareto(&mut self.attach_cands, false);
+            let kept = self.attach.len() - start;
             if kept == 0 {
                 continue;
             }
@@ -229,10 +239,9 @@ impl SubsetDp {
             self.attach_slot[k] = self.ranges.len() as u32;
             self.touched_attach.push(k as u32);
             self.ranges.push(Range {
-                start: self.attach.len() as u32,
+                start: start as u32,
                 len: kept as u32,
             });
-            self.attach.extend_from_slice(&self.attach_cands[..kept]);
         }
         self.closure = s;
     }

@@ -16,18 +16,6 @@ impl SubsetDp {
         let base = p == n;
         let untracked = !base && self.uav_bit[p] == NO_BIT;
         let sensor = !base && t.own[p] > 0.0;
-        // The parent's completion: its own data (if a sensor) plus a per-packet cost of its
-        // inflow, by class after the new child; and the sensors outside the set and the parent.
-        let (own_fixed, per_one, per_many, pbit) = if base {
-            (0.0, 0.0, 0.0, 0u32)
-        } else {
-            let b = &self.bounds;
-            let many = costs.receive_pp + costs.process_pp + t.gamma * b.reach[p];
-            let bit = self.uav_bit[p];
-            let pbit = if bit == NO_BIT { 0 } else { 1u32 << bit };
-            (b.own_agg_lb[p], b.arrive[p], many, pbit)
-        };
-        let fixed = own_fixed + self.rest(set | pbit);
         // The base takes anything (its intake is unlimited).
         let intake = self.intake[p];
         let least = &self.bounds.least_in;
@@ -40,6 +28,18 @@ impl SubsetDp {
         }) {
             return;
         }
+        // The parent's completion: its own data (if a sensor) plus a per-packet cost of its
+        // inflow, by class after the new child; and the sensors outside the set and the parent.
+        let (own_fixed, per_one, per_many, pbit) = if base {
+            (0.0, 0.0, 0.0, 0u32)
+        } else {
+            let b = &self.bounds;
+            let many = costs.receive_pp + costs.process_pp + t.gamma * b.reach[p];
+            let bit = self.uav_bit[p];
+            let pbit = if bit == NO_BIT { 0 } else { 1u32 << bit };
+            (b.own_agg_lb[p], b.arrive[p], many, pbit)
+        };
+        let fixed = own_fixed + self.rest(set | pbit);
         // When even two parts are too much, only the set as one part (the first submask).
         let one_part = intake.refuses(least.several[k]);
         let low = set & set.wrapping_neg();
@@ -64,16 +64,23 @@ impl SubsetDp {
                 // The rest's parts send at least their least inflow.
                 let rest_k = (rest & run.sensor_bits).count_ones() as usize;
                 let rest_least = self.bounds.least_in.any[rest_k];
-                for a in a_range.indices() {
+                // Attach entries come by increasing outflow and decreasing cost; under the
+                // base every state has inflow 0, so only the cheapest (the last) can count.
+                let mut attach = a_range.indices();
+                if base {
+                    attach.start = attach.end - 1;
+                }
+                for a in attach {
                     let ae = self.attach[a as usize];
                     if intake.refuses(ae.out + rest_least) {
-                        continue;
+                        break; // every later entry sends more
                     }
+                    // Returns false when the parent refuses the inflow.
                     let mut push = |cost: f64, inflow: f64, prev_class: u8, prev: u32| {
                         let cost = ae.cost + cost;
                         let inflow = if base { 0.0 } else { ae.out + inflow };
                         if intake.refuses(inflow) {
-                            return;
+                            return false;
                         }
                         let class = if base || sensor {
                             0
@@ -95,17 +102,24 @@ impl SubsetDp {
                                 },
                             );
                         }
+                        true
                     };
                     if h_slot != NONE {
+                        // A sensor's (and the base's) hang entries are one class, by increasing
+                        // inflow: the first refused ends them.
                         for h in self.ranges[h_slot as usize].indices() {
                             let he = self.hang[h as usize];
-                            push(he.cost, he.inflow, he.class, h);
+                            if !push(he.cost, he.inflow, he.class, h) && sensor {
+                                break;
+                            }
                         }
                     }
                     if single != NONE {
                         for s in self.ranges[single as usize].indices() {
                             let se = self.attach[s as usize];
-                            push(se.cost, se.out, 1, SINGLE | s);
+                            if !push(se.cost, se.out, 1, SINGLE | s) {
+                                break; // attach entries come by increasing outflow
+                            }
                         }
                     }
                 }
