@@ -348,15 +348,41 @@ impl SubsetDp {
         };
         self.intake.clear();
         self.intake.extend((0..=n).map(|p| Intake::of(&run, p)));
-        for set in 1..full as u32 {
+        // The scratch of the per-set steps, out of `self` for the whole run.
+        let mut closure = std::mem::take(&mut self.closure);
+        let mut fronts = std::mem::take(&mut self.hang_fronts);
+        let finished = self.build_sets(&run, &mut closure, &mut fronts, budget);
+        self.closure = closure;
+        self.hang_fronts = fronts;
+        if !finished {
+            return RunOutcome::Stopped;
+        }
+        self.entries += (self.trees.len() + self.attach.len() + self.hang.len()) as u64;
+        match self.best {
+            Some((e, _)) => RunOutcome::Found(e),
+            None => RunOutcome::NoneBelow,
+        }
+    }
+
+    /// Builds the states of every set in increasing order of the mask; false when the budget
+    /// ran out.
+    fn build_sets(
+        &mut self,
+        run: &Run<'_>,
+        closure: &mut closure::Scratch,
+        fronts: &mut [Vec<HangEntry>; 3],
+        budget: &mut Budget<'_>,
+    ) -> bool {
+        let n = run.costs.n;
+        for set in 1..run.full as u32 {
             for wi in 0..self.untracked.len() {
                 let w = usize::from(self.untracked[wi]);
-                self.build_hang(&run, set, w, true);
+                self.build_hang(run, set, w, true, fronts);
             }
-            self.build_trees(&run, set);
+            self.build_trees(run, set);
             if !self.set_trees.is_empty() {
-                self.close(&run, set);
-                self.attach_set(&run, set);
+                self.close(run, set, closure);
+                self.attach_set(run, set, closure);
             }
             for p in 0..=n {
                 let bit = if p < n { self.uav_bit[p] } else { NO_BIT };
@@ -366,19 +392,15 @@ impl SubsetDp {
                 if bit != NO_BIT && set >> bit & 1 == 1 {
                     continue;
                 }
-                self.build_hang(&run, set, p, false);
+                self.build_hang(run, set, p, false, fronts);
             }
             // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
             let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;
             if budget.tick_many(units) {
-                return RunOutcome::Stopped;
+                return false;
             }
         }
-        self.entries += (self.trees.len() + self.attach.len() + self.hang.len()) as u64;
-        match self.best {
-            Some((e, _)) => RunOutcome::Found(e),
-            None => RunOutcome::NoneBelow,
-        }
+        true
     }
 
     /// The rest-bound tables over the two halves of the tracked bits.

@@ -51,10 +51,9 @@ pub(super) struct Scratch {
 impl SubsetDp {
     /// Fills `closure.entries` with every tree on `set`: those of `set_trees`, with the
     /// untracked roots' fronts extended by relays (chains of up to one relay per untracked UAV).
-    pub(super) fn close(&mut self, run: &Run<'_>, set: u32) {
+    pub(super) fn close(&mut self, run: &Run<'_>, set: u32, s: &mut Scratch) {
         let (costs, caps) = (run.costs, run.caps);
         let w_count = self.untracked.len();
-        let mut s = std::mem::take(&mut self.closure);
         s.front.resize_with(w_count, Vec::new);
         s.fresh.resize_with(w_count, Vec::new);
         s.next_fresh.resize_with(w_count, Vec::new);
@@ -175,14 +174,12 @@ impl SubsetDp {
                 .then(a.cmp(b))
         });
         s.sources = sources;
-        self.closure = s;
     }
 
     /// The attach states of `set` under every parent, from `closure.entries`.
-    pub(super) fn attach_set(&mut self, run: &Run<'_>, set: u32) {
+    pub(super) fn attach_set(&mut self, run: &Run<'_>, set: u32, s: &Scratch) {
         let (costs, caps) = (run.costs, run.caps);
         let n = costs.n;
-        let s = std::mem::take(&mut self.closure);
         for p in 0..=n {
             let bit = if p < n { self.uav_bit[p] } else { NO_BIT };
             if bit != NO_BIT && set >> bit & 1 == 1 {
@@ -243,6 +240,5 @@ impl SubsetDp {
                 len: kept as u32,
             });
         }
-        self.closure = s;
     }
 }

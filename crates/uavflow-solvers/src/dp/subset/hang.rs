@@ -9,7 +9,14 @@ impl SubsetDp {
     /// Builds the hang state of `set` under parent `p` (n = the base). With `multi_only` (an
     /// untracked parent) only partitions into two or more parts: its one-part states are its
     /// attach states, read directly where needed.
-    pub(super) fn build_hang(&mut self, run: &Run<'_>, set: u32, p: usize, multi_only: bool) {
+    pub(super) fn build_hang(
+        &mut self,
+        run: &Run<'_>,
+        set: u32,
+        p: usize,
+        multi_only: bool,
+        fronts: &mut [Vec<HangEntry>; 3],
+    ) {
         let (costs, t) = (run.costs, run.t);
         let n = costs.n;
         let full = run.full;
@@ -44,7 +51,6 @@ impl SubsetDp {
         let one_part = intake.refuses(least.several[k]);
         let low = set & set.wrapping_neg();
         let others = set ^ low;
-        let mut fronts = std::mem::take(&mut self.hang_fronts);
         fronts.iter_mut().for_each(Vec::clear);
         let mut sub = others;
         loop {
@@ -130,9 +136,8 @@ impl SubsetDp {
             sub = (sub - 1) & others;
         }
         if fronts.iter().any(|f| !f.is_empty()) {
-            self.store_hang(run, set, p, &fronts);
+            self.store_hang(run, set, p, fronts);
         }
-        self.hang_fronts = fronts;
     }
 
     /// Stores the fronts of each class as the hang state of (p, set), or as an answer when p
