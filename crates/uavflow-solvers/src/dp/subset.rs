@@ -242,6 +242,10 @@ pub(super) struct SubsetDp {
     closure: closure::Scratch,
     /// What each parent can take in under the current run's caps (the base last).
     intake: Vec<Intake>,
+    /// Under the base every state has inflow 0, so it is one number: per set, the cheapest
+    /// attach entry and the hang entry, as (cost J, entry index); infinite when there is none.
+    base_attach: Vec<(f64, u32)>,
+    base_hang: Vec<(f64, u32)>,
     best: Option<(f64, u32)>,
     uses: Vec<u8>,
     /// Entries created over all runs (the search-node count reported in the statistics).
@@ -333,6 +337,11 @@ impl SubsetDp {
             start: EMPTY,
             len: 1,
         });
+        self.base_attach.clear();
+        self.base_attach.resize(full, (f64::INFINITY, NONE));
+        self.base_hang.clear();
+        self.base_hang.resize(full, (f64::INFINITY, NONE));
+        self.base_hang[0] = (0.0, EMPTY);
         for p in 0..=n {
             self.hang_slot[p * full] = 0;
             self.touched_hang.push((p * full) as u32);
@@ -392,7 +401,11 @@ impl SubsetDp {
                 if bit != NO_BIT && set >> bit & 1 == 1 {
                     continue;
                 }
-                self.build_hang(run, set, p, false, fronts);
+                if p == n {
+                    self.build_base_hang(run, set);
+                } else {
+                    self.build_hang(run, set, p, false, fronts);
+                }
             }
             // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
             let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;

@@ -239,6 +239,11 @@ impl SubsetDp {
                 start: start as u32,
                 len: kept as u32,
             });
+            if p == n {
+                // The cheapest entry is the last.
+                let last = self.attach.len() - 1;
+                self.base_attach[set as usize] = (self.attach[last].cost, last as u32);
+            }
         }
     }
 }

@@ -140,6 +140,43 @@ impl SubsetDp {
         }
     }
 
+    /// Builds the hang state of `set` under the base: the cheapest split into the part with
+    /// the set's lowest bit (its cheapest attach entry) and the rest (its hang entry), a
+    /// min-plus product over the dense per-set values.
+    pub(super) fn build_base_hang(&mut self, run: &Run<'_>, set: u32) {
+        let low = set & set.wrapping_neg();
+        let others = set ^ low;
+        let (attach, hang) = (&self.base_attach, &self.base_hang);
+        let mut best = f64::INFINITY;
+        let mut best_sub = 0;
+        let mut sub = others;
+        loop {
+            // Submasks in decreasing order; the first of equal costs is kept.
+            let cost = attach[(low | sub) as usize].0 + hang[(others & !sub) as usize].0;
+            if cost < best {
+                best = cost;
+                best_sub = sub;
+            }
+            if sub == 0 {
+                break;
+            }
+            sub = (sub - 1) & others;
+        }
+        if best == f64::INFINITY || best + self.rest(set) > run.thr {
+            return;
+        }
+        let entry = HangEntry {
+            cost: best,
+            inflow: 0.0,
+            class: 0,
+            attach: attach[(low | best_sub) as usize].1,
+            prev: hang[(others & !best_sub) as usize].1,
+        };
+        let start = self.hang.len() as u32;
+        self.hang.push(entry);
+        self.store_range(run, set, run.costs.n, start);
+    }
+
     /// Stores the fronts of each class as the hang state of (p, set), or as an answer when p
     /// is the base and the set covers every sensor.
     fn store_hang(&mut self, run: &Run<'_>, set: u32, p: usize, fronts: &[Vec<HangEntry>; 3]) {
@@ -147,6 +184,12 @@ impl SubsetDp {
         for f in fronts {
             self.hang.extend_from_slice(f);
         }
+        self.store_range(run, set, p, start);
+    }
+
+    /// Stores the hang entries from `start` on as the hang state of (p, set), or as an answer
+    /// when p is the base and the set covers every sensor.
+    fn store_range(&mut self, run: &Run<'_>, set: u32, p: usize, start: u32) {
         let n = run.costs.n;
         if p == n && set & run.sensor_bits == run.sensor_bits {
             // A complete forest: nothing can be added to it (a tree without a sensor has no
@@ -156,6 +199,9 @@ impl SubsetDp {
                 self.best = Some((e, start));
             }
             return;
+        }
+        if p == n {
+            self.base_hang[set as usize] = (self.hang[start as usize].cost, start);
         }
         let len = self.hang.len() as u32 - start;
         let k = p * run.full + set as usize;
