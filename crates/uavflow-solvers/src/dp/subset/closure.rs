@@ -176,23 +176,51 @@ impl SubsetDp {
         s.sources = sources;
     }
 
+    /// The attach state of `set` under the base: its states all have inflow 0, so only the
+    /// cheapest tree with its transmission counts (`base_attach`, read by `build_base_hang`).
+    fn attach_base(&mut self, run: &Run<'_>, set: u32, s: &Scratch) {
+        let (costs, caps) = (run.costs, run.caps);
+        let n = costs.n;
+        let fixed = self.rest(set);
+        let mut best: Option<AttachEntry> = None;
+        for &(u, ti) in &s.entries {
+            let u = usize::from(u);
+            let e = self.trees[ti as usize];
+            let send = costs.tx(u, n) * e.out;
+            let cost = e.cost + caps.energy_weight[u] * send;
+            if best.is_some_and(|b| cost >= b.cost)
+                || e.local + send > caps.energy_j[u]
+                || cost + fixed > run.thr
+            {
+                continue;
+            }
+            best = Some(AttachEntry {
+                cost,
+                out: e.out,
+                tree: ti,
+                root: u as u8,
+            });
+        }
+        if let Some(b) = best {
+            self.base_attach[set as usize] = (b.cost, self.attach.len() as u32);
+            self.attach.push(b);
+        }
+    }
+
     /// The attach states of `set` under every parent, from `closure.entries`.
     pub(super) fn attach_set(&mut self, run: &Run<'_>, set: u32, s: &Scratch) {
         let (costs, caps) = (run.costs, run.caps);
         let n = costs.n;
-        for p in 0..=n {
-            let bit = if p < n { self.uav_bit[p] } else { NO_BIT };
+        self.attach_base(run, set, s);
+        for p in 0..n {
+            let bit = self.uav_bit[p];
             if bit != NO_BIT && set >> bit & 1 == 1 {
                 continue;
             }
             // What the parent still spends on this flow and on its own data, and the rest.
-            let (per_packet, fixed) = if p == n {
-                (0.0, self.rest(set))
-            } else {
-                let pbit = if bit == NO_BIT { 0 } else { 1u32 << bit };
-                let b = &self.bounds;
-                (b.arrive[p], b.own_agg_lb[p] + self.rest(set | pbit))
-            };
+            let pbit = if bit == NO_BIT { 0 } else { 1u32 << bit };
+            let per_packet = self.bounds.arrive[p];
+            let fixed = self.bounds.own_agg_lb[p] + self.rest(set | pbit);
             let intake = self.intake[p];
             // Trees come by increasing outflow, so the front (increasing outflow, decreasing
             // cost) is built as they come: a tree costing at least the last kept one is beaten
@@ -239,11 +267,6 @@ impl SubsetDp {
                 start: start as u32,
                 len: kept as u32,
             });
-            if p == n {
-                // The cheapest entry is the last.
-                let last = self.attach.len() - 1;
-                self.base_attach[set as usize] = (self.attach[last].cost, last as u32);
-            }
         }
     }
 }
