@@ -242,6 +242,9 @@ pub(super) struct SubsetDp {
     closure: closure::Scratch,
     /// What each parent can take in under the current run's caps (the base last).
     intake: Vec<Intake>,
+    /// Most packets each untracked UAV (by position in `untracked`) can relay within its caps
+    /// (load 2 L x, energy eps_r x), with the slack of [`Intake`].
+    relay_max: Vec<f64>,
     /// Under the base every state has inflow 0, so it is one number: per set, the cheapest
     /// attach entry and the hang entry, as (cost J, entry index); infinite when there is none.
     base_attach: Vec<(f64, u32)>,
@@ -357,6 +360,13 @@ impl SubsetDp {
         };
         self.intake.clear();
         self.intake.extend((0..=n).map(|p| Intake::of(&run, p)));
+        self.relay_max.clear();
+        self.relay_max.extend(self.untracked.iter().map(|&w| {
+            let w = usize::from(w);
+            let max = (caps.load_bits[w] / (2.0 * costs.packet_bits))
+                .min(caps.energy_j[w] / costs.receive_pp);
+            max + 1e-12 * max.abs().max(1.0)
+        }));
         // The scratch of the per-set steps, out of `self` for the whole run.
         let mut closure = std::mem::take(&mut self.closure);
         let mut fronts = std::mem::take(&mut self.hang_fronts);

@@ -77,6 +77,14 @@ impl SubsetDp {
             }
         }
         let rest = self.rest(set);
+        // Every tree on the set sends at least the least inflow of its sensors: an untracked
+        // UAV whose caps cannot relay that much relays nothing here.
+        let k = (set & run.sensor_bits).count_ones() as usize;
+        let least = self.bounds.least_in.any[k];
+        let relays = |wi: usize| self.relay_max[wi] >= least;
+        if !(0..w_count).any(relays) {
+            sources.clear();
+        }
         for _round in 0..w_count {
             if sources.is_empty() {
                 break;
@@ -85,6 +93,9 @@ impl SubsetDp {
                 s.next_fresh[wi].clear();
             }
             for wi in 0..w_count {
+                if !relays(wi) {
+                    continue;
+                }
                 let w = usize::from(self.untracked[wi]);
                 let (lcap, ecap) = (caps.load_bits[w], caps.energy_j[w]);
                 let (weight, price) = (caps.energy_weight[w], caps.load_price[w]);
@@ -212,9 +223,12 @@ impl SubsetDp {
         let (costs, caps) = (run.costs, run.caps);
         let n = costs.n;
         self.attach_base(run, set, s);
+        // Every tree on the set sends at least the least inflow of its sensors.
+        let k = (set & run.sensor_bits).count_ones() as usize;
+        let least = self.bounds.least_in.any[k];
         for p in 0..n {
             let bit = self.uav_bit[p];
-            if bit != NO_BIT && set >> bit & 1 == 1 {
+            if (bit != NO_BIT && set >> bit & 1 == 1) || self.intake[p].refuses(least) {
                 continue;
             }
             // What the parent still spends on this flow and on its own data, and the rest.
