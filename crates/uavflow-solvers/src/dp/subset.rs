@@ -394,9 +394,15 @@ impl SubsetDp {
     ) -> bool {
         let n = run.costs.n;
         for set in 1..run.full as u32 {
+            // The parts below a parent cover the set's k sensors: a parent that cannot take
+            // their least inflow (two or more parts for an untracked parent) has no state here.
+            let k = (set & run.sensor_bits).count_ones() as usize;
+            let (any, several) = (self.bounds.least_in.any[k], self.bounds.least_in.several[k]);
             for wi in 0..self.untracked.len() {
                 let w = usize::from(self.untracked[wi]);
-                self.build_hang(run, set, w, true, fronts);
+                if !self.intake[w].refuses(several) {
+                    self.build_hang(run, set, w, true, fronts);
+                }
             }
             self.build_trees(run, set);
             if !self.set_trees.is_empty() {
@@ -413,7 +419,7 @@ impl SubsetDp {
                 }
                 if p == n {
                     self.build_base_hang(run, set);
-                } else {
+                } else if !self.intake[p].refuses(any) {
                     self.build_hang(run, set, p, false, fronts);
                 }
             }
@@ -479,21 +485,25 @@ impl SubsetDp {
             rest &= rest - 1;
             let below = set & !(1 << b);
             if below != 0 {
-                self.tree_over(run, usize::from(self.bit_uav[b as usize]), set, below);
+                let v = usize::from(self.bit_uav[b as usize]);
+                let slot = self.hang_slot[v * run.full + below as usize];
+                if slot != NONE {
+                    self.tree_over(run, v, set, slot);
+                }
             }
         }
         for wi in 0..self.untracked.len() {
             let w = usize::from(self.untracked[wi]);
-            self.tree_over(run, w, set, set);
+            let slot = self.hang_slot[w * run.full + set as usize];
+            if slot != NONE {
+                self.tree_over(run, w, set, slot);
+            }
         }
     }
 
-    /// Adds the tree of root `v` on `set` over its hang state of `below`, if any entry survives.
-    fn tree_over(&mut self, run: &Run<'_>, v: usize, set: u32, below: u32) {
-        let slot = self.hang_slot[v * run.full + below as usize];
-        if slot == NONE {
-            return;
-        }
+    /// Adds the tree of root `v` on `set` over its hang state (range index `slot`) of the set
+    /// below it, if any entry survives.
+    fn tree_over(&mut self, run: &Run<'_>, v: usize, set: u32, slot: u32) {
         let (costs, t, caps) = (run.costs, run.t, run.caps);
         let o = t.own[v];
         let sensor = o > 0.0;

@@ -6,9 +6,10 @@ use super::{HangEntry, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
 use crate::dp::front::insert;
 
 impl SubsetDp {
-    /// Builds the hang state of `set` under parent `p` (n = the base). With `multi_only` (an
-    /// untracked parent) only partitions into two or more parts: its one-part states are its
-    /// attach states, read directly where needed.
+    /// Builds the hang state of `set` under UAV `p` (the base's are `build_base_hang`'s), which
+    /// the caller has checked can take the least inflow of the set's sensors. With
+    /// `multi_only` (an untracked parent) only partitions into two or more parts: its one-part
+    /// states are its attach states, read directly where needed.
     pub(super) fn build_hang(
         &mut self,
         run: &Run<'_>,
@@ -18,35 +19,28 @@ impl SubsetDp {
         fronts: &mut [Vec<HangEntry>; 3],
     ) {
         let (costs, t) = (run.costs, run.t);
-        let n = costs.n;
+        debug_assert!(p < costs.n, "the base's hang states are build_base_hang's");
         let full = run.full;
-        let base = p == n;
-        let untracked = !base && self.uav_bit[p] == NO_BIT;
-        let sensor = !base && t.own[p] > 0.0;
-        // The base takes anything (its intake is unlimited).
+        let untracked = self.uav_bit[p] == NO_BIT;
+        let sensor = t.own[p] > 0.0;
+        // The caller has checked that the parent can take the least inflow of the set's
+        // sensors (`build_sets`).
         let intake = self.intake[p];
         let least = &self.bounds.least_in;
-        // The parts below cover the set's sensors (an untracked parent takes two or more).
         let k = (set & run.sensor_bits).count_ones() as usize;
-        if intake.refuses(if multi_only {
-            least.several[k]
-        } else {
-            least.any[k]
-        }) {
-            return;
-        }
         // The parent's completion: its own data (if a sensor) plus a per-packet cost of its
         // inflow, by class after the new child; and the sensors outside the set and the parent.
-        let (own_fixed, per_one, per_many, pbit) = if base {
-            (0.0, 0.0, 0.0, 0u32)
+        let b = &self.bounds;
+        let (per_one, per_many) = (
+            b.arrive[p],
+            costs.receive_pp + costs.process_pp + t.gamma * b.reach[p],
+        );
+        let pbit = if untracked {
+            0
         } else {
-            let b = &self.bounds;
-            let many = costs.receive_pp + costs.process_pp + t.gamma * b.reach[p];
-            let bit = self.uav_bit[p];
-            let pbit = if bit == NO_BIT { 0 } else { 1u32 << bit };
-            (b.own_agg_lb[p], b.arrive[p], many, pbit)
+            1u32 << self.uav_bit[p]
         };
-        let fixed = own_fixed + self.rest(set | pbit);
+        let fixed = b.own_agg_lb[p] + self.rest(set | pbit);
         // When even two parts are too much, only the set as one part (the first submask).
         let one_part = intake.refuses(least.several[k]);
         let low = set & set.wrapping_neg();
@@ -70,13 +64,8 @@ impl SubsetDp {
                 // The rest's parts send at least their least inflow.
                 let rest_k = (rest & run.sensor_bits).count_ones() as usize;
                 let rest_least = self.bounds.least_in.any[rest_k];
-                // Attach entries come by increasing outflow and decreasing cost; under the
-                // base every state has inflow 0, so only the cheapest (the last) can count.
-                let mut attach = a_range.indices();
-                if base {
-                    attach.start = attach.end - 1;
-                }
-                for a in attach {
+                // Attach entries come by increasing outflow.
+                for a in a_range.indices() {
                     let ae = self.attach[a as usize];
                     if intake.refuses(ae.out + rest_least) {
                         break; // every later entry sends more
@@ -84,11 +73,11 @@ impl SubsetDp {
                     // Returns false when the parent refuses the inflow.
                     let mut push = |cost: f64, inflow: f64, prev_class: u8, prev: u32| {
                         let cost = ae.cost + cost;
-                        let inflow = if base { 0.0 } else { ae.out + inflow };
+                        let inflow = ae.out + inflow;
                         if intake.refuses(inflow) {
                             return false;
                         }
-                        let class = if base || sensor {
+                        let class = if sensor {
                             0
                         } else if prev_class == 0 {
                             1
@@ -111,8 +100,8 @@ impl SubsetDp {
                         true
                     };
                     if h_slot != NONE {
-                        // A sensor's (and the base's) hang entries are one class, by increasing
-                        // inflow: the first refused ends them.
+                        // A sensor's hang entries are one class, by increasing inflow: the
+                        // first refused ends them.
                         for h in self.ranges[h_slot as usize].indices() {
                             let he = self.hang[h as usize];
                             if !push(he.cost, he.inflow, he.class, h) && sensor {
