@@ -223,9 +223,10 @@ impl SubsetDp {
         let (costs, caps) = (run.costs, run.caps);
         let n = costs.n;
         self.attach_base(run, set, s);
-        // Every tree on the set sends at least the least inflow of its sensors.
-        let k = (set & run.sensor_bits).count_ones() as usize;
-        let least = self.bounds.least_in.any[k];
+        // The trees come by increasing outflow: a parent that cannot take the first takes none.
+        let Some(least) = s.entries.first().map(|&(_, ti)| self.trees[ti as usize].out) else {
+            return;
+        };
         for p in 0..n {
             let bit = self.uav_bit[p];
             if (bit != NO_BIT && set >> bit & 1 == 1) || self.intake[p].refuses(least) {
