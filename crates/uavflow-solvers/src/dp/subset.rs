@@ -221,6 +221,8 @@ pub(super) struct SubsetDp {
     bit_uav: Vec<u8>,
     uav_bit: Vec<u8>,
     untracked: Vec<u8>,
+    /// Per UAV, its position in `untracked` ([`NO_BIT`] when tracked).
+    untracked_pos: Vec<u8>,
     rest_lo: Vec<f64>,
     rest_hi: Vec<f64>,
     half: u32,
@@ -291,6 +293,7 @@ impl SubsetDp {
         self.bit_uav.clear();
         self.uav_bit.clear();
         self.untracked.clear();
+        self.untracked_pos.clear();
         let mut sensor_bits = 0u32;
         for i in 0..n {
             if tracked >> i & 1 == 1 {
@@ -298,9 +301,11 @@ impl SubsetDp {
                     sensor_bits |= 1 << self.bit_uav.len();
                 }
                 self.uav_bit.push(self.bit_uav.len() as u8);
+                self.untracked_pos.push(NO_BIT);
                 self.bit_uav.push(i as u8);
             } else {
                 self.uav_bit.push(NO_BIT);
+                self.untracked_pos.push(self.untracked.len() as u8);
                 self.untracked.push(i as u8);
             }
         }

@@ -42,7 +42,6 @@ pub(super) struct Scratch {
     entries: Vec<(u8, u32)>,
     /// Per untracked UAV (by position in `untracked`): its current front and what is new in it.
     front: Vec<Vec<u32>>,
-    fresh: Vec<Vec<u32>>,
     next_fresh: Vec<Vec<u32>>,
     cands: Vec<RelayCand>,
     sources: Vec<(u8, u32)>,
@@ -55,11 +54,9 @@ impl SubsetDp {
         let (costs, caps) = (run.costs, run.caps);
         let w_count = self.untracked.len();
         s.front.resize_with(w_count, Vec::new);
-        s.fresh.resize_with(w_count, Vec::new);
         s.next_fresh.resize_with(w_count, Vec::new);
         for wi in 0..w_count {
             s.front[wi].clear();
-            s.fresh[wi].clear();
         }
         s.entries.clear();
         // Tracked roots are final; an untracked root's several-children trees seed its front.
@@ -67,12 +64,13 @@ impl SubsetDp {
         let mut sources = std::mem::take(&mut s.sources);
         sources.clear();
         for &(owner, range) in &self.set_trees {
-            let wi = self.untracked.iter().position(|&w| w == owner);
+            let wi = self.untracked_pos[usize::from(owner)];
             for ti in range.indices() {
                 sources.push((owner, ti));
-                match wi {
-                    Some(wi) => s.front[wi].push(ti),
-                    None => s.entries.push((owner, ti)),
+                if wi == NO_BIT {
+                    s.entries.push((owner, ti));
+                } else {
+                    s.front[usize::from(wi)].push(ti);
                 }
             }
         }
@@ -224,7 +222,11 @@ impl SubsetDp {
         let n = costs.n;
         self.attach_base(run, set, s);
         // The trees come by increasing outflow: a parent that cannot take the first takes none.
-        let Some(least) = s.entries.first().map(|&(_, ti)| self.trees[ti as usize].out) else {
+        let Some(least) = s
+            .entries
+            .first()
+            .map(|&(_, ti)| self.trees[ti as usize].out)
+        else {
             return;
         };
         for p in 0..n {
