@@ -6,6 +6,7 @@
 use std::collections::VecDeque;
 
 use super::single::TypeSolution;
+use super::split::fits;
 
 /// One remembered solve: the caps (load bit, energy J per UAV) and what it found.
 #[derive(Debug)]
@@ -101,8 +102,7 @@ impl Memo {
                 None => {}
                 Some(k) => {
                     let s = &pool[k];
-                    let above = s.load_bits.iter().zip(floor).all(|(l, f)| l > f);
-                    if within(&s.load_bits, load) && within(&s.uav_energy_j, energy) && above {
+                    if fits(s, load, energy, floor) {
                         return if s.energy_j < threshold {
                             Recall::Optimum(k)
                         } else {

@@ -47,7 +47,7 @@ const EMPTY: u32 = 0;
 const SINGLE: u32 = 1 << 31;
 /// Bit of an untracked UAV.
 const NO_BIT: u8 = u8::MAX;
-/// Most tracked UAVs a run handles (the slot tables hold (n + 1) 2^bits entries each).
+/// Most tracked UAVs a run handles (the slot tables hold n 2^bits entries each).
 pub(super) const MAX_TRACKED: usize = 18;
 
 /// Summary of a subtree without its root's transmission.
@@ -173,8 +173,8 @@ struct Run<'a> {
 /// would pass it are dropped when they are built.
 #[derive(Debug, Clone, Copy)]
 struct Intake {
-    /// Most packets the parent's trees can receive (infinite for the base), with a relative
-    /// slack of 1e-12 against rounding (a state kept in doubt is checked again by its tree).
+    /// Most packets the parent's trees can receive (infinite for the base), with
+    /// [`with_slack`].
     max_packets: f64,
 }
 
@@ -201,9 +201,8 @@ impl Intake {
         } else {
             (load / (2.0 * bits)).min(energy / rx)
         };
-        let max = aggregator.max(relay);
         Intake {
-            max_packets: max + 1e-12 * max.abs().max(1.0),
+            max_packets: with_slack(aggregator.max(relay)),
         }
     }
 
@@ -212,6 +211,12 @@ impl Intake {
     fn refuses(&self, x: f64) -> bool {
         x > self.max_packets
     }
+}
+
+/// A most-packets limit with a relative slack of 1e-12 against rounding (a state kept in doubt
+/// is checked again by its tree).
+fn with_slack(max: f64) -> f64 {
+    max + 1e-12 * max.abs().max(1.0)
 }
 
 /// Arenas and slot tables of the DP, reused from run to run (no allocation once warm).
@@ -229,7 +234,8 @@ pub(super) struct SubsetDp {
     trees: Vec<TreeEntry>,
     attach: Vec<AttachEntry>,
     hang: Vec<HangEntry>,
-    /// `attach_slot[p * full + set]`, `hang_slot[..]`: the state's range index, or NONE.
+    /// `attach_slot[p * full + set]`, `hang_slot[..]` for UAV parents p: the state's range
+    /// index, or NONE.
     attach_slot: Vec<u32>,
     hang_slot: Vec<u32>,
     /// Slots written by the last run (reset at the start of the next one, instead of the whole
@@ -245,7 +251,7 @@ pub(super) struct SubsetDp {
     /// What each parent can take in under the current run's caps (the base last).
     intake: Vec<Intake>,
     /// Most packets each untracked UAV (by position in `untracked`) can relay within its caps
-    /// (load 2 L x, energy eps_r x), with the slack of [`Intake`].
+    /// (load 2 L x, energy eps_r x), with [`with_slack`].
     relay_max: Vec<f64>,
     /// Under the base every state has inflow 0, so it is one number: per set, the cheapest
     /// attach entry and the hang entry, as (cost J, entry index); infinite when there is none.
@@ -318,7 +324,8 @@ impl SubsetDp {
         self.hang.clear();
         self.ranges.clear();
         self.best = None;
-        let size = (n + 1) * full;
+        // UAV parents only: the base's states are `base_attach` and `base_hang`.
+        let size = n * full;
         if self.attach_slot.len() == size {
             for &k in &self.touched_attach {
                 self.attach_slot[k as usize] = NONE;
@@ -350,7 +357,7 @@ impl SubsetDp {
         self.base_hang.clear();
         self.base_hang.resize(full, (f64::INFINITY, NONE));
         self.base_hang[0] = (0.0, EMPTY);
-        for p in 0..=n {
+        for p in 0..n {
             self.hang_slot[p * full] = 0;
             self.touched_hang.push((p * full) as u32);
         }
@@ -368,9 +375,10 @@ impl SubsetDp {
         self.relay_max.clear();
         self.relay_max.extend(self.untracked.iter().map(|&w| {
             let w = usize::from(w);
-            let max = (caps.load_bits[w] / (2.0 * costs.packet_bits))
-                .min(caps.energy_j[w] / costs.receive_pp);
-            max + 1e-12 * max.abs().max(1.0)
+            with_slack(
+                (caps.load_bits[w] / (2.0 * costs.packet_bits))
+                    .min(caps.energy_j[w] / costs.receive_pp),
+            )
         }));
         // The scratch of the per-set steps, out of `self` for the whole run.
         let mut closure = std::mem::take(&mut self.closure);
@@ -414,20 +422,14 @@ impl SubsetDp {
                 self.close(run, set, closure);
                 self.attach_set(run, set, closure);
             }
-            for p in 0..=n {
-                let bit = if p < n { self.uav_bit[p] } else { NO_BIT };
-                if bit == NO_BIT && p < n {
-                    continue; // untracked: several parts above, one part = its attach state
-                }
-                if bit != NO_BIT && set >> bit & 1 == 1 {
-                    continue;
-                }
-                if p == n {
-                    self.build_base_hang(run, set);
-                } else if !self.intake[p].refuses(any) {
+            for p in 0..n {
+                let bit = self.uav_bit[p];
+                // Untracked: several parts above, one part = its attach state.
+                if bit != NO_BIT && set >> bit & 1 == 0 && !self.intake[p].refuses(any) {
                     self.build_hang(run, set, p, false, fronts);
                 }
             }
+            self.build_base_hang(run, set);
             // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
             let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;
             if budget.tick_many(units) {

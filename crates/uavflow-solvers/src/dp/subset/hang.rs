@@ -163,34 +163,22 @@ impl SubsetDp {
         };
         let start = self.hang.len() as u32;
         self.hang.push(entry);
-        self.store_range(run, set, run.costs.n, start);
+        if set & run.sensor_bits == run.sensor_bits {
+            // A complete forest: nothing can be added to it (a tree without a sensor has no
+            // leaf), so it is an answer, not a state.
+            if self.best.is_none_or(|(b, _)| best < b) {
+                self.best = Some((best, start));
+            }
+        } else {
+            self.base_hang[set as usize] = (best, start);
+        }
     }
 
-    /// Stores the fronts of each class as the hang state of (p, set), or as an answer when p
-    /// is the base and the set covers every sensor.
+    /// Stores the fronts of each class as the hang state of (p, set).
     fn store_hang(&mut self, run: &Run<'_>, set: u32, p: usize, fronts: &[Vec<HangEntry>; 3]) {
         let start = self.hang.len() as u32;
         for f in fronts {
             self.hang.extend_from_slice(f);
-        }
-        self.store_range(run, set, p, start);
-    }
-
-    /// Stores the hang entries from `start` on as the hang state of (p, set), or as an answer
-    /// when p is the base and the set covers every sensor.
-    fn store_range(&mut self, run: &Run<'_>, set: u32, p: usize, start: u32) {
-        let n = run.costs.n;
-        if p == n && set & run.sensor_bits == run.sensor_bits {
-            // A complete forest: nothing can be added to it (a tree without a sensor has no
-            // leaf), so it is an answer, not a state.
-            let e = self.hang[start as usize].cost;
-            if self.best.is_none_or(|(b, _)| e < b) {
-                self.best = Some((e, start));
-            }
-            return;
-        }
-        if p == n {
-            self.base_hang[set as usize] = (self.hang[start as usize].cost, start);
         }
         let len = self.hang.len() as u32 - start;
         let k = p * run.full + set as usize;
