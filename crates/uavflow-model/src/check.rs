@@ -52,6 +52,12 @@ pub enum Constraint {
     Battery,
     /// Every sensed packet reaches the base station (the project's fix of defect 1; no cycles).
     Delivery,
+    /// The end position is where constant speed and heading take the UAV (uavdyn).
+    Dynamics,
+    /// Speed within [v_min, v_max] (yawcons).
+    Speed,
+    /// Every pair of UAVs between r_safe and r_c apart at the end positions (colcons).
+    Separation,
 }
 
 impl Constraint {
@@ -72,6 +78,9 @@ impl Constraint {
             Constraint::Bandwidth => "(bw)",
             Constraint::Battery => "(eupdate)",
             Constraint::Delivery => "(delivery)",
+            Constraint::Dynamics => "(uavdyn)",
+            Constraint::Speed => "(yawcons)",
+            Constraint::Separation => "(colcons)",
         }
     }
 }

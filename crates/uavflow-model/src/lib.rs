@@ -35,6 +35,7 @@ mod diagnose;
 mod energy;
 mod error;
 mod flow;
+mod motion;
 mod plan;
 mod radio;
 mod scenario;
@@ -48,6 +49,9 @@ pub use diagnose::infeasibility_reason;
 pub use energy::UavEnergy;
 pub use error::SnapshotError;
 pub use flow::TypeFlows;
+pub use motion::{
+    Decision, InfoBase, Interval, Motion, MotionLimits, MotionProblem, Target, INFO_CLIP_M,
+};
 pub use plan::{Link, Plan, Roles, Routing};
 pub use radio::Radio;
 pub use scenario::{DataType, Node, Problem, Sensing, SensorChoice, Uav};

@@ -16,8 +16,10 @@ mod error;
 mod greedy;
 #[cfg(feature = "highs")]
 pub mod highs;
+mod interval;
 #[cfg(any(feature = "highs", feature = "clarabel"))]
 mod milp_point;
+pub mod motion;
 mod options;
 pub mod report;
 mod solution;
@@ -27,6 +29,7 @@ mod test_support;
 
 pub use backend::Backend;
 pub use error::{BackendError, SolveError};
+pub use interval::{solve_interval, IntervalSolution};
 pub use options::SolveOptions;
 pub use solution::{CheckedPlan, Solution, SolveStats, Status};
 pub use solver::Solver;
