@@ -6,8 +6,18 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+use uavflow_mapping::MappingConfig;
+use uavflow_sim::config::{from_path, from_toml};
 use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
-use uavflow_sim::{MappingRun, StopReason};
+use uavflow_sim::{RunSettings, StopReason};
+
+/// The shape of a mapping mission file, read back with the runner's parsers.
+#[derive(Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct MappingRun {
+    run: RunSettings,
+    mapping: MappingConfig,
+}
 
 fn uavflow(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_uavflow"))
@@ -45,7 +55,7 @@ fn print_config_shows_the_papers_setting_as_a_file_to_edit() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let printed = text(&out.stdout);
     assert_eq!(
-        MappingRun::from_toml(&printed).unwrap(),
+        from_toml::<MappingRun>(&printed).unwrap(),
         MappingRun::default()
     );
     for needle in [
@@ -69,7 +79,7 @@ fn print_config_reflects_the_given_file() {
         file.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let run = MappingRun::from_toml(&text(&out.stdout)).unwrap();
+    let run = from_toml::<MappingRun>(&text(&out.stdout)).unwrap();
     assert_eq!(run.mapping.overlap_factor, 0.9);
 }
 
@@ -115,8 +125,8 @@ fn a_short_mission_writes_trace_summary_and_figures() {
         assert!(s.contains("<svg"), "{svg}");
     }
     // The configuration of the run is kept next to its trace and reads back the same.
-    let kept = MappingRun::from_path(&out_dir.join("config.toml")).unwrap();
-    assert_eq!(kept, MappingRun::from_toml(SMALL_TOML).unwrap());
+    let kept = from_path::<MappingRun>(&out_dir.join("config.toml")).unwrap();
+    assert_eq!(kept, from_toml::<MappingRun>(SMALL_TOML).unwrap());
 }
 
 #[test]

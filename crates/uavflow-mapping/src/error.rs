@@ -1,6 +1,8 @@
 //! Errors of the mapping application: invalid configuration values and intervals the model
 //! refuses.
 
+use std::path::PathBuf;
+
 use thiserror::Error;
 use uavflow_model::SnapshotError;
 
@@ -28,6 +30,14 @@ pub enum MappingError {
     /// configuration); the inner error names the snapshot field.
     #[error("the interval is not a valid problem: {0}")]
     Problem(#[from] SnapshotError),
+    /// A figure could not be drawn.
+    #[error("{}: cannot draw the figure: {message}", .path.display())]
+    Figure {
+        /// The SVG file.
+        path: PathBuf,
+        /// The plotting library's message.
+        message: String,
+    },
 }
 
 impl MappingError {
@@ -44,7 +54,7 @@ impl MappingError {
         match self {
             MappingError::Invalid { field, .. } => Some(field),
             MappingError::Problem(e) => Some(e.field()),
-            MappingError::NeverFinishes { .. } => None,
+            MappingError::NeverFinishes { .. } | MappingError::Figure { .. } => None,
         }
     }
 }

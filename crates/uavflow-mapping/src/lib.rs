@@ -1,4 +1,4 @@
-//! The area-mapping application of uavflow (paper section "Area mapping"): a fleet surveys the
+//! The area-mapping mission of uavflow (paper section "Area mapping"): a fleet surveys the
 //! rectangle [0, T] x [0, W] along lawn-mower lanes, and at the start of every decision interval
 //! the overlap of the UAVs' footprints fixes the data types and sensors c_0iz (sensorAss) of the
 //! interval's [`Problem`](uavflow_model::Problem).
@@ -10,13 +10,14 @@
 //! - [`kinematics`]: unicycle at constant speed with a turn-rate limit, integrated exactly.
 //! - [`overlap`] and [`sensing`]: data types from maximal cliques of the overlap graph, or the
 //!   paper's stipulated chain / all-overlap cases; gamma = zeta or 1 - zeta ([`GammaRule`]).
-//! - [`Mission`]: the state between intervals; [`Mission::problem`] builds the interval,
-//!   [`Mission::advance`] flies it. The mission never solves anything: the simulation runner
-//!   (`uavflow-sim`) does, with any solver.
+//! - [`Survey`]: the state between intervals; [`Survey::problem`] builds the interval,
+//!   [`Survey::advance`] flies it. It implements [`uavflow_mission::Mission`], so the simulation
+//!   runner (`uavflow-sim`) flies it with any solver; the survey never solves anything.
+//! - [`figures`]: the vector field of the paper's figure, as SVG.
 //!
 //! ```
-//! use uavflow_mapping::{MappingConfig, Mission};
-//! let mut mission = Mission::new(MappingConfig::default())?;
+//! use uavflow_mapping::{MappingConfig, Survey};
+//! let mut mission = Survey::new(MappingConfig::default())?;
 //! // The paper's setting: 31 lanes 100 m apart, UAVs at the bottom of lanes 1-3.
 //! assert_eq!(mission.lanes().lanes().len(), 31);
 //! let problem = mission.problem(&[])?.expect("the mission has just started");
@@ -28,7 +29,9 @@
 //! ```
 
 mod config;
+mod documented;
 mod error;
+pub mod figures;
 pub mod guidance;
 pub mod kinematics;
 pub mod lanes;
@@ -36,10 +39,11 @@ mod mission;
 pub mod overlap;
 mod radio;
 pub mod sensing;
+mod survey;
 
 pub use config::{
     GammaRule, GuidanceConfig, MappingConfig, Region, TypeRule, MAX_FLIGHT_S, MAX_LANES, MAX_UAVS,
 };
 pub use error::MappingError;
-pub use mission::Mission;
 pub use radio::{RadioConfig, PAPER_RADIO};
+pub use survey::Survey;

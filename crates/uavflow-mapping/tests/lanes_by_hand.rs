@@ -7,7 +7,7 @@
 //! upwards on their 1st, 3rd, 5th, ... lane and downwards on the 2nd, 4th, ...
 
 use uavflow_mapping::lanes::{lane_count, LanePlan, Leg};
-use uavflow_mapping::{MappingConfig, Mission};
+use uavflow_mapping::{MappingConfig, Survey};
 
 #[test]
 fn papers_region_has_31_lanes_100_m_apart() {
@@ -73,14 +73,14 @@ fn lane_counts_for_the_papers_overlap_factors() {
             overlap_factor: zeta,
             ..MappingConfig::default()
         };
-        let mission = Mission::new(config).unwrap();
+        let mission = Survey::new(config).unwrap();
         assert_eq!(mission.lanes().lanes().len(), lanes, "zeta {zeta}");
     }
 }
 
 #[test]
 fn the_fleet_starts_at_the_bottom_of_lanes_one_to_three_heading_up() {
-    let mission = Mission::new(MappingConfig::default()).unwrap();
+    let mission = Survey::new(MappingConfig::default()).unwrap();
     for i in 0..3 {
         let u = mission.uav(i).unwrap();
         assert_eq!(u.position, [100.0 * i as f64, 0.0]);

@@ -3,12 +3,12 @@
 //! switch (a 300 m transit and two turns), holds it within 0.1 m from 30 s after arriving, and
 //! stays near the region; every interval's problem has the paper's constants.
 
-use uavflow_mapping::{MappingConfig, Mission, TypeRule};
+use uavflow_mapping::{MappingConfig, Survey, TypeRule};
 
 #[test]
 fn the_fleet_flies_its_lanes_in_order_and_holds_them() {
     let config = MappingConfig::default();
-    let mut mission = Mission::new(config.clone()).unwrap();
+    let mut mission = Survey::new(config.clone()).unwrap();
     let n = config.uavs;
     let mut seen: Vec<Vec<usize>> = vec![Vec::new(); n];
     // Intervals each UAV has spent on its current lane, and since it arrived on it.
@@ -65,7 +65,7 @@ fn the_fleet_flies_its_lanes_in_order_and_holds_them() {
 
 #[test]
 fn finished_uavs_sense_nothing_and_the_others_keep_their_types() {
-    let mut mission = Mission::new(MappingConfig::default()).unwrap();
+    let mut mission = Survey::new(MappingConfig::default()).unwrap();
     let mut saw_partial = false;
     while let Some(problem) = mission.problem(&[]).unwrap() {
         let surveying: Vec<usize> = (0..3).filter(|&i| mission.is_surveying(i)).collect();
@@ -93,7 +93,7 @@ fn the_stipulated_rule_follows_zeta_and_the_clique_rule_follows_geometry() {
             data_types: rule,
             ..MappingConfig::default()
         };
-        Mission::new(config)
+        Survey::new(config)
             .unwrap()
             .problem(&[])
             .unwrap()

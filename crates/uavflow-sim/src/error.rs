@@ -1,31 +1,45 @@
-//! Errors of the simulation layer: one enum for runs, one for configuration files, one for the
-//! applications' own failures.
+//! Errors of the simulation layer: one enum for runs, one for configuration files. A mission's
+//! own error arrives boxed ([`uavflow_mission::MissionError`]) and is carried unchanged.
 
 use std::path::PathBuf;
 
 use thiserror::Error;
-use uavflow_mapping::MappingError;
+use uavflow_mission::MissionError;
 use uavflow_model::Violation;
 use uavflow_solvers::SolveError;
-
-/// An application could not state an interval or advance its state.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum ApplicationError {
-    /// The mapping application failed.
-    #[error(transparent)]
-    Mapping(#[from] MappingError),
-}
 
 /// Why a run ended with an error rather than a [`crate::StopReason`].
 #[derive(Debug, Error)]
 pub enum SimError {
-    /// The application failed at interval `interval`.
-    #[error("interval {interval}: the application failed: {source}")]
-    Application {
+    /// The mission failed at interval `interval`.
+    #[error("interval {interval}: the mission failed: {source}")]
+    Mission {
         /// The decision interval k (0-based).
         interval: usize,
-        /// The application's error.
-        source: ApplicationError,
+        /// The mission's own error.
+        source: MissionError,
+    },
+    /// The mission stated a motion interval but declared fixed positions
+    /// (`Mission::decides_motion` is false), so the trace has no motion columns for it.
+    #[error(
+        "interval {interval}: the mission stated a motion interval but declares fixed positions \
+         (Mission::decides_motion returns false)"
+    )]
+    MotionUndeclared {
+        /// The decision interval k (0-based).
+        interval: usize,
+    },
+    /// The mission's record of an interval does not have the columns it declared.
+    #[error(
+        "interval {interval}: the mission declared the columns [{declared}] but recorded [{got}]"
+    )]
+    ColumnsMismatch {
+        /// The decision interval k (0-based).
+        interval: usize,
+        /// Declared column names, comma separated.
+        declared: String,
+        /// Recorded names, comma separated.
+        got: String,
     },
     /// The solver returned an error (not an answer) at interval `interval`.
     #[error("interval {interval}: {source}")]
@@ -45,8 +59,8 @@ pub enum SimError {
         /// What the checker found.
         violations: Vec<Violation>,
     },
-    /// The application changed the fleet size during the mission.
-    #[error("interval {interval}: the application stated {got} UAVs, the mission has {expected}")]
+    /// The mission changed the fleet size during the mission.
+    #[error("interval {interval}: the mission stated {got} UAVs, the mission has {expected}")]
     FleetChanged {
         /// The decision interval k (0-based).
         interval: usize,

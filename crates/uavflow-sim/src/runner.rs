@@ -1,32 +1,35 @@
 //! The mission runner: the time loop around a [`Solver`] that solves one interval at a time.
 //!
-//! Every interval k the runner asks the [`Application`] for the problem at the current state
-//! (with the remaining batteries), solves it with the `&dyn Solver` it was given, re-checks the
-//! plan with `uavflow_model::evaluate`, evaluates the baseline plan at the same state, applies
-//! the plan (e_i(k+1) = e_i(k) - E_i; the application advances the positions), and reports the
-//! interval's [`TraceRow`] to every [`Observer`]. It stops when the application says the
-//! mission is complete, when an interval cannot be flown (a battery would go below zero, the
-//! interval is infeasible, a solver limit gave no plan), at the interval limit, or when the stop
-//! flag is raised; the flag is checked between intervals, so the interval in progress is always
-//! finished and recorded. The runner is deterministic: nothing but the measured solve times
-//! depends on the machine or the clock.
+//! Every interval k the runner asks the [`Mission`] for the interval at the current state (with
+//! the remaining batteries), solves it with the `&dyn Solver` it was given (a motion interval
+//! through [`uavflow_solvers::solve_interval`], which hands its fixed-position subproblems to
+//! that solver), re-checks the decision with the model's checker (motion constraints, then the
+//! plan at the end positions), evaluates the baseline plan at the same positions, applies the
+//! decision (e_i(k+1) = e_i(k) - E_i; the mission advances its own state and returns its trace
+//! columns), and reports the interval's [`TraceRow`] to every [`Observer`]. It stops when the
+//! mission says it is complete, when an interval cannot be flown (a battery would go below
+//! zero, the interval is infeasible, a solver limit gave no plan), at the interval limit, or
+//! when the stop flag is raised; the flag is checked between intervals, so the interval in
+//! progress is always finished and recorded. The runner is deterministic: nothing but the
+//! measured solve times depends on the machine or the clock.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
-use uavflow_model::{baseline_plan, evaluate, Problem, Uav};
-use uavflow_solvers::{SolveOptions, Solver, Status};
+use uavflow_mission::{Mission, Step};
+use uavflow_model::{
+    baseline_plan, evaluate, Decision, Evaluation, Interval, MotionProblem, Problem, Uav, Violation,
+};
+use uavflow_solvers::{solve_interval, SolveOptions, Solver, Status};
 
-use crate::application::Application;
 use crate::error::SimError;
-use crate::observer::{Observer, RunInfo};
-use crate::summary::{StopReason, Summary};
-use crate::trace::{IntervalRecord, TraceRow};
+use crate::observer::Observer;
+use crate::record::{IntervalRecord, RunInfo, StopReason, Summary, TraceRow};
 
 /// Settings of a run.
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
-    /// Seed handed to [`Application::start`].
+    /// Seed handed to [`Mission::start`].
     pub seed: u64,
     /// Stop after this many intervals (`None`: run to the mission's end).
     pub max_intervals: Option<usize>,
@@ -43,20 +46,100 @@ pub struct Outcome {
     pub summary: Summary,
 }
 
-/// A run being set up: application, solver, options, stop flag and observers.
+/// A run being set up: mission, solver, options, stop flag and observers.
 pub struct Runner<'a> {
-    app: &'a mut dyn Application,
+    mission: &'a mut dyn Mission,
     solver: &'a dyn Solver,
     options: RunOptions,
     stop: Option<Arc<AtomicBool>>,
     observers: Vec<&'a mut dyn Observer>,
 }
 
+/// The model's re-check of a decision: the problem it was checked against (end positions for a
+/// motion interval) and the evaluation, or the violations.
+fn check(
+    interval: &Interval,
+    decision: &Decision,
+) -> Result<(Problem, Evaluation), Vec<Violation>> {
+    match (interval, &decision.motion) {
+        (Interval::Fixed(p), None) => {
+            let e = evaluate(p, &decision.plan);
+            if e.is_feasible() {
+                Ok((p.clone(), e))
+            } else {
+                Err(e.violations)
+            }
+        }
+        (Interval::Moving(m), Some(motion)) => {
+            let violations = m.check_motion(motion);
+            if !violations.is_empty() {
+                return Err(violations);
+            }
+            let ends: Vec<[f64; 2]> = motion.iter().map(|x| x.end_position).collect();
+            let at = m.at(&ends).map_err(|e| {
+                vec![Violation {
+                    constraint: uavflow_model::Constraint::Dynamics,
+                    uav: None,
+                    data_type: None,
+                    amount: f64::INFINITY,
+                    unit: "",
+                    message: format!("the end positions are not a valid interval: {e}"),
+                }]
+            })?;
+            let e = evaluate(&at, &decision.plan);
+            if e.is_feasible() {
+                Ok((at, e))
+            } else {
+                Err(e.violations)
+            }
+        }
+        (_, motion) => Err(vec![Violation {
+            constraint: uavflow_model::Constraint::PlanShape,
+            uav: None,
+            data_type: None,
+            amount: 1.0,
+            unit: "",
+            message: if motion.is_some() {
+                "a motion was returned for an interval with fixed positions".into()
+            } else {
+                "no motion was returned for an interval whose motion is a decision".into()
+            },
+        }]),
+    }
+}
+
+/// The interval without battery limits, to tell a depleted battery from other infeasibility.
+fn without_batteries(interval: &Interval) -> Option<Interval> {
+    let start = interval.start();
+    let unlimited: Vec<Uav> = start
+        .uavs()
+        .iter()
+        .map(|u| Uav {
+            battery_j: None,
+            ..*u
+        })
+        .collect();
+    let relaxed = Problem::new(
+        unlimited,
+        start.base(),
+        start.data_types().to_vec(),
+        start.sensing().clone(),
+        *start.radio(),
+    )
+    .ok()?;
+    Some(match interval {
+        Interval::Fixed(_) => Interval::Fixed(relaxed),
+        Interval::Moving(m) => {
+            Interval::Moving(MotionProblem::new(relaxed, *m.target(), *m.limits()).ok()?)
+        }
+    })
+}
+
 impl<'a> Runner<'a> {
-    /// A run of `app` with `solver`, default options, no stop flag and no observers.
-    pub fn new(app: &'a mut dyn Application, solver: &'a dyn Solver) -> Runner<'a> {
+    /// A run of `mission` with `solver`, default options, no stop flag and no observers.
+    pub fn new(mission: &'a mut dyn Mission, solver: &'a dyn Solver) -> Runner<'a> {
         Runner {
-            app,
+            mission,
             solver,
             options: RunOptions::default(),
             stop: None,
@@ -86,13 +169,15 @@ impl<'a> Runner<'a> {
         self.stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst))
     }
 
-    /// Runs the mission to its end; an `Err` is a failure (solver error, rejected plan, I/O),
-    /// every normal end is an [`Outcome`] whose summary says why it stopped.
+    /// Runs the mission to its end; an `Err` is a failure (solver error, rejected plan, I/O,
+    /// a mission's own error), every normal end is an [`Outcome`] whose summary says why it
+    /// stopped.
     pub fn run(mut self) -> Result<Outcome, SimError> {
-        let n = self.app.fleet_size();
-        let planned = self.app.planned_intervals();
+        let n = self.mission.fleet_size();
+        let planned = self.mission.planned_intervals();
+        let columns = self.mission.columns();
         let info = RunInfo {
-            application: self.app.name().to_string(),
+            application: self.mission.name().to_string(),
             solver: self.solver.name().to_string(),
             uavs: n,
             planned_intervals: match (planned, self.options.max_intervals) {
@@ -101,17 +186,19 @@ impl<'a> Runner<'a> {
                 (None, Some(_)) => None,
             },
             seed: self.options.seed,
+            decides_motion: self.mission.decides_motion(),
+            columns: columns.clone(),
         };
-        self.app
+        self.mission
             .start(self.options.seed)
-            .map_err(|source| SimError::Application {
+            .map_err(|source| SimError::Mission {
                 interval: 0,
                 source,
             })?;
         for o in &mut self.observers {
             o.start(&info)?;
         }
-        let mut batteries = self.app.initial_batteries_j();
+        let mut batteries = self.mission.initial_batteries_j();
         batteries.resize(n, None);
         let mut rows: Vec<TraceRow> = Vec::new();
         let mut time_s = 0.0;
@@ -124,51 +211,52 @@ impl<'a> Runner<'a> {
             if self.options.max_intervals.is_some_and(|m| k >= m) {
                 break StopReason::IntervalLimit;
             }
-            let problem = match self.app.problem(&batteries) {
+            let interval = match self.mission.interval(&batteries) {
                 Ok(Some(p)) => p,
                 Ok(None) => break StopReason::MissionComplete,
                 Err(source) => {
-                    return Err(SimError::Application {
+                    return Err(SimError::Mission {
                         interval: k,
                         source,
                     })
                 }
             };
-            if problem.n() != n {
+            if interval.n() != n {
                 return Err(SimError::FleetChanged {
                     interval: k,
                     expected: n,
-                    got: problem.n(),
+                    got: interval.n(),
                 });
             }
-            let solution = self
-                .solver
-                .solve(&problem, &self.options.solve)
-                .map_err(|source| SimError::Solver {
-                    interval: k,
-                    source,
+            if matches!(interval, Interval::Moving(_)) && !info.decides_motion {
+                return Err(SimError::MotionUndeclared { interval: k });
+            }
+            let answer =
+                solve_interval(self.solver, &interval, &self.options.solve).map_err(|source| {
+                    SimError::Solver {
+                        interval: k,
+                        source,
+                    }
                 })?;
+            let solution = answer.solution();
             let limit = || StopReason::LimitReached {
                 interval: k,
                 reason: solution.reason().unwrap_or("no plan").to_string(),
             };
-            let checked = match solution.status() {
-                Status::Optimal | Status::Feasible => match solution.plan() {
-                    Some(p) => p,
+            let decision = match solution.status() {
+                Status::Optimal | Status::Feasible => match answer.decision() {
+                    Some(d) => d,
                     None => break limit(),
                 },
-                Status::Infeasible => break self.diagnose(k, &problem, solution.reason())?,
+                Status::Infeasible => break self.diagnose(k, &interval, solution.reason())?,
                 Status::LimitReached => break limit(),
             };
-            let plan = checked.plan();
-            let evaluation = evaluate(&problem, plan);
-            if !evaluation.is_feasible() {
-                return Err(SimError::PlanRejected {
+            let (problem, evaluation) =
+                check(&interval, &decision).map_err(|violations| SimError::PlanRejected {
                     interval: k,
                     solver: self.solver.name(),
-                    violations: evaluation.violations,
-                });
-            }
+                    violations,
+                })?;
             let baseline = evaluate(&problem, &baseline_plan(&problem));
             for (b, e) in batteries.iter_mut().zip(&evaluation.uavs) {
                 if let Some(left) = b {
@@ -178,29 +266,48 @@ impl<'a> Runner<'a> {
                 }
             }
             interval_s = problem.radio().interval_s;
-            let row = TraceRow::new(IntervalRecord {
+            let start: Vec<[f64; 2]> = interval.start().uavs().iter().map(|u| u.position).collect();
+            let step = Step {
                 interval: k,
-                time_s,
+                decision: &decision,
                 problem: &problem,
-                plan,
                 evaluation: &evaluation,
-                baseline: &baseline,
-                solution: &solution,
-                batteries_after_j: &batteries,
-            });
-            self.app
-                .advance(plan)
-                .map_err(|source| SimError::Application {
+            };
+            let record = self
+                .mission
+                .advance(&step)
+                .map_err(|source| SimError::Mission {
                     interval: k,
                     source,
                 })?;
+            let declared: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
+            if !record.names().eq(declared.iter().copied()) {
+                return Err(SimError::ColumnsMismatch {
+                    interval: k,
+                    declared: declared.join(", "),
+                    got: record.names().collect::<Vec<_>>().join(", "),
+                });
+            }
+            let row = TraceRow::new(IntervalRecord {
+                interval: k,
+                time_s,
+                start: &start,
+                problem: &problem,
+                motion: decision.motion.as_deref(),
+                mission: record,
+                plan: &decision.plan,
+                evaluation: &evaluation,
+                baseline: &baseline,
+                solution,
+                batteries_after_j: &batteries,
+            });
             time_s += interval_s;
             for o in &mut self.observers {
                 o.interval(&row)?;
             }
             rows.push(row);
         };
-        let summary = Summary::new(info, stop, &rows, interval_s);
+        let summary = Summary::new(info, stop, &rows, interval_s, self.mission.summary());
         for o in &mut self.observers {
             o.finish(&summary)?;
         }
@@ -213,48 +320,35 @@ impl<'a> Runner<'a> {
     fn diagnose(
         &self,
         k: usize,
-        problem: &Problem,
+        interval: &Interval,
         reason: Option<&str>,
     ) -> Result<StopReason, SimError> {
         let infeasible = StopReason::Infeasible {
             interval: k,
             reason: reason.unwrap_or("no reason given").to_string(),
         };
-        if problem.uavs().iter().all(|u| u.battery_j.is_none()) {
+        let start = interval.start();
+        if start.uavs().iter().all(|u| u.battery_j.is_none()) {
             return Ok(infeasible);
         }
-        let unlimited: Vec<Uav> = problem
-            .uavs()
-            .iter()
-            .map(|u| Uav {
-                battery_j: None,
-                ..*u
-            })
-            .collect();
-        let Ok(relaxed) = Problem::new(
-            unlimited,
-            problem.base(),
-            problem.data_types().to_vec(),
-            problem.sensing().clone(),
-            *problem.radio(),
-        ) else {
+        let Some(relaxed) = without_batteries(interval) else {
             return Ok(infeasible);
         };
-        let solution = self
-            .solver
-            .solve(&relaxed, &self.options.solve)
-            .map_err(|source| SimError::Solver {
-                interval: k,
-                source,
+        let answer =
+            solve_interval(self.solver, &relaxed, &self.options.solve).map_err(|source| {
+                SimError::Solver {
+                    interval: k,
+                    source,
+                }
             })?;
-        let Some(plan) = solution.plan() else {
+        let Some(plan) = answer.solution().plan() else {
             return Ok(infeasible);
         };
         let overdrawn = plan
             .evaluation()
             .uavs
             .iter()
-            .zip(problem.uavs())
+            .zip(start.uavs())
             .enumerate()
             .find_map(|(i, (e, u))| {
                 u.battery_j

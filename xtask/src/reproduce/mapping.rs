@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use uavflow_mapping::{GammaRule, MappingConfig, Mission};
+use uavflow_mapping::{GammaRule, MappingConfig, Survey};
 use uavflow_sim::Runner;
 use uavflow_solvers::Backend;
 
@@ -105,7 +105,7 @@ pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
         };
         config.radio.bandwidth_bps = case.bandwidth_mbps * 1e6;
         let gamma = config.gamma_value();
-        let mut mission = Mission::new(config).context("building the mission")?;
+        let mut mission = Survey::new(config).context("building the mission")?;
         let outcome = Runner::new(&mut mission, solver.as_ref())
             .run()
             .with_context(|| format!("B = {} Mbit/s, zeta = {}", case.bandwidth_mbps, case.zeta))?;

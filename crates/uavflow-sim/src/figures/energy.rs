@@ -7,7 +7,7 @@ use plotters::prelude::*;
 
 use super::drawing;
 use crate::error::SimError;
-use crate::trace::TraceRow;
+use crate::record::TraceRow;
 
 /// Line colours of up to six runs, then repeated.
 const COLOURS: [RGBColor; 6] = [

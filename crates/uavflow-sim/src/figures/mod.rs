@@ -1,21 +1,17 @@
-//! Figures as SVG files (plotters' SVG backend, no fonts or bitmaps): the guidance vector field
-//! of the paper's figure, and from a trace the normalised energy per decision cycle and the
-//! aggregator timeline.
+//! Figures of any mission's trace as SVG files (plotters' SVG backend, no fonts or bitmaps): the
+//! normalised energy per decision cycle and the aggregator timeline. A mission's own figures
+//! live in its crate.
 
 mod energy;
 mod timeline;
-mod vector_field;
 
 use std::path::Path;
 
 pub use energy::normalised_energy_svg;
 pub use timeline::aggregator_timeline_svg;
-pub use vector_field::{vector_field_svg, PAPER_FIELD_LINE};
 
 use crate::error::SimError;
 
-/// File name of the vector-field figure.
-pub const VECTOR_FIELD_FILE: &str = "vector_field.svg";
 /// File name of the normalised-energy figure.
 pub const ENERGY_FILE: &str = "normalised_energy.svg";
 /// File name of the aggregator-timeline figure.

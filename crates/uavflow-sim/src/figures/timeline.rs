@@ -7,7 +7,7 @@ use plotters::prelude::*;
 
 use super::drawing;
 use crate::error::SimError;
-use crate::trace::TraceRow;
+use crate::record::TraceRow;
 
 /// Writes the aggregator timeline of a run of `uavs` UAVs to `path` (SVG).
 pub fn aggregator_timeline_svg(

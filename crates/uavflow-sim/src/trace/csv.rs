@@ -1,9 +1,14 @@
-//! The CSV form of a trace: one line per interval, fixed columns for a fleet of n UAVs. Numbers
-//! are written in Rust's shortest round-trip form, so the CSV holds exactly the values of the
-//! JSON Lines trace; lists of data types are space separated, links `FROM>TO:TYPE:PACKETS`
-//! joined by `;` (TO is a UAV index or `base`). No field contains a comma or a quote.
+//! The CSV form of a trace: one line per interval. The columns are fixed at the start of the run:
+//! the interval's own, then every UAV's (prefixed `uav{i}_`; with its motion when the mission
+//! decides it), then the mission's own columns, then the links. Numbers are written in Rust's
+//! shortest round-trip form, so the CSV holds exactly the values of the JSON Lines trace; lists
+//! are space separated, links `FROM>TO:TYPE:PACKETS` joined by `;` (TO is a UAV index or
+//! `base`). A mission's text that holds a comma, a quote or a line break is quoted as RFC 4180
+//! says.
 
-use crate::trace::row::{LinkTarget, TraceRow};
+use serde_json::Value;
+
+use crate::record::{LinkTarget, RunInfo, TraceRow};
 
 /// Per-interval columns, before the per-UAV ones.
 const INTERVAL_COLUMNS: [&str; 12] = [
@@ -39,12 +44,19 @@ const UAV_COLUMNS: [&str; 14] = [
     "roles",
 ];
 
-/// The header line (without newline) for a fleet of `n` UAVs.
-pub fn header(n: usize) -> String {
+/// Motion columns of every UAV, after its other columns, when the mission decides motion.
+const MOTION_COLUMNS: [&str; 4] = ["speed_mps", "heading_rad", "end_x_m", "end_y_m"];
+
+/// The header line (without newline) of a run.
+pub fn header(info: &RunInfo) -> String {
     let mut cols: Vec<String> = INTERVAL_COLUMNS.iter().map(|c| c.to_string()).collect();
-    for i in 0..n {
+    for i in 0..info.uavs {
         cols.extend(UAV_COLUMNS.iter().map(|c| format!("uav{i}_{c}")));
+        if info.decides_motion {
+            cols.extend(MOTION_COLUMNS.iter().map(|c| format!("uav{i}_{c}")));
+        }
     }
+    cols.extend(info.columns.iter().map(|c| quoted(&c.name)));
     cols.push("links".into());
     cols.join(",")
 }
@@ -59,6 +71,42 @@ fn list(types: &[usize]) -> String {
 
 fn opt(v: Option<f64>) -> String {
     v.map_or_else(String::new, |x| x.to_string())
+}
+
+/// `text` as one CSV cell: quoted (quotes doubled) only when it holds a comma, quote or newline.
+fn quoted(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
+/// One value of a mission column as a cell: null empty, numbers in shortest round-trip form,
+/// lists space separated, objects as compact JSON.
+fn cell(v: &Value) -> String {
+    match v {
+        Value::Null => String::new(),
+        Value::Bool(b) => b.to_string(),
+        Value::Number(x) => match (x.as_u64(), x.as_i64(), x.as_f64()) {
+            (Some(u), _, _) => u.to_string(),
+            (None, Some(i), _) => i.to_string(),
+            (None, None, Some(f)) => f.to_string(),
+            _ => x.to_string(),
+        },
+        Value::String(s) => quoted(s),
+        Value::Array(items) => quoted(
+            &items
+                .iter()
+                .map(|x| match x {
+                    Value::String(s) => s.clone(),
+                    other => cell(other),
+                })
+                .collect::<Vec<_>>()
+                .join(" "),
+        ),
+        Value::Object(_) => quoted(&v.to_string()),
+    }
 }
 
 /// Roles in words without commas: `sensor(0 1) aggregator(0)`, or `idle`.
@@ -79,8 +127,8 @@ fn roles(sensor: &[usize], relay: &[usize], aggregator: &[usize]) -> String {
     }
 }
 
-/// The CSV line (without newline) of `row`.
-pub fn line(row: &TraceRow) -> String {
+/// The CSV line (without newline) of `row` in a run started with `info`.
+pub fn line(row: &TraceRow, info: &RunInfo) -> String {
     let mut cells = vec![
         row.interval.to_string(),
         row.time_s.to_string(),
@@ -112,6 +160,20 @@ pub fn line(row: &TraceRow) -> String {
             list(&u.aggregator),
             roles(&u.sensor, &u.relay, &u.aggregator),
         ]);
+        if info.decides_motion {
+            match &u.motion {
+                Some(m) => cells.extend([
+                    m.speed_mps.to_string(),
+                    m.heading_rad.to_string(),
+                    m.end_x_m.to_string(),
+                    m.end_y_m.to_string(),
+                ]),
+                None => cells.extend(std::iter::repeat_n(String::new(), MOTION_COLUMNS.len())),
+            }
+        }
+    }
+    for c in &info.columns {
+        cells.push(row.mission.get(&c.name).map_or_else(String::new, cell));
     }
     let links: Vec<String> = row
         .links
@@ -131,16 +193,45 @@ pub fn line(row: &TraceRow) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use uavflow_mission::Column;
+
+    fn info(uavs: usize, decides_motion: bool, columns: &[&str]) -> RunInfo {
+        RunInfo {
+            application: "test".into(),
+            solver: "dp".into(),
+            uavs,
+            planned_intervals: None,
+            seed: 0,
+            decides_motion,
+            columns: columns.iter().map(|c| Column::new(*c, "")).collect(),
+        }
+    }
 
     #[test]
     fn header_has_one_column_per_cell() {
-        assert_eq!(header(2).split(',').count(), 12 + 2 * 14 + 1);
-        assert!(header(1).contains("uav0_aggregator"));
+        assert_eq!(
+            header(&info(2, false, &[])).split(',').count(),
+            12 + 2 * 14 + 1
+        );
+        assert!(header(&info(1, false, &[])).contains("uav0_aggregator"));
+        let moving = header(&info(2, true, &["lap", "note"]));
+        assert_eq!(moving.split(',').count(), 12 + 2 * (14 + 4) + 2 + 1);
+        assert!(moving.contains("uav1_end_y_m,lap,note,links"));
     }
 
     #[test]
     fn roles_in_words() {
         assert_eq!(roles(&[0, 1], &[], &[1]), "sensor(0 1) aggregator(1)");
         assert_eq!(roles(&[], &[], &[]), "idle");
+    }
+
+    #[test]
+    fn mission_values_as_cells() {
+        assert_eq!(cell(&Value::Null), "");
+        assert_eq!(cell(&serde_json::json!(3)), "3");
+        assert_eq!(cell(&serde_json::json!(0.1)), "0.1");
+        assert_eq!(cell(&serde_json::json!([1, 2.5, "x"])), "1 2.5 x");
+        assert_eq!(cell(&serde_json::json!("a,b")), "\"a,b\"");
+        assert_eq!(cell(&serde_json::json!("say \"hi\"")), "\"say \"\"hi\"\"\"");
     }
 }

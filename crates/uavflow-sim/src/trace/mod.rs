@@ -1,20 +1,16 @@
-//! Traces: one [`TraceRow`] per finished interval, written as CSV and JSON Lines and flushed
-//! after every interval (so a stopped run keeps every finished interval), plus the run's
-//! [`Summary`] as JSON at the end.
+//! Trace files: the [`TraceWriter`] observer writes one [`TraceRow`] per finished interval as
+//! CSV and JSON Lines, flushed after every interval (so a stopped run keeps every finished
+//! interval), and the run's [`Summary`] as JSON at the end; readers load them back.
 
 pub mod csv;
-mod row;
 
 use std::fs::File;
 use std::io::{BufRead, BufReader, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-pub(crate) use row::IntervalRecord;
-pub use row::{normalised, LinkRow, LinkTarget, TraceRow, UavRow};
-
 use crate::error::SimError;
-use crate::observer::{Observer, RunInfo};
-use crate::summary::Summary;
+use crate::observer::Observer;
+use crate::record::{RunInfo, Summary, TraceRow};
 
 /// File name of the CSV trace.
 pub const CSV_FILE: &str = "trace.csv";
@@ -30,6 +26,8 @@ pub struct TraceWriter {
     dir: PathBuf,
     csv: BufWriter<File>,
     jsonl: BufWriter<File>,
+    /// The run's start information (set by [`Observer::start`]; it fixes the CSV columns).
+    info: Option<RunInfo>,
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> SimError + '_ {
@@ -51,6 +49,7 @@ impl TraceWriter {
             csv: open(CSV_FILE)?,
             jsonl: open(JSONL_FILE)?,
             dir: dir.to_path_buf(),
+            info: None,
         })
     }
 
@@ -76,7 +75,8 @@ impl TraceWriter {
 
 impl Observer for TraceWriter {
     fn start(&mut self, info: &RunInfo) -> Result<(), SimError> {
-        self.write(&csv::header(info.uavs), None)
+        self.info = Some(info.clone());
+        self.write(&csv::header(info), None)
     }
 
     fn interval(&mut self, row: &TraceRow) -> Result<(), SimError> {
@@ -85,7 +85,17 @@ impl Observer for TraceWriter {
             line: row.interval + 1,
             message: format!("cannot encode the row: {e}"),
         })?;
-        self.write(&csv::line(row), Some(&json))
+        let line = match &self.info {
+            Some(info) => csv::line(row, info),
+            None => {
+                return Err(SimError::BadTrace {
+                    path: self.dir.join(CSV_FILE),
+                    line: row.interval + 1,
+                    message: "an interval was reported before the run started".into(),
+                })
+            }
+        };
+        self.write(&line, Some(&json))
     }
 
     fn finish(&mut self, summary: &Summary) -> Result<(), SimError> {

@@ -1,7 +1,8 @@
 //! One trace row: everything the runner knows about one finished decision interval.
 
 use serde::{Deserialize, Serialize};
-use uavflow_model::{Evaluation, Node, Plan, Problem};
+use uavflow_mission::Record;
+use uavflow_model::{Evaluation, Motion, Node, Plan, Problem};
 use uavflow_solvers::Solution;
 
 /// Where a link goes: another UAV or the base station.
@@ -25,6 +26,30 @@ pub struct LinkRow {
     pub data_type: usize,
     /// Flow lambda_ijz, packets per interval.
     pub packets: f64,
+}
+
+/// One UAV's motion over one interval (uavdyn), when the optimiser decides it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MotionRow {
+    /// Speed v_i, m/s.
+    pub speed_mps: f64,
+    /// Heading psi_i, rad.
+    pub heading_rad: f64,
+    /// End position x, m.
+    pub end_x_m: f64,
+    /// End position y, m.
+    pub end_y_m: f64,
+}
+
+impl From<&Motion> for MotionRow {
+    fn from(m: &Motion) -> MotionRow {
+        MotionRow {
+            speed_mps: m.speed_mps,
+            heading_rad: m.heading_rad,
+            end_x_m: m.end_position[0],
+            end_y_m: m.end_position[1],
+        }
+    }
 }
 
 /// One UAV in one interval.
@@ -56,6 +81,9 @@ pub struct UavRow {
     pub relay: Vec<usize>,
     /// Data types the UAV aggregates (a_iz = 1).
     pub aggregator: Vec<usize>,
+    /// The UAV's motion, when the optimiser decides it (energies are then at its end position).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionRow>,
 }
 
 /// One finished decision interval.
@@ -89,13 +117,21 @@ pub struct TraceRow {
     pub uavs: Vec<UavRow>,
     /// Active links of the applied plan.
     pub links: Vec<LinkRow>,
+    /// The mission's own columns of this interval, in the order it declared them.
+    #[serde(default, skip_serializing_if = "Record::is_empty")]
+    pub mission: Record,
 }
 
 /// What the runner hands to [`TraceRow::new`] for one interval.
 pub(crate) struct IntervalRecord<'a> {
     pub interval: usize,
     pub time_s: f64,
+    /// Start positions of the interval, m.
+    pub start: &'a [[f64; 2]],
+    /// The problem the plan was checked against (end positions for a motion interval).
     pub problem: &'a Problem,
+    pub motion: Option<&'a [Motion]>,
+    pub mission: Record,
     pub plan: &'a Plan,
     pub evaluation: &'a Evaluation,
     pub baseline: &'a Evaluation,
@@ -112,8 +148,8 @@ impl TraceRow {
             .map(|i| {
                 let e = &r.evaluation.uavs[i];
                 UavRow {
-                    x_m: r.problem.uavs()[i].position[0],
-                    y_m: r.problem.uavs()[i].position[1],
+                    x_m: r.start[i][0],
+                    y_m: r.start[i][1],
                     battery_j: r.batteries_after_j.get(i).copied().flatten(),
                     energy_j: e.energy_j,
                     sense_j: e.sense_j,
@@ -125,6 +161,7 @@ impl TraceRow {
                     sensor: roles[i].sensor.clone(),
                     relay: roles[i].relay.clone(),
                     aggregator: roles[i].aggregator.clone(),
+                    motion: r.motion.and_then(|m| m.get(i)).map(MotionRow::from),
                 }
             })
             .collect();
@@ -158,6 +195,7 @@ impl TraceRow {
             nodes: stats.nodes,
             uavs,
             links,
+            mission: r.mission,
         }
     }
 

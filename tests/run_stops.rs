@@ -7,10 +7,10 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
-use uavflow_mapping::{MappingConfig, Mission, Region};
+use uavflow_mapping::figures::{vector_field_svg, VECTOR_FIELD_FILE};
+use uavflow_mapping::{MappingConfig, Region, Survey};
 use uavflow_sim::figures::{
-    aggregator_timeline_svg, normalised_energy_svg, vector_field_svg, AGGREGATORS_FILE,
-    ENERGY_FILE, VECTOR_FIELD_FILE,
+    aggregator_timeline_svg, normalised_energy_svg, AGGREGATORS_FILE, ENERGY_FILE,
 };
 use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{Observer, RunOptions, Runner, SimError, StopReason, TraceRow, TraceWriter};
@@ -49,7 +49,7 @@ impl Observer for StopAt {
 #[test]
 fn a_run_stopped_half_way_keeps_a_valid_trace_of_the_finished_intervals() {
     let dir = out_dir("stopped_half_way");
-    let mut mission = Mission::new(small()).unwrap();
+    let mut mission = Survey::new(small()).unwrap();
     let planned = mission.planned_intervals();
     let half = planned / 2;
     let solver = Backend::default_backend().solver().unwrap();
@@ -82,7 +82,7 @@ fn a_run_stopped_half_way_keeps_a_valid_trace_of_the_finished_intervals() {
 
 #[test]
 fn a_raised_flag_stops_before_the_first_interval() {
-    let mut mission = Mission::new(small()).unwrap();
+    let mut mission = Survey::new(small()).unwrap();
     let solver = Backend::default_backend().solver().unwrap();
     let outcome = Runner::new(&mut mission, solver.as_ref())
         .stop_flag(Arc::new(AtomicBool::new(true)))
@@ -101,7 +101,7 @@ fn batteries_drain_by_each_intervals_energy_and_the_run_says_which_one_ran_out()
         battery_j: Some(20_000.0),
         ..small()
     };
-    let mut mission = Mission::new(config).unwrap();
+    let mut mission = Survey::new(config).unwrap();
     let solver = Backend::default_backend().solver().unwrap();
     let outcome = Runner::new(&mut mission, solver.as_ref()).run().unwrap();
     let StopReason::BatteryDepleted {
@@ -134,7 +134,7 @@ fn batteries_drain_by_each_intervals_energy_and_the_run_says_which_one_ran_out()
 
 #[test]
 fn the_interval_limit_stops_the_run() {
-    let mut mission = Mission::new(small()).unwrap();
+    let mut mission = Survey::new(small()).unwrap();
     let solver = Backend::default_backend().solver().unwrap();
     let outcome = Runner::new(&mut mission, solver.as_ref())
         .options(RunOptions {
@@ -152,7 +152,7 @@ fn the_interval_limit_stops_the_run() {
 fn figures_are_written_as_svg() {
     let dir = out_dir("figures");
     std::fs::create_dir_all(&dir).unwrap();
-    let mut mission = Mission::new(small()).unwrap();
+    let mut mission = Survey::new(small()).unwrap();
     let solver = Backend::default_backend().solver().unwrap();
     let outcome = Runner::new(&mut mission, solver.as_ref()).run().unwrap();
     vector_field_svg(&dir.join(VECTOR_FIELD_FILE), &small().guidance).unwrap();

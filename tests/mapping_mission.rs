@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use uavflow_mapping::{MappingConfig, Mission};
+use uavflow_mapping::{MappingConfig, Survey};
 use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{Outcome, Runner, StopReason, TraceRow, TraceWriter};
 use uavflow_solvers::Backend;
@@ -15,7 +15,7 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 fn fly(config: MappingConfig, dir: Option<&PathBuf>) -> Outcome {
-    let mut mission = Mission::new(config).unwrap();
+    let mut mission = Survey::new(config).unwrap();
     let solver = Backend::default_backend().solver().unwrap();
     match dir {
         Some(d) => {
@@ -53,7 +53,7 @@ fn close(a: f64, b: f64) -> bool {
 fn the_papers_mission_runs_end_to_end_and_its_trace_adds_up() {
     let dir = out_dir("paper_mission");
     let config = MappingConfig::default();
-    let planned = Mission::new(config.clone()).unwrap().planned_intervals();
+    let planned = Survey::new(config.clone()).unwrap().planned_intervals();
     let outcome = fly(config.clone(), Some(&dir));
     let s = &outcome.summary;
     assert_eq!(s.stop, StopReason::MissionComplete);
@@ -130,4 +130,53 @@ fn the_papers_mission_runs_end_to_end_and_its_trace_adds_up() {
         "the repeat differs"
     );
     assert_eq!(again.summary.energy_j, s.energy_j);
+}
+
+/// FNV-1a, 64 bit, of `bytes`.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The runner knows no mission: the paper's mission flown through it gives the trace the
+/// mapping-specific runner gave before the mission layer was opened, cell for cell. The digest
+/// is FNV-1a of `trace.csv` as that runner wrote it for `uavflow simulate mapping` (default
+/// setting, dp), with the `solve_s` column removed (lines joined by `\n`, final newline kept);
+/// here the same is taken of today's CSV without `solve_s` and without the survey's own
+/// `uav{i}_lane` columns, which are additions.
+#[test]
+fn the_papers_mission_gives_the_same_trace_as_before_the_mission_layer() {
+    let dir = out_dir("paper_mission_identity");
+    let outcome = fly(MappingConfig::default(), Some(&dir));
+    assert_eq!(outcome.rows.len(), 719);
+    // The closing figure of the mapping runs: 990.071 kJ against 2038.730 kJ.
+    assert_eq!(format!("{:.4}", outcome.summary.normalised), "0.4856");
+    let csv = std::fs::read_to_string(dir.join(CSV_FILE)).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let keep: Vec<usize> = (0..header.len())
+        .filter(|&k| {
+            let name = header[k];
+            name != "solve_s" && !(name.starts_with("uav") && name.ends_with("_lane"))
+        })
+        .collect();
+    assert_eq!(keep.len(), header.len() - 1 - 3);
+    let mut old = String::new();
+    for line in std::iter::once(header.join(",")).chain(lines.map(str::to_string)) {
+        let cells: Vec<&str> = line.split(',').collect();
+        let kept: Vec<&str> = keep.iter().map(|&k| cells[k]).collect();
+        old.push_str(&kept.join(","));
+        old.push('\n');
+    }
+    assert_eq!(old.len(), 392_962);
+    assert_eq!(fnv1a(old.as_bytes()), 0x7850_abc5_2bfb_29c6);
+    // The lanes: UAV 0 starts on lane 1, and every UAV ends its mission with no lane.
+    let first = &outcome.rows[0].mission;
+    assert_eq!(first.get("uav0_lane"), Some(&serde_json::json!(1)));
+    assert_eq!(first.get("uav2_lane"), Some(&serde_json::json!(3)));
+    assert_eq!(
+        outcome.summary.mission.get("lanes"),
+        Some(&serde_json::json!(31))
+    );
 }

@@ -1,9 +1,10 @@
 //! Why a run stopped, and the totals of a run computed from its trace rows.
 
 use serde::{Deserialize, Serialize};
+use uavflow_mission::Record;
 
-use crate::observer::RunInfo;
-use crate::trace::{normalised, TraceRow};
+use super::row::{normalised, TraceRow, UavRow};
+use super::RunInfo;
 
 /// Why a run stopped (a normal end, not an error).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -113,6 +114,9 @@ pub struct Summary {
     pub solve_s_median: f64,
     /// Longest solve time, s.
     pub solve_s_worst: f64,
+    /// The mission's own summary fields.
+    #[serde(default, skip_serializing_if = "Record::is_empty")]
+    pub mission: Record,
 }
 
 /// The sum of `values` in order, starting from +0 (an empty sum is 0, not -0).
@@ -132,12 +136,19 @@ pub fn median(v: &[f64]) -> f64 {
 }
 
 impl Summary {
-    /// The summary of `rows` (in interval order) for a run that stopped for `stop`.
-    pub fn new(info: RunInfo, stop: StopReason, rows: &[TraceRow], interval_s: f64) -> Summary {
+    /// The summary of `rows` (in interval order) for a run that stopped for `stop`, with the
+    /// mission's own fields `mission`.
+    pub fn new(
+        info: RunInfo,
+        stop: StopReason,
+        rows: &[TraceRow],
+        interval_s: f64,
+        mission: Record,
+    ) -> Summary {
         let n = info.uavs;
         let energy_j = total(rows.iter().map(|r| r.energy_j));
         let baseline_j = total(rows.iter().map(|r| r.baseline_j));
-        let count = |i: usize, f: &dyn Fn(&crate::trace::UavRow) -> bool| {
+        let count = |i: usize, f: &dyn Fn(&UavRow) -> bool| {
             rows.iter().filter(|r| r.uavs.get(i).is_some_and(f)).count()
         };
         let uavs = (0..n)
@@ -177,6 +188,7 @@ impl Summary {
             uavs,
             solve_s_median: median(&solve),
             solve_s_worst: solve.iter().copied().fold(0.0, f64::max),
+            mission,
         }
     }
 }
@@ -193,8 +205,10 @@ mod tests {
             uavs: 2,
             planned_intervals: None,
             seed: 0,
+            decides_motion: false,
+            columns: Vec::new(),
         };
-        let s = Summary::new(info, StopReason::Interrupted, &[], 5.0);
+        let s = Summary::new(info, StopReason::Interrupted, &[], 5.0, Record::new());
         assert!(s.energy_j == 0.0 && s.energy_j.is_sign_positive());
         assert!(s.uavs[1].baseline_j.is_sign_positive());
         assert_eq!(s.normalised, 1.0);

@@ -5,12 +5,22 @@
 use std::path::Path;
 
 use plotters::prelude::*;
-use uavflow_mapping::guidance::{Line, VectorField};
-use uavflow_mapping::kinematics::Unicycle;
-use uavflow_mapping::GuidanceConfig;
 
-use super::drawing;
-use crate::error::SimError;
+use crate::error::MappingError;
+use crate::guidance::{Line, VectorField};
+use crate::kinematics::Unicycle;
+use crate::GuidanceConfig;
+
+/// File name of the vector-field figure in a run's output folder.
+pub const VECTOR_FIELD_FILE: &str = "vector_field.svg";
+
+/// Turns a plotting error into a [`MappingError::Figure`] for `path`.
+fn drawing<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> MappingError + '_ {
+    move |e| MappingError::Figure {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    }
+}
 
 /// The path of the paper's vector-field figure: from (150, 0) to (150, 300), m.
 pub const PAPER_FIELD_LINE: ([f64; 2], [f64; 2]) = ([150.0, 0.0], [150.0, 300.0]);
@@ -38,11 +48,11 @@ fn flight(field: &VectorField, line: &Line, start: [f64; 2], heading: f64) -> Ve
 }
 
 /// Writes the vector field of `guidance` around the paper's path to `path` (SVG).
-pub fn vector_field_svg(path: &Path, guidance: &GuidanceConfig) -> Result<(), SimError> {
+pub fn vector_field_svg(path: &Path, guidance: &GuidanceConfig) -> Result<(), MappingError> {
     let err = drawing(path);
     let field = VectorField::new(guidance);
     let (a, b) = PAPER_FIELD_LINE;
-    let line = Line::new(a, b).ok_or_else(|| SimError::Figure {
+    let line = Line::new(a, b).ok_or_else(|| MappingError::Figure {
         path: path.to_path_buf(),
         message: "degenerate path".into(),
     })?;
