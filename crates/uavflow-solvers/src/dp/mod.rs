@@ -15,7 +15,8 @@
 //!    for all of them, each solved exactly, until the bound reaches the incumbent.
 //!
 //! Limits are applied with half the checker's tolerance, so every plan passes the checker.
-//! `README.md` beside this file has the profile and where the time goes.
+//! `README.md` beside this file is the design note: the algorithm, its invariants, the profile
+//! and the measured range.
 
 mod bound;
 mod choice;

@@ -1,10 +1,11 @@
 //! The exact optimum of one data type within per-UAV caps: the subset DP over the sensors,
-//! re-run with every untracked UAV that its optimum used twice now tracked, until the optimum is
-//! a forest (then it is the optimum of the type, since every run is a relaxation of the type).
+//! re-run with every untracked UAV that its optimum used twice added to the tracked ones, until
+//! the optimum is a forest (then it is the optimum of the type, since every run is a relaxation
+//! of the type).
 //!
 //! Every solve starts again from the sensors alone: which non-sensors need tracking depends on
 //! the caps and prices, and a DP over s tracked UAVs costs about 3^s, so carrying the UAVs
-//! tracked by earlier solves over made the coupled search's solves several times slower
+//! tracked by earlier solves over makes the coupled search's solves several times slower
 //! (n10-t2-tightbw-nobat-s2 of the bench: 0.43 s with them carried over, 0.19 s without).
 
 use super::costs::Costs;

@@ -150,8 +150,8 @@ pub(super) fn best_violation(
 
 /// Where between limit - (others' usage) (0) and z's usage (1) a violated split is cut.
 /// Measured on the bench's coupled tight-bandwidth instances at 8 and 10 UAVs (n10-t3-tightbw-
-/// nobat-s2: 0.1 -> 14.9 s, 0.3 -> 5.1 s, 0.5 -> 7.7 s, 0.7 -> 1.3 s, 0.9 -> 1.8 s): closer to z's
-/// usage, so the child that caps z stays near its forest and the other child is tight.
+/// nobat-s2, time by split point: 0.1 14.9 s, 0.3 5.1 s, 0.5 7.7 s, 0.7 1.3 s, 0.9 1.8 s): closer
+/// to z's usage, so the child that caps z stays near its forest and the other child is tight.
 const SPLIT_AT: f64 = 0.7;
 
 /// The two children of a violated split: the most demanding type z at most t, or the others

@@ -39,8 +39,8 @@ use scratch::Scratch;
 /// Most column-generation rounds (master LP, then one priced DP per type) at the root and at
 /// every other node.
 const ROOT_ITERATIONS: usize = 20;
-/// None below the root: measured on the bench's coupled instances, every round cost more DP
-/// time than the nodes its bound closed (n10-t2-tightbw-nobat-s2: 0 rounds 0.44 s, 1 round
+/// None below the root: measured on the bench's coupled instances, every round costs more DP
+/// time than the nodes its bound closes (n10-t2-tightbw-nobat-s2: 0 rounds 0.44 s, 1 round
 /// 1.1 s, 8 rounds 2.3 s); the nodes still search their known columns for plans.
 const NODE_ITERATIONS: usize = 0;
 
