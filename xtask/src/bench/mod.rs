@@ -34,7 +34,7 @@ pub use worker::run as run_worker;
 
 /// Default per-solve time limit up to 10 UAVs, s.
 const DEFAULT_TIME_LIMIT_S: f64 = 5.0;
-/// Default per-solve time limit at 15 and 20 UAVs, s (the 20-UAV budget).
+/// Default per-solve time limit at 15 and 20 UAVs, s.
 const DEFAULT_LARGE_TIME_LIMIT_S: f64 = 10.0;
 /// Default per-solve time limit of `--quick`, s.
 const DEFAULT_QUICK_TIME_LIMIT_S: f64 = 2.0;
