@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::sync::OnceLock;
 
 use serde_json::Value;
 
@@ -42,7 +43,35 @@ fn stderr(out: &Output) -> String {
     String::from_utf8(out.stderr.clone()).expect("stderr is UTF-8")
 }
 
-/// Runs `solve FILE --format json`, checks the exit status, and parses stdout.
+/// The validator of `docs/answer.schema.json`, the JSON Schema of the answer.
+fn answer_schema() -> &'static jsonschema::Validator {
+    static SCHEMA: OnceLock<jsonschema::Validator> = OnceLock::new();
+    SCHEMA.get_or_init(|| {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/answer.schema.json");
+        let text = std::fs::read_to_string(&path).expect("docs/answer.schema.json is readable");
+        let schema: Value = serde_json::from_str(&text).expect("the answer schema is JSON");
+        jsonschema::validator_for(&schema).expect("the answer schema is a valid JSON Schema")
+    })
+}
+
+/// Parses the stdout of a `--format json` run and checks it against the answer schema.
+fn answer_json(out: &Output, what: &str) -> Value {
+    let json: Value = serde_json::from_str(&stdout(out))
+        .unwrap_or_else(|e| panic!("{what}: stdout is not JSON: {e}\n{}", stdout(out)));
+    let errors: Vec<String> = answer_schema()
+        .iter_errors(&json)
+        .map(|e| format!("  {e} at `{}`", e.instance_path()))
+        .collect();
+    assert!(
+        errors.is_empty(),
+        "{what}: the answer does not match docs/answer.schema.json:\n{}\n{json}",
+        errors.join("\n")
+    );
+    json
+}
+
+/// Runs `solve FILE --format json`, checks the exit status, and parses stdout (checked against
+/// the answer schema).
 fn solve_json(file: &Path, code: i32) -> Value {
     let out = solve(file, &["--format", "json"]);
     assert_eq!(
@@ -53,7 +82,7 @@ fn solve_json(file: &Path, code: i32) -> Value {
         stdout(&out),
         stderr(&out)
     );
-    serde_json::from_str(&stdout(&out)).expect("stdout is JSON")
+    answer_json(&out, &file.display().to_string())
 }
 
 /// Rows of `invalid/EXPECTED.md`: (file name, text stderr must contain).
@@ -415,7 +444,7 @@ fn a_generous_time_limit_still_gives_the_optimum() {
         &["--time-limit", "60", "--format", "json"],
     );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    let json: Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let json = answer_json(&out, "contract_example.json --time-limit 60");
     assert_eq!(json["status"], "optimal");
 }
 
@@ -469,7 +498,7 @@ fn a_time_limit_that_stops_the_search_gives_a_feasible_plan_with_bound_and_gap()
     let path = snapshots().join("limits/eight_uavs.json");
     let out = solve(&path, &["--time-limit", "0.001", "--format", "json"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    let json: Value = serde_json::from_str(&stdout(&out)).expect("JSON");
+    let json = answer_json(&out, "eight_uavs.json --time-limit 0.001");
     check_contract_shape(&json, 8);
     let status = json["status"].as_str().unwrap();
     assert!(status == "feasible" || status == "optimal", "{status}");

@@ -1,5 +1,5 @@
-//! The snapshot file of `../shared/design/snapshot-format.md`: serde shape and conversion to a
-//! validated [`Problem`].
+//! The snapshot file of `docs/snapshot-format.md` (the contract, with its JSON Schema
+//! `docs/snapshot.schema.json`): serde shape and conversion to a validated [`Problem`].
 
 use serde::{Deserialize, Serialize};
 
