@@ -40,8 +40,9 @@ pub fn paper_start() -> State {
     )
 }
 
-/// The constant-velocity transition F_0(h) = [[1,0,h,0],[0,1,0,h],[0,0,1,0],[0,0,0,1]] over an
-/// interval of `interval_s` = h (s); the paper's F_0 is F_0(1).
+/// The constant-velocity transition over an interval of `interval_s` = h (s),
+/// F_0(h) = `[[1, 0, h, 0], [0, 1, 0, h], [0, 0, 1, 0], [0, 0, 0, 1]]`; the paper's F_0 is
+/// F_0(1).
 pub fn constant_velocity_transition(interval_s: f64) -> StateMatrix {
     let h = interval_s;
     #[rustfmt::skip]
