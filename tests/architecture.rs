@@ -12,7 +12,13 @@ use serde_json::Value;
 fn workspace_dependencies() -> BTreeMap<String, Vec<(String, String)>> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let out = Command::new(cargo)
-        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--offline",
+        ])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("cargo metadata runs");
@@ -55,18 +61,17 @@ const MISSION_BASE: &[&str] = &["uavflow-model", "uavflow-mission"];
 /// of the fixed layers is an application.
 fn allowed(name: &str, deps: &[(String, String)]) -> Option<Vec<&'static str>> {
     match name {
-        "uavflow-model" | "uavflow-bnb" | "uavflow-testkit" => {
-            Some(if name == "uavflow-testkit" {
-                vec!["uavflow-model"]
-            } else {
-                vec![]
-            })
-        }
+        "uavflow-model" | "uavflow-bnb" | "uavflow-testkit" => Some(if name == "uavflow-testkit" {
+            vec!["uavflow-model"]
+        } else {
+            vec![]
+        }),
         "uavflow-formulation" => Some(vec!["uavflow-model"]),
         "uavflow-solvers" => Some(vec!["uavflow-model", "uavflow-formulation", "uavflow-bnb"]),
         "uavflow-mission" => Some(vec!["uavflow-model"]),
         "uavflow-sim" => Some(vec!["uavflow-model", "uavflow-solvers", "uavflow-mission"]),
         "uavflow-cli" | "xtask" | "uavflow" => None,
+        "uavflow-mapping" | "uavflow-tracking" => Some(MISSION_BASE.to_vec()),
         _ if deps.iter().any(|(d, _)| d == "uavflow-mission") => Some(MISSION_BASE.to_vec()),
         other => panic!(
             "crate `{other}` has no layer: give it one in docs/architecture.md and in this test"
