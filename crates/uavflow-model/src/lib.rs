@@ -8,6 +8,11 @@
 //! and delivery: every sensed packet must reach the base station (no cycles). See
 //! `docs/model.md` for the formulation equation by equation.
 //!
+//! A tracking interval may decide the UAVs' motion too: [`Snapshot::into_interval`] gives an
+//! [`Interval`], either fixed positions or a [`MotionProblem`] (speed and heading per UAV,
+//! (uavdyn), (yawcons), (colcons), every distance taken at the end positions), and
+//! [`evaluate_decision`] checks a [`Decision`] (plan and motion) against it.
+//!
 //! ```
 //! use uavflow_model::{baseline_plan, evaluate, Snapshot};
 //! let json = r#"{
@@ -31,6 +36,7 @@
 
 mod baseline;
 mod check;
+mod decision;
 mod diagnose;
 mod energy;
 mod error;
@@ -45,6 +51,7 @@ pub use baseline::{baseline_plan, baseline_sensors, direct_plan};
 pub use check::{
     evaluate, evaluate_with, CheckOptions, Constraint, DeliveryRule, Evaluation, Violation, REL_TOL,
 };
+pub use decision::evaluate_decision;
 pub use diagnose::infeasibility_reason;
 pub use energy::UavEnergy;
 pub use error::SnapshotError;
@@ -55,4 +62,4 @@ pub use motion::{
 pub use plan::{Link, Plan, Roles, Routing};
 pub use radio::Radio;
 pub use scenario::{DataType, Node, Problem, Sensing, SensorChoice, Uav};
-pub use snapshot::{DataTypeSpec, SensorChoiceSpec, Snapshot, UavSpec};
+pub use snapshot::{DataTypeSpec, MotionSpec, SensorChoiceSpec, Snapshot, TargetSpec, UavSpec};

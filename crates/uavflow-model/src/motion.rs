@@ -2,19 +2,37 @@
 //! the interval as a decision (uavdyn, yawcons, colcons). Every distance of a motion interval is
 //! taken at the UAVs' end positions (docs/snapshot-format.md, "Tracking intervals").
 
+use serde::{Deserialize, Serialize};
+
 use crate::check::{exceeds, Constraint, Violation};
 use crate::error::SnapshotError;
 use crate::plan::Plan;
 use crate::scenario::{Problem, Sensing, SensorChoice, Uav};
 
 /// The logarithm of the information contribution pi_i (model.md, point 3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum InfoBase {
     /// Natural logarithm, as the paper writes it (`"ln"`).
     #[default]
     Ln,
     /// Base-10 logarithm (`"log10"`).
     Log10,
+}
+
+fn invalid(field: &str, problem: String) -> SnapshotError {
+    SnapshotError::Invalid {
+        field: field.into(),
+        problem,
+    }
+}
+
+fn require_finite(field: &str, v: f64) -> Result<(), SnapshotError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(field, format!("must be a finite number, got {v}")))
+    }
 }
 
 impl InfoBase {
@@ -73,6 +91,50 @@ impl Target {
         (p[0] - self.position[0]).hypot(p[1] - self.position[1])
     }
 
+    /// Checks every field against its domain; the error names the field as a snapshot spells
+    /// it (`target.sensing_range_m`, ...). The exponent must not be negative, so that pi_i never
+    /// grows with the distance.
+    pub fn validate(&self) -> Result<(), SnapshotError> {
+        require_finite("target.position[0]", self.position[0])?;
+        require_finite("target.position[1]", self.position[1])?;
+        for (field, v, unit) in [
+            ("target.sensing_range_m", self.sensing_range_m, "m"),
+            (
+                "target.noise_coeff",
+                self.noise_coeff,
+                "the coefficient K of R = K d^kexp",
+            ),
+        ] {
+            require_finite(field, v)?;
+            if v <= 0.0 {
+                return Err(invalid(
+                    field,
+                    format!("must be greater than zero ({unit}), got {v}"),
+                ));
+            }
+        }
+        require_finite("target.noise_exponent", self.noise_exponent)?;
+        if self.noise_exponent < 0.0 {
+            return Err(invalid(
+                "target.noise_exponent",
+                format!(
+                    "must be zero or positive (the noise must not shrink with the distance; the \
+                     paper uses 2), got {}",
+                    self.noise_exponent
+                ),
+            ));
+        }
+        if self.observed_dims == 0 {
+            return Err(invalid(
+                "target.observed_dims",
+                "must be at least 1 (the number of coordinates H observes; the paper's H \
+                 observes 2)"
+                    .into(),
+            ));
+        }
+        require_finite("target.min_info", self.min_info)
+    }
+
     /// The sensor choice of UAVs at `positions`: each UAV's pi_i and whether it is within
     /// sensing range (srange).
     pub fn sensor_choice(&self, positions: &[[f64; 2]]) -> SensorChoice {
@@ -99,6 +161,56 @@ pub struct MotionLimits {
     pub safety_m: f64,
     /// Communication range r_c of (colcons): every pair at most this far apart, m.
     pub comm_range_m: f64,
+}
+
+impl MotionLimits {
+    /// Checks the limits; the error names the field as a snapshot spells it
+    /// (`motion.speed_mps`, ...): 0 <= v_min <= v_max, 0 <= r_safe < r_c, all finite.
+    pub fn validate(&self) -> Result<(), SnapshotError> {
+        let [v_min, v_max] = self.speed_mps;
+        if !(v_min.is_finite() && v_max.is_finite()) {
+            return Err(invalid(
+                "motion.speed_mps",
+                format!("must be two finite numbers [v_min, v_max] in m/s, got [{v_min}, {v_max}]"),
+            ));
+        }
+        if v_min < 0.0 {
+            return Err(invalid(
+                "motion.speed_mps",
+                format!("v_min must be zero or positive (m/s), got {v_min}"),
+            ));
+        }
+        if v_min > v_max {
+            return Err(invalid(
+                "motion.speed_mps",
+                format!("is reversed: v_min = {v_min} m/s is above v_max = {v_max} m/s"),
+            ));
+        }
+        require_finite("motion.safety_m", self.safety_m)?;
+        if self.safety_m < 0.0 {
+            return Err(invalid(
+                "motion.safety_m",
+                format!("must be zero or positive (m), got {}", self.safety_m),
+            ));
+        }
+        require_finite("motion.comm_range_m", self.comm_range_m)?;
+        if self.comm_range_m <= self.safety_m {
+            return Err(invalid(
+                "motion.safety_m",
+                format!(
+                    "the safety distance {} m must be below the communication range \
+                     `comm_range_m` = {} m, or no two UAVs can ever be placed",
+                    self.safety_m, self.comm_range_m
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Least and greatest distance a UAV flies in `h_s` (s): [h v_min, h v_max], m.
+    pub fn reach_m(&self, h_s: f64) -> [f64; 2] {
+        [h_s * self.speed_mps[0], h_s * self.speed_mps[1]]
+    }
 }
 
 /// One UAV's motion over the interval: constant speed and heading (uavdyn).
@@ -148,8 +260,9 @@ pub struct MotionProblem {
 
 impl MotionProblem {
     /// The motion interval whose fleet, data type and radio are those of `start` (positions at
-    /// the start of the interval; its sensing must be the target's sensor choice at those
-    /// positions), with `target` and `limits`.
+    /// the start of the interval; its sensors must be chosen, not fixed), with `target` and
+    /// `limits`, both validated. The start's sensing becomes the target's sensor choice at the
+    /// start positions ([`Problem::with_target`]).
     pub fn new(
         start: Problem,
         target: Target,
@@ -163,6 +276,8 @@ impl MotionProblem {
                     .into(),
             });
         }
+        limits.validate()?;
+        let start = start.with_target(target)?;
         Ok(MotionProblem {
             start,
             target,
@@ -196,7 +311,7 @@ impl MotionProblem {
     }
 
     /// The fixed-position problem with the UAVs at `ends` (m): every distance, pi_i and the
-    /// sensing range measured there, batteries as at the start.
+    /// sensing range measured there, batteries as at the start; it remembers the target.
     pub fn at(&self, ends: &[[f64; 2]]) -> Result<Problem, SnapshotError> {
         if ends.len() != self.n() {
             return Err(SnapshotError::Invalid {
@@ -222,6 +337,7 @@ impl MotionProblem {
             Sensing::Choice(self.target.sensor_choice(ends)),
             *self.start.radio(),
         )
+        .map(|p| p.remembering(self.target))
     }
 }
 
@@ -271,7 +387,8 @@ impl MotionProblem {
                     amount: off,
                     unit: "m",
                     message: format!(
-                        "speed {} m/s and heading {} rad end at ({}, {}), not at the stated                          ({}, {}): {off:e} m apart",
+                        "speed {} m/s and heading {} rad end at ({}, {}), not at the stated \
+                         ({}, {}): {off:e} m apart",
                         m.speed_mps,
                         m.heading_rad,
                         flown.end_position[0],
@@ -313,7 +430,8 @@ impl MotionProblem {
                         amount: (safety_m - d).max(d - comm_range_m),
                         unit: "m",
                         message: format!(
-                            "UAVs {i} and {j} end {d} m apart, outside [r_safe, r_c] =                              [{safety_m}, {comm_range_m}] m"
+                            "UAVs {i} and {j} end {d} m apart, outside [r_safe, r_c] = \
+                             [{safety_m}, {comm_range_m}] m"
                         ),
                     });
                 }

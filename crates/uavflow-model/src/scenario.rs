@@ -1,6 +1,7 @@
 //! The validated scenario of one decision interval: UAVs, base station, data types, sensing, radio.
 
 use crate::error::SnapshotError;
+use crate::motion::Target;
 use crate::radio::Radio;
 
 /// A node that can receive a link: another UAV (0-based index into the fleet) or the base station
@@ -42,6 +43,20 @@ pub struct SensorChoice {
     pub eligible: Vec<bool>,
 }
 
+impl SensorChoice {
+    /// Information contribution pi of (infocon) of the UAVs that sense data type 0 in
+    /// `sensors` (`sensors[i]` lists the types UAV i senses): the sum of their gains
+    /// (dimensionless).
+    pub fn information(&self, sensors: &[Vec<usize>]) -> f64 {
+        self.info_gain
+            .iter()
+            .zip(sensors)
+            .filter(|(_, types)| types.contains(&0))
+            .map(|(g, _)| g)
+            .sum()
+    }
+}
+
 /// How sensors are determined: fixed c_0iz (mapping, (sensorAss)) or chosen (tracking, (infocon)).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Sensing {
@@ -51,8 +66,9 @@ pub enum Sensing {
     Choice(SensorChoice),
 }
 
-/// A validated decision-interval problem: only constructible through [`Problem::new`], so every
-/// value in it has passed validation. Distances and per-bit transmit costs are precomputed.
+/// A validated decision-interval problem: only constructible through [`Problem::new`] (and
+/// refined by [`Problem::with_target`] and [`Problem::with_distances`]), so every value in it
+/// has passed validation. Distances and per-bit transmit costs are precomputed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Problem {
     uavs: Vec<Uav>,
@@ -60,6 +76,8 @@ pub struct Problem {
     data_types: Vec<DataType>,
     sensing: Sensing,
     radio: Radio,
+    /// The tracked target the sensor choice was computed from, if any.
+    target: Option<Target>,
     /// Row-major n x (n+1): distance d_ij in m, column n is the base station.
     distance_m: Vec<f64>,
     /// Row-major n x (n+1): eps_t + eps_rf * d_ij^beta in J/bit, column n is the base station.
@@ -288,9 +306,105 @@ impl Problem {
             data_types,
             sensing,
             radio,
+            target: None,
             distance_m,
             tx_j_per_bit,
         })
+    }
+
+    /// The same interval with its sensors chosen against `target` (a tracking interval at fixed
+    /// positions): the sensing becomes `target.sensor_choice` at the UAVs' positions, so pi_i
+    /// and eligibility (srange) are measured there, and the problem remembers the target. Needs
+    /// exactly one data type; the error names the `target` field at fault.
+    pub fn with_target(mut self, target: Target) -> Result<Problem, SnapshotError> {
+        target.validate()?;
+        if self.m() != 1 {
+            return Err(invalid(
+                "target",
+                format!(
+                    "a tracking interval has exactly one data type (the target's state), \
+                     `data_types` has {}",
+                    self.m()
+                ),
+            ));
+        }
+        let positions: Vec<[f64; 2]> = self.uavs.iter().map(|u| u.position).collect();
+        let choice = target.sensor_choice(&positions);
+        if let Some(i) = choice.info_gain.iter().position(|g| !g.is_finite()) {
+            return Err(invalid(
+                "target",
+                format!(
+                    "the information contribution of UAV {i}, {} m from the target, is not a \
+                     finite number: check `noise_coeff` and `noise_exponent`",
+                    target.distance_m(positions[i])
+                ),
+            ));
+        }
+        self.sensing = Sensing::Choice(choice);
+        self.target = Some(target);
+        Ok(self)
+    }
+
+    /// The problem with `target` recorded as the one its sensor choice was computed from (the
+    /// caller has validated the target and computed the choice at the positions).
+    pub(crate) fn remembering(mut self, target: Target) -> Problem {
+        self.target = Some(target);
+        self
+    }
+
+    /// The same interval with the distances d_ij replaced by `distance_m` (m; row-major
+    /// n x (n+1), column n the base station, d_ii = 0, symmetric between UAVs), and the per-bit
+    /// transmit costs recomputed from them. The positions stay as they were and no longer
+    /// determine the distances: such a problem is a relaxation or a what-if for the backends
+    /// (which read only distances and costs), not something a snapshot file can describe.
+    pub fn with_distances(mut self, distance_m: Vec<f64>) -> Result<Problem, SnapshotError> {
+        let n = self.n();
+        if distance_m.len() != n * (n + 1) {
+            return Err(invalid(
+                "distance_m",
+                format!(
+                    "has {} entries, a fleet of {n} UAVs needs n (n + 1) = {}",
+                    distance_m.len(),
+                    n * (n + 1)
+                ),
+            ));
+        }
+        for i in 0..n {
+            for j in 0..=n {
+                let d = distance_m[i * (n + 1) + j];
+                let field = format!("distance_m[{i}][{j}]");
+                non_negative(&field, d, "m")?;
+                if j == i && d != 0.0 {
+                    return Err(invalid(field, format!("a UAV is 0 m from itself, got {d}")));
+                }
+                if j < n && d != distance_m[j * (n + 1) + i] {
+                    return Err(invalid(
+                        field,
+                        format!(
+                            "is {d} m but distance_m[{j}][{i}] is {} m: distances are symmetric",
+                            distance_m[j * (n + 1) + i]
+                        ),
+                    ));
+                }
+            }
+        }
+        let radio = self.radio;
+        let tx_j_per_bit: Vec<f64> = distance_m
+            .iter()
+            .map(|&d| radio.transmit_j_per_bit_over(d))
+            .collect();
+        if let Some(k) = tx_j_per_bit.iter().position(|c| !c.is_finite()) {
+            return Err(invalid(
+                format!("distance_m[{}][{}]", k / (n + 1), k % (n + 1)),
+                format!(
+                    "eps_rf * d^beta overflows at {:e} m: give distances of a real mission area",
+                    distance_m[k]
+                ),
+            ));
+        }
+        self.distance_m = distance_m;
+        self.tx_j_per_bit = tx_j_per_bit;
+        Ok(self)
     }
 
     /// Number of UAVs n.
@@ -326,6 +440,11 @@ impl Problem {
     /// Radio and energy constants.
     pub fn radio(&self) -> &Radio {
         &self.radio
+    }
+
+    /// The tracked target whose sensor choice this problem uses (see [`Problem::with_target`]).
+    pub fn target(&self) -> Option<&Target> {
+        self.target.as_ref()
     }
 
     fn column(&self, to: Node) -> usize {

@@ -1,11 +1,16 @@
 //! The snapshot file of `../shared/design/snapshot-format.md`: serde shape and conversion to a
-//! validated [`Problem`].
+//! validated [`Problem`], or to an [`Interval`] when the file is a tracking interval whose
+//! motion is a decision.
+
+mod tracking;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::SnapshotError;
+use crate::motion::{Interval, MotionProblem};
 use crate::radio::Radio;
 use crate::scenario::{DataType, Problem, Sensing, SensorChoice, Uav};
+pub use tracking::{MotionSpec, TargetSpec};
 
 /// One UAV as written in a snapshot.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -53,9 +58,16 @@ pub struct Snapshot {
     /// Fixed sensing assignment: `sensors[i]` lists the types UAV i senses.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sensors: Option<Vec<Vec<usize>>>,
-    /// Free sensor choice of data type 0 (exclusive with `sensors`).
+    /// Free sensor choice of data type 0 (exclusive with `sensors` and `target`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sensor_choice: Option<SensorChoiceSpec>,
+    /// The tracked target: sensors chosen against it (exclusive with `sensors` and
+    /// `sensor_choice`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target: Option<TargetSpec>,
+    /// Motion limits: the UAVs' motion over the interval is a decision (needs `target`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionSpec>,
     /// Radio and energy constants.
     pub radio: Radio,
 }
@@ -92,7 +104,7 @@ fn require_objects(v: &serde_json::Value) -> Result<(), SnapshotError> {
     let Value::Object(top) = v else {
         return Err(not_object(".".into()));
     };
-    for key in ["radio", "sensor_choice"] {
+    for key in ["radio", "sensor_choice", "target", "motion"] {
         if let Some(x) = top.get(key) {
             if !x.is_object() && !x.is_null() {
                 return Err(not_object(key.into()));
@@ -129,14 +141,113 @@ impl Snapshot {
         Ok(snapshot)
     }
 
-    /// Parses and validates snapshot JSON in one step.
+    /// Parses and validates snapshot JSON in one step into a fixed-position [`Problem`]; a file
+    /// with `motion` is refused (read it with [`Snapshot::parse_interval`]).
     pub fn parse_problem(text: &str) -> Result<Problem, SnapshotError> {
         Snapshot::from_json(text)?.into_problem()
     }
 
-    /// Validates the snapshot and builds the [`Problem`].
+    /// Parses and validates snapshot JSON in one step into an [`Interval`]: fixed positions, or
+    /// a tracking interval whose motion is a decision.
+    pub fn parse_interval(text: &str) -> Result<Interval, SnapshotError> {
+        Snapshot::from_json(text)?.into_interval()
+    }
+
+    /// Validates the snapshot and builds the fixed-position [`Problem`]. A file with `motion`
+    /// is an error naming `motion`: its answer depends on a motion, use
+    /// [`Snapshot::into_interval`].
     pub fn into_problem(self) -> Result<Problem, SnapshotError> {
-        let sensing = match (self.sensors, self.sensor_choice) {
+        let moving = || SnapshotError::Invalid {
+            field: "motion".into(),
+            problem: "the file decides the UAVs' motion, so it is not a fixed-position problem: \
+                      read it with the interval API (`Snapshot::into_interval`, \
+                      `Snapshot::parse_interval`)"
+                .into(),
+        };
+        if self.motion.is_some() {
+            return Err(moving());
+        }
+        match self.into_interval()? {
+            Interval::Fixed(p) => Ok(p),
+            Interval::Moving(_) => Err(moving()),
+        }
+    }
+
+    /// Validates the snapshot and builds its [`Interval`]: `Fixed` for `sensors`,
+    /// `sensor_choice`, or `target` without `motion` (sensors chosen against the target at the
+    /// given positions); `Moving` for `target` with `motion`. Every error names the field.
+    pub fn into_interval(self) -> Result<Interval, SnapshotError> {
+        let Snapshot {
+            uavs,
+            base,
+            data_types,
+            sensors,
+            sensor_choice,
+            target,
+            motion,
+            radio,
+        } = self;
+        let invalid = |field: &str, problem: &str| SnapshotError::Invalid {
+            field: field.into(),
+            problem: problem.into(),
+        };
+        if motion.is_some() && target.is_none() {
+            return Err(invalid(
+                "motion",
+                "`motion` needs a `target`: only a tracking interval decides the UAVs' motion",
+            ));
+        }
+        if target.is_some() && (sensors.is_some() || sensor_choice.is_some()) {
+            return Err(invalid(
+                "target",
+                "`target` replaces `sensors` and `sensor_choice`: give exactly one of \
+                 `sensors`, `sensor_choice` and `target`",
+            ));
+        }
+        let uavs: Vec<Uav> = uavs
+            .into_iter()
+            .map(|u| Uav {
+                position: u.position,
+                battery_j: u.battery_j,
+            })
+            .collect();
+        let data_types: Vec<DataType> = data_types
+            .into_iter()
+            .map(|t| DataType {
+                gamma: t.gamma,
+                sensing_rate: t.sensing_rate,
+            })
+            .collect();
+        if let Some(spec) = target {
+            let target = spec.to_target();
+            target.validate()?;
+            if data_types.len() != 1 {
+                return Err(SnapshotError::Invalid {
+                    field: "target".into(),
+                    problem: format!(
+                        "a tracking interval has exactly one data type (the target's state), \
+                         `data_types` has {}",
+                        data_types.len()
+                    ),
+                });
+            }
+            let limits = motion.as_ref().map(MotionSpec::to_limits).transpose()?;
+            // The placeholder choice is replaced by the target's in `with_target`.
+            let n = uavs.len();
+            let placeholder = Sensing::Choice(SensorChoice {
+                info_gain: vec![0.0; n],
+                min_info: target.min_info,
+                eligible: vec![false; n],
+            });
+            let problem = Problem::new(uavs, base, data_types, placeholder, radio)?;
+            return match limits {
+                None => Ok(Interval::Fixed(problem.with_target(target)?)),
+                Some(limits) => Ok(Interval::Moving(MotionProblem::new(
+                    problem, target, limits,
+                )?)),
+            };
+        }
+        let sensing = match (sensors, sensor_choice) {
             (Some(s), None) => Sensing::Fixed(s),
             (None, Some(c)) => Sensing::Choice(SensorChoice {
                 info_gain: c.info_gain,
@@ -144,52 +255,37 @@ impl Snapshot {
                 eligible: c.eligible,
             }),
             (Some(_), Some(_)) => {
-                return Err(SnapshotError::Invalid {
-                    field: "sensors".into(),
-                    problem: "both `sensors` and `sensor_choice` are given: keep exactly one"
-                        .into(),
-                })
+                return Err(invalid(
+                    "sensors",
+                    "both `sensors` and `sensor_choice` are given: keep exactly one",
+                ))
             }
             (None, None) => {
-                return Err(SnapshotError::Invalid {
-                    field: "sensors".into(),
-                    problem: "neither `sensors` nor `sensor_choice` is given: add exactly one"
-                        .into(),
-                })
+                return Err(invalid(
+                    "sensors",
+                    "neither `sensors`, `sensor_choice` nor `target` is given: add exactly one",
+                ))
             }
         };
-        Problem::new(
-            self.uavs
-                .into_iter()
-                .map(|u| Uav {
-                    position: u.position,
-                    battery_j: u.battery_j,
-                })
-                .collect(),
-            self.base,
-            self.data_types
-                .into_iter()
-                .map(|t| DataType {
-                    gamma: t.gamma,
-                    sensing_rate: t.sensing_rate,
-                })
-                .collect(),
-            sensing,
-            self.radio,
-        )
+        Problem::new(uavs, base, data_types, sensing, radio).map(Interval::Fixed)
     }
 
-    /// The snapshot that describes `problem` (inverse of [`Snapshot::into_problem`]).
+    /// The snapshot that describes `problem` (inverse of [`Snapshot::into_problem`]): a problem
+    /// with a target is written with `target`, its sensor choice being computed from it. The
+    /// positions are written, not the distances, so a problem built with
+    /// [`Problem::with_distances`] is not described faithfully.
     pub fn from_problem(problem: &Problem) -> Snapshot {
-        let (sensors, sensor_choice) = match problem.sensing() {
-            Sensing::Fixed(s) => (Some(s.clone()), None),
-            Sensing::Choice(c) => (
+        let (sensors, sensor_choice, target) = match (problem.target(), problem.sensing()) {
+            (Some(t), _) => (None, None, Some(TargetSpec::from_target(t))),
+            (None, Sensing::Fixed(s)) => (Some(s.clone()), None, None),
+            (None, Sensing::Choice(c)) => (
                 None,
                 Some(SensorChoiceSpec {
                     info_gain: c.info_gain.clone(),
                     min_info: c.min_info,
                     eligible: c.eligible.clone(),
                 }),
+                None,
             ),
         };
         Snapshot {
@@ -212,10 +308,32 @@ impl Snapshot {
                 .collect(),
             sensors,
             sensor_choice,
+            target,
+            motion: None,
             radio: *problem.radio(),
         }
     }
+
+    /// The snapshot that describes `interval` (inverse of [`Snapshot::into_interval`]): a
+    /// motion interval is written at its start positions with its `target` and `motion`.
+    pub fn from_interval(interval: &Interval) -> Snapshot {
+        match interval {
+            Interval::Fixed(p) => Snapshot::from_problem(p),
+            Interval::Moving(m) => Snapshot {
+                motion: Some(MotionSpec::from_limits(m.limits())),
+                ..Snapshot::from_problem(m.start())
+            },
+        }
+    }
+
+    /// The snapshot as pretty-printed JSON (numbers round-trip exactly).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a snapshot of plain numbers serialises")
+    }
 }
+
+#[cfg(test)]
+mod tracking_tests;
 
 #[cfg(test)]
 mod tests {
