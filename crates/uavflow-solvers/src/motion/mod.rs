@@ -1,22 +1,139 @@
-//! The motion search: a tracking interval whose UAV motions are decisions, solved over the
-//! continuous end positions with a fixed-position backend for the routing of each candidate.
+//! The motion search: a tracking interval whose UAV motions are decisions (uavdyn, yawcons,
+//! colcons; every distance at the end positions), solved over the continuous end positions
+//! with a fixed-position backend for the routing of each candidate. Generic over that backend:
+//! whatever it proves about a fixed-position problem is all this search relies on.
+//!
+//! 1. **Impossible pairs** (`bound.rs`). Each UAV ends within h v_max of its start q_i, so a
+//!    pair ends between max(0, |q_i - q_j| - 2 h v_max) and |q_i - q_j| + 2 h v_max apart. If
+//!    the first is beyond r_c or the second below r_safe, no motion keeps (colcons): the
+//!    interval is infeasible.
+//! 2. **Lower bound** (`bound.rs`): the fixed-position problem at the closest reachable
+//!    positions, solved exactly by the backend. Its distances are the least the motion allows
+//!    (max(0, |q_i - q_j| - 2 h v_max) between UAVs, max(0, |q_i - b| - h v_max) to the base),
+//!    UAV i is eligible when some reachable point is within r_s of the target
+//!    (|q_i - t| - h v_max <= r_s) and its gain is the largest reachable one,
+//!    pi(max(0, |q_i - t| - h v_max)). Every decision of the interval (end positions p and a
+//!    plan) gives a plan of this relaxation that costs no more: its sensors are eligible there
+//!    (|q_i - t| - h v_max <= |p_i - t| <= r_s), their gains are at least those at p (pi does
+//!    not grow with the distance), the loads do not depend on positions (bw unchanged), and
+//!    every per-bit transmit cost eps_t + eps_rf d^beta is monotone in d, so each UAV's energy,
+//!    hence its battery use and the total, is at most that at p. (v_min and r_safe are simply
+//!    dropped.) So the relaxation's optimum is a valid lower bound; it is solved at half the
+//!    options' gaps and its optimum less that allowed gap is used (a backend stopped by a limit
+//!    gives its own proven bound). If the relaxation has no plan, neither has the interval:
+//!    `infeasible`, "even at the closest reachable positions: ...".
+//! 3. **Incumbent** (`search.rs`, `lattice.rs`): a local search over end positions. Each UAV
+//!    has a lattice of candidate motions: speeds {v_min, (v_min + v_max) / 2, v_max} times 16
+//!    headings 22.5 degrees apart plus the headings towards the target and the base, and the
+//!    flights towards the target and the base at the speed that gets nearest. Coordinate
+//!    descent moves one UAV at a time to its best candidate, the others fixed, and repeats
+//!    while some UAV improves, from three starts (all towards the target, all towards the
+//!    base, all at v_min with heading 0). Fleet motions are compared first by how far they
+//!    break (colcons), then by how far the end positions are from (srange) and (infocon), then
+//!    by the energy of the backend's plan at the end positions ([`MotionProblem::at`]), which
+//!    is solved only for motions that keep the first two. The best motion found is then
+//!    refined by a pattern search on every UAV's speed and heading with halving steps (from
+//!    (v_max - v_min) / 4 and pi/16 down to 1e-9 rad).
+//! 4. **Status**: `optimal` only when the incumbent's energy and the lower bound close the gap
+//!    of the options ([`SolveOptions::gap_closed`]), which happens when the motion cannot
+//!    change the cost of the best plan (for example eps_rf = 0); otherwise `feasible` with the
+//!    bound. The search is local, so the gap it leaves is not a measure of how far the
+//!    incumbent is from the optimum. Without any feasible motion found, `limit_reached` with
+//!    the bound (infeasibility is not proven then). The plan is checked by the model at the end
+//!    positions and the motion against the interval's limits before it is returned.
+//!
+//! The time limit and the stop flag of the options are looked at before every subproblem, and
+//! each subproblem gets the time left. `nodes` in the statistics counts the fixed-position
+//! subproblems solved, the relaxation included.
+
+mod bound;
+mod clock;
+mod lattice;
+mod search;
+#[cfg(test)]
+mod tests;
+
+use std::time::Instant;
 
 use uavflow_model::MotionProblem;
 
 use crate::error::SolveError;
 use crate::interval::IntervalSolution;
 use crate::options::SolveOptions;
+use crate::solution::{Solution, SolveStats};
 use crate::solver::Solver;
+use bound::Relaxed;
+use clock::Clock;
+use search::{Halt, Search};
 
-/// Solves the motion interval `problem`, handing fixed-position subproblems to `solver`.
+/// Solves the motion interval `problem`, handing its fixed-position subproblems (the
+/// relaxation and every candidate's end positions) to `solver`; the answer's solution carries
+/// `solver`'s name.
 pub fn solve(
     solver: &dyn Solver,
     problem: &MotionProblem,
     options: &SolveOptions,
 ) -> Result<IntervalSolution, SolveError> {
-    let _ = (problem, options);
-    Err(SolveError::Backend {
-        solver: solver.name(),
-        message: "motion intervals are not solved yet".into(),
-    })
+    let clock = Clock::new(options, Instant::now());
+    let name = solver.name();
+    let stats = |nodes: u64| SolveStats {
+        seconds: clock.seconds(),
+        nodes,
+    };
+    let no_plan = |solution: Solution| {
+        IntervalSolution::moving(problem, problem.start().clone(), solution, None)
+    };
+    if let Some(reason) = bound::separation_conflict(problem) {
+        return no_plan(Solution::infeasible(name, reason, stats(0)));
+    }
+    let relaxed = bound::relaxation(problem)?;
+    let mut solves = 0;
+    let bound_j = match bound::lower_bound(solver, &relaxed, &clock, &mut solves)? {
+        Relaxed::Infeasible(reason) => {
+            return no_plan(Solution::infeasible(
+                name,
+                format!("even at the closest reachable positions: {reason}"),
+                stats(solves),
+            ))
+        }
+        Relaxed::Bound(bound_j) => bound_j,
+    };
+    let mut search = Search::new(solver, problem, &clock, bound_j);
+    let limited = match search.run() {
+        Ok(()) | Err(Halt::Closed) => false,
+        Err(Halt::Limit) => true,
+        Err(Halt::Failed(e)) => return Err(e),
+    };
+    solves += search.solves;
+    let Some(best) = search.best else {
+        let reason = if limited || clock.expired() {
+            "a limit stopped the motion search before it found a feasible motion".to_string()
+        } else {
+            "the motion search found no feasible motion; the relaxation at the closest \
+             reachable positions has a plan, so the interval is not proven infeasible"
+                .to_string()
+        };
+        return no_plan(Solution::limit_reached(
+            name,
+            Some(bound_j),
+            reason,
+            stats(solves),
+        ));
+    };
+    let energy_j = best.energy_j();
+    let plan = match best.solution.plan() {
+        Some(p) => p.plan().clone(),
+        None => {
+            return Err(SolveError::Backend {
+                solver: name,
+                message: "the motion search kept a subproblem answer without a plan".into(),
+            })
+        }
+    };
+    let solution = if options.gap_closed(energy_j, bound_j) {
+        Solution::optimal(name, &best.problem, plan, stats(solves))?
+    } else {
+        Solution::feasible(name, &best.problem, plan, bound_j, stats(solves))?
+    };
+    IntervalSolution::moving(problem, best.problem, solution, Some(best.motion))
 }
