@@ -1,4 +1,5 @@
 //! `uavflow export FILE --format mps|lp [-o OUT]`: the interval MILP as a standard model file.
+//! Only fixed-position intervals have one: a file with `motion` is refused (exit status 2).
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -6,9 +7,10 @@ use std::path::PathBuf;
 use anyhow::anyhow;
 use clap::{Args, ValueEnum};
 use uavflow_formulation::{build, export, Delivery, FormulationOptions};
+use uavflow_model::Interval;
 
 use crate::exit::{Code, Failure};
-use crate::input::load_problem;
+use crate::input::{invalid_input, load_interval};
 
 /// File format of the export.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -34,7 +36,10 @@ pub enum DeliveryArg {
 /// Arguments of `uavflow export`.
 #[derive(Debug, Args)]
 pub struct ExportArgs {
-    /// Snapshot of one decision interval (JSON, SI units).
+    /// Snapshot of one decision interval (JSON, SI units). The MILP covers fixed-position
+    /// intervals (`sensors`, `sensor_choice`, or `target` without `motion`); a file with
+    /// `motion` decides the UAVs' motion, which no MILP describes, and is refused with exit
+    /// status 2.
     #[arg(value_name = "FILE")]
     pub file: PathBuf,
 
@@ -53,7 +58,16 @@ pub struct ExportArgs {
 
 /// Runs `uavflow export`.
 pub fn run(args: &ExportArgs) -> Result<Code, Failure> {
-    let problem = load_problem(&args.file)?;
+    let problem =
+        match load_interval(&args.file)? {
+            Interval::Fixed(problem) => problem,
+            Interval::Moving(_) => return Err(invalid_input(
+                &args.file,
+                "field `motion`: the MILP export covers fixed-position intervals only, and this \
+                 file decides the UAVs' motion (distances depend on it); remove `motion` to \
+                 export the interval at its start positions, or solve it with `uavflow solve`",
+            )),
+        };
     let delivery = match args.delivery {
         DeliveryArg::Potentials => Delivery::Potentials,
         DeliveryArg::Flow => Delivery::SingleCommodityFlow,

@@ -1,18 +1,29 @@
-//! Reading a snapshot file into a validated [`Problem`], with errors that name the file, the
-//! field and what is wrong (exit status 2).
+//! Reading a snapshot file into a validated [`Interval`] (fixed positions, or a tracking
+//! interval whose motion is a decision), with errors that name the file, the field and what is
+//! wrong (exit status 2).
 
 use std::path::Path;
 
 use anyhow::anyhow;
-use uavflow_model::{Problem, Snapshot, SnapshotError};
+use uavflow_model::{Interval, Snapshot, SnapshotError};
 
 use crate::exit::{Code, Failure};
 
-/// Reads and validates the snapshot at `path`; every failure has exit status 2 and a message
-/// that starts with the file name.
-pub fn load_problem(path: &Path) -> Result<Problem, Failure> {
-    let shown = path.display();
-    let fail = |message: String| Failure::new(Code::InvalidInput, anyhow!("{shown}: {message}"));
+/// An invalid-input failure (exit status 2) whose message starts with the file name.
+pub fn invalid_input(path: &Path, message: &str) -> Failure {
+    Failure::new(Code::InvalidInput, anyhow!("{}: {message}", path.display()))
+}
+
+/// Reads and validates the snapshot at `path` as an interval; every failure has exit status 2
+/// and a message that starts with the file name.
+pub fn load_interval(path: &Path) -> Result<Interval, Failure> {
+    let text = read_snapshot(path)?;
+    Snapshot::parse_interval(&text).map_err(|e| invalid_input(path, &describe(&e)))
+}
+
+/// The text of the snapshot file at `path`: readable, UTF-8 and not empty.
+fn read_snapshot(path: &Path) -> Result<String, Failure> {
+    let fail = |message: String| invalid_input(path, &message);
     let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read the file: {e}")))?;
     let text = String::from_utf8(bytes).map_err(|e| {
         fail(format!(
@@ -25,7 +36,7 @@ pub fn load_problem(path: &Path) -> Result<Problem, Failure> {
             "the file is empty: expected a JSON snapshot object".to_string(),
         ));
     }
-    Snapshot::parse_problem(&text).map_err(|e| fail(describe(&e)))
+    Ok(text)
 }
 
 /// A hint for parser messages whose cause is not obvious from the JSON alone.

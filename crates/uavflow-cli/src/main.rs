@@ -29,8 +29,9 @@ struct Cli {
 enum Command {
     /// Solve one decision interval given as a snapshot file and print the plan.
     Solve(solve::SolveArgs),
-    /// Write the exact MILP of one decision interval as a free MPS or CPLEX LP file, for SCIP,
-    /// HiGHS, Gurobi or CPLEX (objective in J, flows in packets per interval).
+    /// Write the exact MILP of one fixed-position decision interval as a free MPS or CPLEX LP
+    /// file, for SCIP, HiGHS, Gurobi or CPLEX (objective in J, flows in packets per interval);
+    /// a file with `motion` is refused.
     Export(export::ExportArgs),
     /// Fly a whole mission, one decision interval at a time, and write its trace (CSV, JSON
     /// Lines), summary and figures; Ctrl-C stops it after the interval in progress.

@@ -1,5 +1,6 @@
-//! `uavflow solve FILE`: solve one decision interval and print the plan as a table or as the
-//! snapshot contract's JSON.
+//! `uavflow solve FILE`: solve one decision interval (fixed positions, or a tracking interval
+//! whose motion is decided too) and print the plan as a table or as the snapshot contract's
+//! JSON.
 
 use std::io::Write;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -9,10 +10,10 @@ use std::time::Duration;
 use anyhow::anyhow;
 use clap::{Args, ValueEnum};
 use uavflow_solvers::report::SolutionReport;
-use uavflow_solvers::{Backend, SolveError, SolveOptions, Status};
+use uavflow_solvers::{solve_interval, Backend, SolveError, SolveOptions, Status};
 
 use crate::exit::{Code, Failure, EXIT_CODES_HELP};
-use crate::input::load_problem;
+use crate::input::load_interval;
 use crate::text;
 
 /// How `solve` prints its answer.
@@ -29,7 +30,9 @@ pub enum Format {
 #[command(after_help = EXIT_CODES_HELP)]
 pub struct SolveArgs {
     /// Snapshot of one decision interval: a JSON file in the snapshot format (SI units: m, s,
-    /// bit, bit/s, J).
+    /// bit, bit/s, J). With `target` the sensors are chosen against the tracked target; with
+    /// `motion` too, every UAV's speed and heading are decided as well (the backend then routes
+    /// each candidate's end positions, and the answer adds `motion` and `information`).
     #[arg(value_name = "FILE")]
     pub file: PathBuf,
 
@@ -103,7 +106,7 @@ fn code_of(status: Status) -> Code {
 /// Runs `uavflow solve`: reads and validates the snapshot, solves it, prints the answer on
 /// stdout, and returns the exit status. Nothing is printed on stdout when it fails.
 pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
-    let problem = load_problem(&args.file)?;
+    let interval = load_interval(&args.file)?;
     let mut options = SolveOptions::default();
     if let Some(seconds) = args.time_limit {
         options = options
@@ -114,9 +117,11 @@ pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
         .solver
         .solver()
         .map_err(|e| Failure::new(Code::InvalidInput, e))?;
-    let outcome = catch_unwind(AssertUnwindSafe(|| solver.solve(&problem, &options)));
-    let solution = match outcome {
-        Ok(Ok(solution)) => solution,
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        solve_interval(solver.as_ref(), &interval, &options)
+    }));
+    let answer = match outcome {
+        Ok(Ok(answer)) => answer,
         Ok(Err(e @ SolveError::InvalidOptions { .. })) => {
             return Err(Failure::new(Code::InvalidInput, e))
         }
@@ -139,18 +144,18 @@ pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
     };
     let output = match args.format {
         Format::Json => {
-            let mut json = SolutionReport::new(&problem, &solution).to_json();
+            let mut json = SolutionReport::of_interval(&interval, &answer).to_json();
             json.push('\n');
             json
         }
-        Format::Text => text::render(&args.file, &problem, &solution),
+        Format::Text => text::render_interval(&args.file, &interval, &answer),
     };
     let mut stdout = std::io::stdout().lock();
     stdout
         .write_all(output.as_bytes())
         .and_then(|()| stdout.flush())
         .map_err(|e| Failure::new(Code::SolverFailed, anyhow!("cannot write the output: {e}")))?;
-    Ok(code_of(solution.status()))
+    Ok(code_of(answer.solution().status()))
 }
 
 #[cfg(test)]

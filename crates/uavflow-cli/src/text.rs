@@ -1,11 +1,35 @@
 //! The human-readable answer of `uavflow solve` (`--format text`): a header, a table of UAVs
-//! with roles, energies and loads, the links, and the total against the single-hop baseline.
+//! with roles, energies and loads, the links, for a motion interval every UAV's motion, and the
+//! total against the single-hop baseline (with the information of a tracking interval).
 
 use std::fmt::Write;
 use std::path::Path;
 
-use uavflow_model::{baseline_plan, evaluate, Node, Problem, Sensing, UavEnergy};
-use uavflow_solvers::{Solution, Status};
+use uavflow_model::{
+    baseline_plan, evaluate, Interval, Motion, MotionLimits, Node, Problem, Sensing, Target,
+    UavEnergy,
+};
+use uavflow_solvers::{IntervalSolution, Solution, Status};
+
+/// What a tracking interval adds to the text.
+#[derive(Debug, Clone, Copy)]
+struct Tracking<'a> {
+    /// The tracked target.
+    target: &'a Target,
+    /// For a motion interval: its limits, the start positions (m) and the chosen motions.
+    motion: Option<MotionView<'a>>,
+}
+
+/// The motion part of a motion interval's answer.
+#[derive(Debug, Clone, Copy)]
+struct MotionView<'a> {
+    /// Speed range and distances of (yawcons) and (colcons).
+    limits: &'a MotionLimits,
+    /// The interval at its start positions.
+    start: &'a Problem,
+    /// Every UAV's motion, when there is a plan.
+    motions: Option<&'a [Motion]>,
+}
 
 /// An energy unit for display: its name and how many of it make one joule.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -113,7 +137,47 @@ fn plural(count: usize) -> &'static str {
 
 /// Renders the answer for `problem` read from `file` as the text `uavflow solve` prints.
 pub fn render(file: &Path, problem: &Problem, solution: &Solution) -> String {
+    let tracking = problem.target().map(|target| Tracking {
+        target,
+        motion: None,
+    });
+    render_with(file, problem, solution, tracking)
+}
+
+/// Renders `answer` for `interval` read from `file`: energies, links and baseline at the
+/// problem the plan was checked on (the end positions of a motion interval), and every UAV's
+/// motion.
+pub fn render_interval(file: &Path, interval: &Interval, answer: &IntervalSolution) -> String {
+    match interval {
+        Interval::Fixed(_) => render(file, answer.problem(), answer.solution()),
+        Interval::Moving(m) => {
+            let tracking = Tracking {
+                target: m.target(),
+                motion: Some(MotionView {
+                    limits: m.limits(),
+                    start: m.start(),
+                    motions: answer.motion(),
+                }),
+            };
+            render_with(file, answer.problem(), answer.solution(), Some(tracking))
+        }
+    }
+}
+
+/// Degrees in `rad` radians.
+fn degrees(rad: f64) -> f64 {
+    rad.to_degrees()
+}
+
+/// Renders the answer, with what a tracking interval adds when `tracking` is given.
+fn render_with(
+    file: &Path,
+    problem: &Problem,
+    solution: &Solution,
+    tracking: Option<Tracking<'_>>,
+) -> String {
     let mut out = String::new();
+    let motion = tracking.and_then(|t| t.motion);
     // Writing into a String cannot fail; the results of `writeln!` are ignored below.
     let radio = problem.radio();
     let capacity_bits = radio.capacity_bits();
@@ -131,6 +195,10 @@ pub fn render(file: &Path, problem: &Problem, solution: &Solution) -> String {
 
     let status_note = match solution.status() {
         Status::Optimal => "proven within the solver's optimality gap",
+        Status::Feasible if motion.is_some() => {
+            "the motion search is local: the plan is feasible, the lower bound is the plan at \
+             the closest reachable positions; see the gap"
+        }
         Status::Feasible => "a limit stopped the search; the plan is feasible, see the gap",
         Status::Infeasible => "no plan exists",
         Status::LimitReached => "a limit stopped the search before any plan was found",
@@ -145,9 +213,10 @@ pub fn render(file: &Path, problem: &Problem, solution: &Solution) -> String {
         stats.nodes,
         plural(stats.nodes as usize)
     );
-    let sensing = match problem.sensing() {
-        Sensing::Fixed(_) => "fixed sensors",
-        Sensing::Choice(_) => "sensor choice",
+    let sensing = match (problem.sensing(), tracking) {
+        (Sensing::Fixed(_), _) => "fixed sensors",
+        (Sensing::Choice(_), Some(_)) => "sensors chosen against the target",
+        (Sensing::Choice(_), None) => "sensor choice",
     };
     let _ = writeln!(
         out,
@@ -162,6 +231,30 @@ pub fn render(file: &Path, problem: &Problem, solution: &Solution) -> String {
         radio.bandwidth_bps,
         radio.interval_s
     );
+    if let Some(t) = tracking {
+        let target = t.target;
+        let _ = writeln!(
+            out,
+            "target:      at ({}, {}) m, r_s = {} m, pi_min = {} ({}, K = {:e}, kexp = {}, {} \
+             observed dims)",
+            target.position[0],
+            target.position[1],
+            target.sensing_range_m,
+            target.min_info,
+            target.information.name(),
+            target.noise_coeff,
+            target.noise_exponent,
+            target.observed_dims
+        );
+    }
+    if let Some(m) = motion {
+        let _ = writeln!(
+            out,
+            "motion:      decided with the routing: v in [{}, {}] m/s, r_safe = {} m, r_c = {} \
+             m; every distance below is at the end positions",
+            m.limits.speed_mps[0], m.limits.speed_mps[1], m.limits.safety_m, m.limits.comm_range_m
+        );
+    }
     out.push('\n');
 
     if let Some(checked) = solution.plan() {
@@ -243,15 +336,69 @@ pub fn render(file: &Path, problem: &Problem, solution: &Solution) -> String {
         out.push('\n');
     }
 
+    if let Some(MotionView {
+        start,
+        motions: Some(motions),
+        ..
+    }) = motion
+    {
+        let _ = writeln!(
+            out,
+            "motion (constant speed and heading over h = {} s):",
+            radio.interval_s
+        );
+        let mut rows = vec![vec![
+            "UAV".to_string(),
+            "speed m/s".to_string(),
+            "heading rad".to_string(),
+            "heading deg".to_string(),
+            "start m".to_string(),
+            "end m".to_string(),
+        ]];
+        for (i, (m, u)) in motions.iter().zip(start.uavs()).enumerate() {
+            rows.push(vec![
+                i.to_string(),
+                format!("{:.3}", m.speed_mps),
+                format!("{:.4}", m.heading_rad),
+                format!("{:.1}", degrees(m.heading_rad)),
+                format!("({:.1}, {:.1})", u.position[0], u.position[1]),
+                format!("({:.1}, {:.1})", m.end_position[0], m.end_position[1]),
+            ]);
+        }
+        out.push_str(&table(&rows, 1));
+        out.push('\n');
+    }
+
     if let Some(reason) = solution.reason() {
         let _ = writeln!(out, "reason:           {reason}");
     }
     if let Some(total) = energy_j {
         let _ = writeln!(out, "total energy:     {}", show(total));
     }
-    let baseline_note = match problem.sensing() {
-        Sensing::Fixed(_) => "every sensor sends its own data straight to the base",
-        Sensing::Choice(_) => "every eligible UAV senses and sends straight to the base",
+    if let (Some(t), Sensing::Choice(choice), Some(checked)) =
+        (tracking, problem.sensing(), solution.plan())
+    {
+        let _ = writeln!(
+            out,
+            "information:      {} (the sensors' pi_i summed; pi_min = {})",
+            sig4(choice.information(&checked.plan().sensors)),
+            t.target.min_info
+        );
+    }
+    let baseline_note = match (problem.sensing(), tracking, motion) {
+        (Sensing::Fixed(_), _, _) => "every sensor sends its own data straight to the base",
+        (Sensing::Choice(_), Some(_), Some(m)) if m.motions.is_some() => {
+            "every UAV within sensing range at the end positions senses and sends straight to \
+             the base"
+        }
+        (Sensing::Choice(_), Some(_), Some(_)) => {
+            "every UAV within sensing range at the start positions senses and sends straight \
+             to the base"
+        }
+        (Sensing::Choice(_), Some(_), None) => {
+            "every UAV within sensing range senses and sends straight to the base"
+        }
+        (Sensing::Choice(_), None, _) => "every eligible UAV senses and sends straight to the base",
     };
     let baseline_violates: Vec<&str> = {
         let mut labels: Vec<&str> = baseline

@@ -125,7 +125,17 @@ impl Snapshot {
     /// Parses snapshot JSON; unknown and missing fields are errors that name the field.
     pub fn from_json(text: &str) -> Result<Snapshot, SnapshotError> {
         let de = &mut serde_json::Deserializer::from_str(text);
-        let snapshot: Snapshot = serde_path_to_error::deserialize(&mut *de).map_err(parse_error)?;
+        let snapshot: Snapshot = match serde_path_to_error::deserialize(&mut *de) {
+            Ok(s) => s,
+            Err(e) => {
+                // An array in place of an object makes serde complain about its first element;
+                // the real defect is the array.
+                if let Ok(value) = serde_json::from_str::<serde_json::Value>(text) {
+                    require_objects(&value)?;
+                }
+                return Err(parse_error(e));
+            }
+        };
         de.end().map_err(|e| SnapshotError::Parse {
             field: ".".into(),
             message: format!("unexpected content after the snapshot object: {e}"),

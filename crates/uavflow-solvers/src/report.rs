@@ -1,9 +1,31 @@
 //! The JSON answer of `uavflow solve FILE --format json` (snapshot contract, "Output").
 
 use serde::Serialize;
-use uavflow_model::{baseline_plan, evaluate, Node, Problem, UavEnergy};
+use uavflow_model::{baseline_plan, evaluate, Interval, Motion, Node, Problem, Sensing, UavEnergy};
 
+use crate::interval::IntervalSolution;
 use crate::solution::Solution;
+
+/// One UAV's motion in the JSON output of a motion interval.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MotionReport {
+    /// Speed v_i, m/s.
+    pub speed_mps: f64,
+    /// Heading psi_i, rad (counter-clockwise from the x axis).
+    pub heading_rad: f64,
+    /// End position p_i, m.
+    pub end_position: [f64; 2],
+}
+
+impl From<&Motion> for MotionReport {
+    fn from(m: &Motion) -> MotionReport {
+        MotionReport {
+            speed_mps: m.speed_mps,
+            heading_rad: m.heading_rad,
+            end_position: m.end_position,
+        }
+    }
+}
 
 /// One link in the JSON output; `to` is a UAV index or the string `"base"`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -46,10 +68,37 @@ pub struct SolutionReport {
     pub solve_seconds: f64,
     /// Search nodes the backend explored (an addition to the contract).
     pub nodes: u64,
+    /// For a `target` file: the information contribution pi of the chosen sensors
+    /// (dimensionless; `null` without a plan). Absent for other files.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub information: Option<Option<f64>>,
+    /// For a `motion` file: every UAV's motion (empty without a plan). Absent for other files.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub motion: Option<Vec<MotionReport>>,
 }
 
 impl SolutionReport {
-    /// Builds the report of `solution` for `problem`, with the baseline computed by the model.
+    /// Builds the report of `answer` for `interval`: energies, loads, baseline and information
+    /// at the problem the plan was checked on (the end positions of a motion interval), plus
+    /// every UAV's motion for a motion interval.
+    pub fn of_interval(interval: &Interval, answer: &IntervalSolution) -> SolutionReport {
+        let mut report = SolutionReport::new(answer.problem(), answer.solution());
+        if matches!(interval, Interval::Moving(_)) {
+            report.motion = Some(
+                answer
+                    .motion()
+                    .unwrap_or_default()
+                    .iter()
+                    .map(MotionReport::from)
+                    .collect(),
+            );
+        }
+        report
+    }
+
+    /// Builds the report of `solution` for `problem`, with the baseline computed by the model
+    /// (for a problem with a target: every UAV within sensing range senses and sends straight
+    /// to the base) and, when the problem has a target, the information of the plan.
     pub fn new(problem: &Problem, solution: &Solution) -> SolutionReport {
         let baseline_energy_j = evaluate(problem, &baseline_plan(problem)).energy_j;
         let (sensors, links, aggregators, uavs) = match solution.plan() {
@@ -77,6 +126,14 @@ impl SolutionReport {
             }
             None => (Vec::new(), Vec::new(), Vec::new(), Vec::new()),
         };
+        let information = match (problem.target(), problem.sensing()) {
+            (Some(_), Sensing::Choice(choice)) => Some(
+                solution
+                    .plan()
+                    .map(|p| choice.information(&p.plan().sensors)),
+            ),
+            _ => None,
+        };
         SolutionReport {
             status: solution.status().as_str(),
             solver: solution.solver(),
@@ -90,6 +147,8 @@ impl SolutionReport {
             uavs,
             solve_seconds: solution.stats().seconds,
             nodes: solution.stats().nodes,
+            information,
+            motion: None,
         }
     }
 

@@ -303,6 +303,10 @@ fn target_and_motion_must_be_objects() {
         "[[10.0, 30.0], 50.0, 500.0]",
     ));
     assert_eq!(err.field(), "motion", "{err}");
+    // An array for `target` fails in serde on its first element; the array is the defect.
+    let err = err_of(&TRACKING.replace("\"target\": {", "\"target\": [[30.0, 35.0]], \"x\": {"));
+    assert_eq!(err.field(), "target", "{err}");
+    assert!(err.to_string().contains("JSON object"), "{err}");
 }
 
 /// An interval built in code, as a mission would: two UAVs, log10 information, batteries on one.
