@@ -66,7 +66,7 @@ fn contract_tracking_example_is_a_motion_interval() {
         panic!("sensors are chosen");
     };
     for (got, d2) in c.info_gain.iter().zip([5125.0, 6125.0, 9125.0]) {
-        let expected = 2.0 * (1.0 / (1e-6 * d2 as f64)).ln();
+        let expected = 2.0 * (1.0 / (1e-6_f64 * d2)).ln();
         assert!((got - expected).abs() < 1e-12, "{got} != {expected}");
     }
     assert!((c.info_gain[0] - 10.547).abs() < 1e-3);

@@ -128,7 +128,7 @@ fn one_uav_ends_where_the_sensing_range_meets_its_reach() {
     assert_eq!(answer.solution().status(), Status::Feasible);
     let bound = answer.solution().bound_j().unwrap();
     assert!(
-        bound <= 2.9952e-3 && bound >= 2.9952e-3 * (1.0 - 1e-6),
+        (2.9952e-3 * (1.0 - 1e-6)..=2.9952e-3).contains(&bound),
         "{bound}"
     );
     assert_checked(&p, &answer);
