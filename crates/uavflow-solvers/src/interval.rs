@@ -55,7 +55,7 @@ impl IntervalSolution {
     }
 
     /// The problem the plan was checked against: the fixed interval, or the motion interval at
-    /// the chosen end positions.
+    /// the chosen end positions (at its start positions when there is no plan).
     pub fn problem(&self) -> &Problem {
         &self.problem
     }
