@@ -194,6 +194,12 @@ impl MotionLimits {
             ));
         }
         require_finite("motion.comm_range_m", self.comm_range_m)?;
+        if self.comm_range_m <= 0.0 {
+            return Err(invalid(
+                "motion.comm_range_m",
+                format!("must be greater than zero (m), got {}", self.comm_range_m),
+            ));
+        }
         if self.comm_range_m <= self.safety_m {
             return Err(invalid(
                 "motion.safety_m",

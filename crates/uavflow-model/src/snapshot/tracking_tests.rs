@@ -174,6 +174,11 @@ fn every_bad_tracking_input_names_its_field() {
             "below the communication range",
         ),
         (
+            TRACKING.replace("\"comm_range_m\": 500.0", "\"comm_range_m\": 0.0"),
+            "motion.comm_range_m",
+            "greater than zero",
+        ),
+        (
             TRACKING.replace("\"safety_m\": 50.0", "\"safety_m\": -1.0"),
             "motion.safety_m",
             "zero or positive",
