@@ -196,7 +196,7 @@ fn render_with(
     let status_note = match solution.status() {
         Status::Optimal => "proven within the solver's optimality gap",
         Status::Feasible if motion.is_some() => {
-            "the motion search is local: the plan is feasible, the lower bound is the plan at \
+            "the motion search is local: the plan is feasible, the lower bound is the optimum at \
              the closest reachable positions; see the gap"
         }
         Status::Feasible => "a limit stopped the search; the plan is feasible, see the gap",
@@ -535,6 +535,50 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("lower bound:      5.000 mJ"), "{text}");
+    }
+
+    /// The interval of the snapshot `text` and its answer by `dp`.
+    fn tracking_answer(text: &str) -> (Interval, IntervalSolution) {
+        let interval = Snapshot::parse_interval(text).expect("the fixture is valid");
+        let solver = uavflow_solvers::Backend::Dp
+            .solver()
+            .expect("dp is compiled");
+        let answer =
+            uavflow_solvers::solve_interval(solver.as_ref(), &interval, &Default::default())
+                .expect("dp solves it");
+        (interval, answer)
+    }
+
+    #[test]
+    fn a_motion_answer_shows_every_uavs_motion_and_the_information() {
+        let (interval, answer) = tracking_answer(include_str!(
+            "../../../tests/snapshots/tracking/contract_example.json"
+        ));
+        let text = render_interval(Path::new("t.json"), &interval, &answer);
+        for needle in [
+            "sensors chosen against the target",
+            "motion:      decided with the routing",
+            "motion (constant speed and heading over h = 1 s):",
+            "UAV  speed m/s  heading rad  heading deg",
+            "(0.0, 100.0)",
+            "(100.0, 100.0)",
+            "information:      ",
+            "within sensing range at the end positions",
+        ] {
+            assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+        }
+    }
+
+    #[test]
+    fn a_motion_answer_without_a_plan_has_its_baseline_at_the_start() {
+        let (interval, answer) = tracking_answer(include_str!(
+            "../../../tests/snapshots/tracking/target_out_of_reach.json"
+        ));
+        let text = render_interval(Path::new("t.json"), &interval, &answer);
+        assert!(text.contains("status:      infeasible"), "{text}");
+        assert!(text.contains("at the start positions"), "{text}");
+        assert!(!text.contains("motion (constant"), "{text}");
+        assert!(!text.contains("information:"), "{text}");
     }
 
     #[test]
