@@ -38,8 +38,8 @@ pub enum DeliveryArg {
 pub struct ExportArgs {
     /// Snapshot of one decision interval (JSON, SI units). The MILP covers fixed-position
     /// intervals (`sensors`, `sensor_choice`, or `target` without `motion`); a file with
-    /// `motion` decides the UAVs' motion, which the MILP does not describe, and is refused with exit
-    /// status 2.
+    /// `motion` decides the UAVs' motion, which the MILP does not describe, and is refused with
+    /// exit status 2.
     #[arg(value_name = "FILE")]
     pub file: PathBuf,
 
