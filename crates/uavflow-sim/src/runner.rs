@@ -18,7 +18,8 @@ use std::sync::Arc;
 
 use uavflow_mission::{Mission, Step};
 use uavflow_model::{
-    baseline_plan, evaluate, Decision, Evaluation, Interval, MotionProblem, Problem, Uav, Violation,
+    baseline_plan, evaluate, evaluate_decision, Decision, Evaluation, Interval, MotionProblem,
+    Problem, Uav, Violation,
 };
 use uavflow_solvers::{solve_interval, SolveOptions, Solver, Status};
 
@@ -55,55 +56,22 @@ pub struct Runner<'a> {
     observers: Vec<&'a mut dyn Observer>,
 }
 
-/// The model's re-check of a decision: the problem it was checked against (end positions for a
-/// motion interval) and the evaluation, or the violations.
+/// The model's re-check of a decision ([`evaluate_decision`]): the problem it was checked
+/// against (end positions for a motion interval) and the evaluation, or the violations.
 fn check(
     interval: &Interval,
     decision: &Decision,
 ) -> Result<(Problem, Evaluation), Vec<Violation>> {
-    match (interval, &decision.motion) {
-        (Interval::Fixed(p), None) => {
-            let e = evaluate(p, &decision.plan);
-            if e.is_feasible() {
-                Ok((p.clone(), e))
-            } else {
-                Err(e.violations)
-            }
-        }
-        (Interval::Moving(m), Some(motion)) => {
-            let violations = m.check_motion(motion);
-            if !violations.is_empty() {
-                return Err(violations);
-            }
-            let ends: Vec<[f64; 2]> = motion.iter().map(|x| x.end_position).collect();
-            let at = m.at(&ends).map_err(|e| {
-                vec![Violation {
-                    constraint: uavflow_model::Constraint::Dynamics,
-                    uav: None,
-                    data_type: None,
-                    amount: f64::INFINITY,
-                    unit: "",
-                    message: format!("the end positions are not a valid interval: {e}"),
-                }]
-            })?;
-            let e = evaluate(&at, &decision.plan);
-            if e.is_feasible() {
-                Ok((at, e))
-            } else {
-                Err(e.violations)
-            }
-        }
-        (_, motion) => Err(vec![Violation {
-            constraint: uavflow_model::Constraint::PlanShape,
+    match evaluate_decision(interval, decision) {
+        Ok((problem, evaluation)) if evaluation.is_feasible() => Ok((problem, evaluation)),
+        Ok((_, evaluation)) => Err(evaluation.violations),
+        Err(e) => Err(vec![Violation {
+            constraint: uavflow_model::Constraint::Dynamics,
             uav: None,
             data_type: None,
-            amount: 1.0,
+            amount: f64::INFINITY,
             unit: "",
-            message: if motion.is_some() {
-                "a motion was returned for an interval with fixed positions".into()
-            } else {
-                "no motion was returned for an interval whose motion is a decision".into()
-            },
+            message: format!("the end positions are not a valid interval: {e}"),
         }]),
     }
 }
