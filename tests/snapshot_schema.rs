@@ -18,9 +18,11 @@ use std::path::{Path, PathBuf};
 
 use jsonschema::Validator;
 use serde_json::{json, Value};
-use uavflow::model::Snapshot;
+use uavflow::model::{Interval, Snapshot};
 use uavflow::solvers::report::SolutionReport;
-use uavflow::solvers::{Backend, SolveError, SolveOptions, Status};
+use uavflow::solvers::{
+    solve_interval, Backend, IntervalSolution, SolveError, SolveOptions, Status,
+};
 
 /// Invalid fixtures that are not JSON at all (serde_json refuses them), so no schema applies.
 const NOT_JSON: &[&str] = &[
@@ -153,7 +155,7 @@ fn every_valid_snapshot_matches_the_input_schema() {
     for path in &files {
         let name = relative(path);
         let text = std::fs::read_to_string(path).unwrap();
-        if let Err(e) = Snapshot::parse_problem(&text) {
+        if let Err(e) = Snapshot::parse_interval(&text) {
             panic!("{name} is meant to be valid but the parser rejects it: {e}");
         }
         assert_valid(&validator, &read_json(path), &name);
@@ -170,7 +172,7 @@ fn every_invalid_fixture_is_rejected_by_the_schema_or_breaks_only_a_cross_field_
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let text = std::fs::read_to_string(path).unwrap();
         assert!(
-            Snapshot::parse_problem(&text).is_err(),
+            Snapshot::parse_interval(&text).is_err(),
             "{name}: the parser accepts a fixture meant to be invalid"
         );
         match serde_json::from_str::<Value>(&text) {
@@ -585,8 +587,8 @@ fn answers_with_the_contract_additions_match_and_broken_answers_do_not() {
 }
 
 /// The JSON answer exactly as `uavflow solve FILE --format json` builds it.
-fn answer_json(problem: &uavflow::model::Problem, solution: &uavflow::solvers::Solution) -> Value {
-    let text = SolutionReport::new(problem, solution).to_json();
+fn answer_json(interval: &Interval, answer: &IntervalSolution) -> Value {
+    let text = SolutionReport::of_interval(interval, answer).to_json();
     serde_json::from_str(&text).expect("the report is JSON")
 }
 
@@ -597,14 +599,14 @@ fn every_dp_and_enumerate_answer_on_the_snapshots_matches_the_answer_schema() {
     // answer stopped by it (`feasible`, `limit_reached`) has to match the schema too.
     let options = SolveOptions::default().with_time_limit_s(1.0).unwrap();
     let mut statuses = BTreeSet::new();
-    let (mut answers, mut refused) = (0, 0);
+    let (mut answers, mut refused, mut moving) = (0, 0, 0);
     let files = valid_snapshots();
     for path in &files {
         let name = relative(path);
-        let problem = Snapshot::parse_problem(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let interval = Snapshot::parse_interval(&std::fs::read_to_string(path).unwrap()).unwrap();
         for backend in [Backend::Dp, Backend::Enumerate] {
             let solver = backend.solver().unwrap();
-            let solution = match solver.solve(&problem, &options) {
+            let answer = match solve_interval(solver.as_ref(), &interval, &options) {
                 Ok(s) => s,
                 Err(SolveError::TooLarge { .. }) => {
                     refused += 1;
@@ -612,7 +614,11 @@ fn every_dp_and_enumerate_answer_on_the_snapshots_matches_the_answer_schema() {
                 }
                 Err(e) => panic!("{name}: {} failed: {e}", backend.name()),
             };
-            let json = answer_json(&problem, &solution);
+            let solution = answer.solution();
+            if matches!(interval, Interval::Moving(_)) {
+                moving += 1;
+            }
+            let json = answer_json(&interval, &answer);
             assert_valid(&validator, &json, &format!("{name} ({})", backend.name()));
             assert_eq!(json["solver"], backend.name(), "{name}");
             assert_eq!(json["status"], solution.status().as_str(), "{name}");
@@ -627,16 +633,18 @@ fn every_dp_and_enumerate_answer_on_the_snapshots_matches_the_answer_schema() {
         "benches/snapshots/n15-t1-tightbw-nobat-s1.json",
     ] {
         let text = std::fs::read_to_string(root().join(file)).unwrap();
-        let problem = Snapshot::parse_problem(&text).unwrap();
+        let interval = Snapshot::parse_interval(&text).unwrap();
         for backend in [Backend::Dp, Backend::Enumerate] {
             for limit in [1e-9, 1e-6, 1e-4, 1e-3] {
                 let options = SolveOptions::default().with_time_limit_s(limit).unwrap();
-                let solution = match backend.solver().unwrap().solve(&problem, &options) {
+                let solver = backend.solver().unwrap();
+                let answer = match solve_interval(solver.as_ref(), &interval, &options) {
                     Ok(s) => s,
                     Err(SolveError::TooLarge { .. }) => continue,
                     Err(e) => panic!("{file}: {} failed: {e}", backend.name()),
                 };
-                let json = answer_json(&problem, &solution);
+                let solution = answer.solution();
+                let json = answer_json(&interval, &answer);
                 let what = format!("{file} ({}) at {limit} s", backend.name());
                 assert_valid(&validator, &json, &what);
                 statuses.insert(solution.status().as_str());
@@ -658,4 +666,6 @@ fn every_dp_and_enumerate_answer_on_the_snapshots_matches_the_answer_schema() {
         "no answer stopped by a time limit"
     );
     assert!(answers >= files.len(), "{answers} answers");
+    // The tracking snapshots with `motion` are answered with `motion` and `information`.
+    assert!(moving >= 2, "{moving} answers to motion intervals");
 }

@@ -2,73 +2,12 @@
 //! contract's JSON and the text table, on the fixtures in `tests/snapshots/` at the top of the
 //! repository.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::OnceLock;
 
+use common::{answer_json, snapshots, solve, stderr, stdout, uavflow};
 use serde_json::Value;
-
-/// The `tests/snapshots` folder at the top of the repository.
-fn snapshots() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/snapshots")
-}
-
-/// Runs `uavflow` with `args`.
-fn uavflow<I, S>(args: I) -> Output
-where
-    I: IntoIterator<Item = S>,
-    S: AsRef<std::ffi::OsStr>,
-{
-    Command::new(env!("CARGO_BIN_EXE_uavflow"))
-        .args(args)
-        .output()
-        .expect("the uavflow binary runs")
-}
-
-/// Runs `uavflow solve FILE EXTRA...`.
-fn solve(file: &Path, extra: &[&str]) -> Output {
-    let mut args = vec![
-        std::ffi::OsString::from("solve"),
-        file.as_os_str().to_owned(),
-    ];
-    args.extend(extra.iter().map(std::ffi::OsString::from));
-    uavflow(args)
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).expect("stdout is UTF-8")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).expect("stderr is UTF-8")
-}
-
-/// The validator of `docs/answer.schema.json`, the JSON Schema of the answer.
-fn answer_schema() -> &'static jsonschema::Validator {
-    static SCHEMA: OnceLock<jsonschema::Validator> = OnceLock::new();
-    SCHEMA.get_or_init(|| {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/answer.schema.json");
-        let text = std::fs::read_to_string(&path).expect("docs/answer.schema.json is readable");
-        let schema: Value = serde_json::from_str(&text).expect("the answer schema is JSON");
-        jsonschema::validator_for(&schema).expect("the answer schema is a valid JSON Schema")
-    })
-}
-
-/// Parses the stdout of a `--format json` run and checks it against the answer schema.
-fn answer_json(out: &Output, what: &str) -> Value {
-    let json: Value = serde_json::from_str(&stdout(out))
-        .unwrap_or_else(|e| panic!("{what}: stdout is not JSON: {e}\n{}", stdout(out)));
-    let errors: Vec<String> = answer_schema()
-        .iter_errors(&json)
-        .map(|e| format!("  {e} at `{}`", e.instance_path()))
-        .collect();
-    assert!(
-        errors.is_empty(),
-        "{what}: the answer does not match docs/answer.schema.json:\n{}\n{json}",
-        errors.join("\n")
-    );
-    json
-}
 
 /// Runs `solve FILE --format json`, checks the exit status, and parses stdout (checked against
 /// the answer schema).

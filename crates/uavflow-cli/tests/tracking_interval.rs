@@ -2,37 +2,16 @@
 //! `motion`): the answer's `motion` and `information`, energies at the end positions, exit
 //! status 1 for an unreachable target and 2 for every bad input, naming the field.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
+use std::path::{Path, PathBuf};
+
+use common::{answer_json, solve, stderr, stdout, uavflow};
 use serde_json::Value;
 
 /// The `tests/snapshots/tracking` folder at the top of the repository.
 fn tracking() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/snapshots/tracking")
-}
-
-/// Runs `uavflow` with `args`.
-fn uavflow(args: &[&std::ffi::OsStr]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_uavflow"))
-        .args(args)
-        .output()
-        .expect("the uavflow binary runs")
-}
-
-/// Runs `uavflow solve FILE EXTRA...`.
-fn solve(file: &Path, extra: &[&str]) -> Output {
-    let mut args = vec![std::ffi::OsStr::new("solve"), file.as_os_str()];
-    args.extend(extra.iter().map(std::ffi::OsStr::new));
-    uavflow(&args)
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).expect("stdout is UTF-8")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).expect("stderr is UTF-8")
 }
 
 /// Runs `solve FILE --format json`, checks the exit status, and parses stdout.
@@ -46,7 +25,7 @@ fn solve_json(file: &Path, code: i32) -> Value {
         stdout(&out),
         stderr(&out)
     );
-    serde_json::from_str(&stdout(&out)).expect("stdout is JSON")
+    answer_json(&out, &file.display().to_string())
 }
 
 fn num(v: &Value, what: &str) -> f64 {
@@ -212,7 +191,7 @@ fn a_tiny_time_limit_gives_a_plan_or_limit_reached_with_a_bound() {
         &tracking().join("contract_example.json"),
         &["--time-limit", "0.000001", "--format", "json"],
     );
-    let json: Value = serde_json::from_str(&stdout(&out)).expect("JSON");
+    let json = answer_json(&out, "contract_example.json at 1 us");
     match out.status.code() {
         Some(0) => assert!(json["energy_j"].is_number(), "{json}"),
         Some(3) => {
