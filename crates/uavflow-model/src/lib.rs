@@ -45,7 +45,7 @@ pub use check::{
     evaluate, evaluate_with, CheckOptions, Constraint, DeliveryRule, Evaluation, Violation, REL_TOL,
 };
 pub use diagnose::infeasibility_reason;
-pub use energy::UavEnergy;
+pub use energy::{PacketEnergy, UavEnergy};
 pub use error::SnapshotError;
 pub use flow::TypeFlows;
 pub use plan::{Link, Plan, Roles, Routing};

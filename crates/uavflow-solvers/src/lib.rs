@@ -9,6 +9,7 @@ mod backend;
 #[cfg(feature = "clarabel")]
 pub mod bnb;
 mod budget;
+mod costs;
 pub mod dp;
 pub mod enumerate;
 mod error;
@@ -19,6 +20,7 @@ pub mod highs;
 #[cfg(any(feature = "highs", feature = "clarabel"))]
 mod milp_point;
 mod options;
+mod reason;
 pub mod report;
 mod solution;
 mod solver;

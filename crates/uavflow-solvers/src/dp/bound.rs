@@ -10,8 +10,8 @@
 //! cheapest simple path: a valid bound. A sensor not yet placed costs at least
 //! own * (eps_s L + min(reach, eps_p L + gamma reach)) (leaf, or aggregator of its own data).
 
-use super::costs::Costs;
 use super::forest::{LeastInflow, TypeData};
+use crate::costs::Costs;
 
 /// The bounds of one data type.
 #[derive(Debug, Clone, Default)]
@@ -34,7 +34,7 @@ impl Bounds {
     pub fn compute(&mut self, costs: &Costs, t: &TypeData) {
         let n = costs.n;
         let g = t.gamma;
-        let (rx, proc) = (costs.receive_pp, costs.process_pp);
+        let (rx, proc) = (costs.per_packet.receive_j, costs.per_packet.process_j);
         let sensor = |q: usize| t.own[q] > 0.0;
         // After-arrival continuation at q for a packet that reached q and will leave q with cost
         // c per packet of q's outflow.
@@ -87,8 +87,10 @@ impl Bounds {
             let c = self.reach[p];
             self.arrive.push(rx + cont(p, c));
             let o = t.own[p];
-            self.own_lb.push(o * (costs.sense_pp + c.min(proc + g * c)));
-            self.own_agg_lb.push(o * (costs.sense_pp + proc + g * c));
+            self.own_lb
+                .push(o * (costs.per_packet.sense_j + c.min(proc + g * c)));
+            self.own_agg_lb
+                .push(o * (costs.per_packet.sense_j + proc + g * c));
         }
         self.least_in = t.least_inflows(t.sensors.count_ones() as usize);
     }
@@ -102,7 +104,7 @@ pub(super) fn universal_own_lb(costs: &Costs, rate: f64, gamma: f64) -> Vec<f64>
     b.compute(costs, &none);
     b.reach
         .iter()
-        .map(|&c| rate * (costs.sense_pp + c.min(costs.process_pp + gamma * c)))
+        .map(|&c| rate * (costs.per_packet.sense_j + c.min(costs.per_packet.process_j + gamma * c)))
         .collect()
 }
 
@@ -143,7 +145,7 @@ mod tests {
         let mut b = Bounds::default();
         b.compute(&c, &t);
         let hop = c.tx(1, 0);
-        let expected = hop + c.receive_pp + c.process_pp + 0.5 * c.tx(0, 2);
+        let expected = hop + c.per_packet.receive_j + c.per_packet.process_j + 0.5 * c.tx(0, 2);
         assert!((b.reach[1] - expected.min(c.tx(1, 2))).abs() < 1e-18);
         assert!((b.reach[0] - c.tx(0, 2)).abs() < 1e-18);
     }

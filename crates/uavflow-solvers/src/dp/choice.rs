@@ -3,23 +3,17 @@
 //! set, each solved exactly with the incumbent as threshold, until the bound reaches the
 //! incumbent.
 
-use uavflow_model::{SensorChoice, REL_TOL};
+use uavflow_model::SensorChoice;
 
 use super::bound::universal_own_lb;
-use super::costs::Costs;
 use super::forest::TypeData;
 use super::single::{TypeOutcome, TypeSolution, TypeSolver};
 use super::subset::Caps;
 use super::Budget;
+use crate::costs::{meets_min_info, Costs};
 
 /// Most eligible UAVs whose subsets are enumerated.
 pub(super) const MAX_ELIGIBLE: usize = 20;
-
-/// Whether a sensor set contributing `info` meets `min_info`, as the checker decides (infocon);
-/// `info` must be summed in UAV index order.
-pub(super) fn meets_min_info(info: f64, min_info: f64) -> bool {
-    min_info <= info + REL_TOL * info.abs().max(1.0)
-}
 
 /// What the search over sensor sets ended with.
 #[derive(Debug)]

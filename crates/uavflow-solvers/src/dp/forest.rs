@@ -1,18 +1,9 @@
 //! One data type's routing forest as parent codes, and its per-UAV load and energy computed with
 //! the checker's expressions (used to test the coupling of types and to rank heuristic plans).
 
-use uavflow_model::{Node, Routing};
+use uavflow_model::Routing;
 
-use super::costs::{Costs, NO_LINK};
-
-/// The node a parent code stands for (`None`: no link).
-pub(super) fn code_to_node(code: u8, n: usize) -> Option<Node> {
-    match usize::from(code) {
-        _ if code == NO_LINK => None,
-        c if c == n => Some(Node::Base),
-        c => Some(Node::Uav(c)),
-    }
-}
+use crate::costs::{code_to_node, Costs, NO_LINK};
 
 /// Writes the parent codes of type `z` into `routing`.
 pub(super) fn set_routing(routing: &mut Routing, z: usize, parent: &[u8]) {
@@ -176,16 +167,9 @@ impl ForestCost {
             let g = if aggregates { t.gamma } else { 1.0 };
             let out = g * (own + inflow);
             let to = usize::from(parent[i]);
-            let sense = costs.sense_pp * own;
-            let process = if aggregates {
-                costs.process_pp * (own + inflow)
-            } else {
-                0.0
-            };
-            let receive = costs.receive_pp * inflow;
-            let transmit = costs.tx(i, to) * out;
-            self.energy_j[i] = sense + process + receive + transmit;
-            self.load_bits[i] = costs.packet_bits * (inflow + out);
+            let e = costs.uav_energy(i, to, own, inflow, out, aggregates);
+            self.energy_j[i] = e.energy_j;
+            self.load_bits[i] = e.load_bits;
             if to < n {
                 self.inflow[to] += out;
                 self.pending[to] -= 1;
@@ -203,6 +187,55 @@ impl ForestCost {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+    use uavflow_model::{evaluate, Node, Plan};
+    use uavflow_testkit::{arb_problem, routing_from_choices, Size};
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+        /// The forest evaluation (the model's `PacketEnergy::type_energy` through `Costs`),
+        /// summed over the types in index order, is the checker's energy and load of every UAV
+        /// to the last bit on random delivering routings; with one type, so is the total.
+        #[test]
+        fn forest_costs_are_the_checkers_to_the_bit(
+            problem in arb_problem(Size { max_uavs: 6, max_types: 3 }),
+            choices in prop::collection::vec(any::<u32>(), 1..64),
+        ) {
+            let (n, m) = (problem.n(), problem.m());
+            let (sensors, routing) = routing_from_choices(&problem, &choices);
+            let eval = evaluate(&problem, &Plan::from_routing(&problem, sensors.clone(), &routing));
+            let costs = Costs::new(&problem);
+            let mut forest = ForestCost::new(n);
+            let (mut energy_j, mut load_bits) = (vec![0.0; n], vec![0.0; n]);
+            for z in 0..m {
+                let t = problem.data_types()[z];
+                let mask = (0..n)
+                    .filter(|&i| sensors[i].contains(&z))
+                    .fold(0u32, |mask, i| mask | 1 << i);
+                let parent: Vec<u8> = (0..n)
+                    .map(|i| match routing.get(i, z) {
+                        None => NO_LINK,
+                        Some(Node::Base) => n as u8,
+                        Some(Node::Uav(j)) => j as u8,
+                    })
+                    .collect();
+                let data = TypeData::new(n, mask, t.sensing_rate, t.gamma);
+                prop_assert!(forest.evaluate(&costs, &data, &parent));
+                for i in 0..n {
+                    energy_j[i] += forest.energy_j[i];
+                    load_bits[i] += forest.load_bits[i];
+                }
+                if m == 1 {
+                    prop_assert_eq!(forest.total_j, eval.energy_j);
+                }
+            }
+            for i in 0..n {
+                prop_assert_eq!(energy_j[i], eval.uavs[i].energy_j, "UAV {}", i);
+                prop_assert_eq!(load_bits[i], eval.uavs[i].load_bits, "UAV {}", i);
+            }
+        }
+    }
 
     #[test]
     fn least_outflow_by_hand() {

@@ -4,10 +4,10 @@
 //! a move when it lowers energy plus a penalty on the caps it breaks. Used only for incumbents
 //! (every answer is re-checked, and proofs come from the DP).
 
-use super::costs::{Costs, NO_LINK};
 use super::forest::{ForestCost, TypeData};
 use super::single::TypeSolution;
 use super::subset::Caps;
+use crate::costs::{Costs, NO_LINK};
 
 /// Passes over all moves at most.
 const MAX_PASSES: usize = 30;

@@ -3,9 +3,9 @@
 //! they would overload together; for any prices at least 0, the sum of the priced optima minus
 //! the priced limits bounds the node's optimum from below.
 
-use super::costs::Costs;
 use super::single::TypeSolution;
 use super::split::{own_limits, used, Resource, Split};
+use crate::costs::Costs;
 
 /// The coupling rows of a node: every UAV's finite load and energy limit over all `types`
 /// data types, then the node's splits over two or more types (a split over one type is a cap

@@ -19,7 +19,6 @@
 
 mod bound;
 mod choice;
-mod costs;
 mod couple;
 mod forest;
 mod front;
@@ -39,8 +38,8 @@ use std::time::Instant;
 use uavflow_model::{Plan, Problem, Routing, Sensing, SensorChoice};
 
 use crate::budget::Budget;
+use crate::costs::{chosen_sensors, Costs};
 use crate::{Solution, SolveError, SolveOptions, SolveStats, Solver};
-use costs::Costs;
 use forest::{set_routing, TypeData};
 use single::{TypeSolution, TypeSolver};
 use subset::{Caps, MAX_TRACKED};
@@ -216,16 +215,7 @@ fn chosen(
     let plan_of = |mask: u32, sol: &TypeSolution| {
         let mut routing = Routing::new(n, 1);
         set_routing(&mut routing, 0, &sol.parent);
-        let sensors = (0..n)
-            .map(|i| {
-                if mask >> i & 1 == 1 {
-                    vec![0]
-                } else {
-                    Vec::new()
-                }
-            })
-            .collect();
-        Plan::from_routing(problem, sensors, &routing)
+        Plan::from_routing(problem, chosen_sensors(n, u64::from(mask)), &routing)
     };
     match outcome {
         choice::Chosen::Optimal(mask, sol) => {

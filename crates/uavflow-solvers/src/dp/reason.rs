@@ -3,7 +3,8 @@
 
 use uavflow_model::{infeasibility_reason, Problem, Sensing};
 
-use super::costs::Costs;
+use crate::costs::Costs;
+use crate::reason::{beyond_limits, choice_precondition};
 
 /// Why no plan exists with fixed sensors.
 pub(super) fn fixed(problem: &Problem, costs: &Costs) -> String {
@@ -17,9 +18,8 @@ pub(super) fn fixed(problem: &Problem, costs: &Costs) -> String {
             )
         };
         format!(
-            "{what} keeps every UAV within its bandwidth (B*h = {:.0} bit) and its battery at \
-             once (proven by exhaustive dynamic programming)",
-            costs.capacity_bits
+            "{} (proven by exhaustive dynamic programming)",
+            beyond_limits(&what, costs.capacity_bits)
         )
     })
 }
@@ -30,24 +30,11 @@ pub(super) fn chosen(problem: &Problem, costs: &Costs, admissible: bool) -> Stri
     let Sensing::Choice(choice) = problem.sensing() else {
         return fixed(problem, costs);
     };
-    if !choice.eligible.iter().any(|&e| e) {
-        return "(c1): no UAV is eligible to sense data type 0 (none is within sensing range), \
-                so no sensor can be chosen"
-            .into();
-    }
-    if let Some(reason) = infeasibility_reason(problem) {
-        return reason;
-    }
-    if !admissible {
-        return format!(
-            "(infocon): no non-empty set of eligible UAVs contributes at least min_info = {}",
-            choice.min_info
-        );
-    }
-    format!(
-        "no admissible choice of sensors has a routing that keeps every UAV within its \
-         bandwidth (B*h = {:.0} bit) and its battery at once (proven by exhaustive dynamic \
-         programming over the sensor sets)",
-        costs.capacity_bits
-    )
+    choice_precondition(problem, choice, admissible).unwrap_or_else(|| {
+        let what = "no admissible choice of sensors has a routing that";
+        format!(
+            "{} (proven by exhaustive dynamic programming over the sensor sets)",
+            beyond_limits(what, costs.capacity_bits)
+        )
+    })
 }

@@ -7,10 +7,10 @@
 //! tracked by earlier solves over made the coupled search's solves several times slower
 //! (n10-t2-tightbw-nobat-s2 of the bench: 0.43 s with them carried over, 0.19 s without).
 
-use super::costs::Costs;
 use super::forest::{ForestCost, TypeData};
 use super::subset::{Caps, RunOutcome, SubsetDp, MAX_TRACKED};
 use super::Budget;
+use crate::costs::Costs;
 
 /// One type's optimal forest within some caps, with its per-UAV load and energy.
 #[derive(Debug, Clone)]

@@ -2,8 +2,8 @@
 //! UAV's load (or energy)", which of them a combination of forests breaks worst, and how a
 //! broken one splits into two children that both exclude the combination.
 
-use super::costs::Costs;
 use super::single::TypeSolution;
+use crate::costs::Costs;
 
 /// Which per-UAV resource a constraint limits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

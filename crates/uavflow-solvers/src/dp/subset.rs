@@ -34,10 +34,10 @@ mod closure;
 mod hang;
 
 use super::bound::Bounds;
-use super::costs::{Costs, NO_LINK};
 use super::forest::TypeData;
 use super::front::Point;
 use super::Budget;
+use crate::costs::{Costs, NO_LINK};
 
 /// Index meaning "none" in the arenas and slot tables.
 const NONE: u32 = u32::MAX;
@@ -192,10 +192,10 @@ impl Intake {
         }
         let o = t.own[p];
         let (load, energy) = (run.caps.load_bits[p], run.caps.energy_j[p]);
-        let (bits, g) = (costs.packet_bits, t.gamma);
-        let (rx, proc) = (costs.receive_pp, costs.process_pp);
+        let (bits, g) = (costs.per_packet.packet_bits, t.gamma);
+        let (rx, proc) = (costs.per_packet.receive_j, costs.per_packet.process_j);
         let aggregator = ((load / bits - g * o) / (1.0 + g))
-            .min((energy - costs.sense_pp * o - proc * o) / (proc + rx));
+            .min((energy - costs.per_packet.sense_j * o - proc * o) / (proc + rx));
         let relay = if o > 0.0 {
             f64::NEG_INFINITY
         } else {
@@ -376,8 +376,8 @@ impl SubsetDp {
         self.relay_max.extend(self.untracked.iter().map(|&w| {
             let w = usize::from(w);
             with_slack(
-                (caps.load_bits[w] / (2.0 * costs.packet_bits))
-                    .min(caps.energy_j[w] / costs.receive_pp),
+                (caps.load_bits[w] / (2.0 * costs.per_packet.packet_bits))
+                    .min(caps.energy_j[w] / costs.per_packet.receive_j),
             )
         }));
         // The scratch of the per-set steps, out of `self` for the whole run.
@@ -467,8 +467,9 @@ impl SubsetDp {
         if set.is_power_of_two() {
             let s = usize::from(self.bit_uav[set.trailing_zeros() as usize]);
             let o = t.own[s];
-            let local = costs.sense_pp * o;
-            let load = costs.packet_bits * o;
+            // A leaf: senses o, receives nothing, sends o.
+            let local = costs.per_packet.local_j(o, 0.0, false);
+            let load = costs.per_packet.load_bits(0.0, o);
             let cost = caps.energy_weight[s] * local + caps.load_price[s] * load;
             if o > 0.0
                 && load <= caps.load_bits[s]
@@ -535,13 +536,9 @@ impl SubsetDp {
             let he = self.hang[h as usize];
             let x = he.inflow;
             let agg = sensor || he.class == 2;
-            let (out, process) = if agg {
-                (t.gamma * (o + x), costs.process_pp * (o + x))
-            } else {
-                (o + x, 0.0)
-            };
-            let local = costs.sense_pp * o + process + costs.receive_pp * x;
-            let load = costs.packet_bits * (x + out);
+            let out = if agg { t.gamma * (o + x) } else { o + x };
+            let local = costs.per_packet.local_j(o, x, agg);
+            let load = costs.per_packet.load_bits(x, out);
             let cost = he.cost + weight * local + price * load;
             if load > lcap || load <= lfloor || local > ecap || cost + out * reach + rest > run.thr
             {

@@ -6,8 +6,9 @@
 //! reaches the incumbent minus the gap. A forest is skipped when some UAV's load (or energy) so
 //! far, plus this forest's, plus the least that UAV needs in every later type, exceeds its limit.
 
-use super::forest::{Costs, Forest};
+use super::forest::Forest;
 use crate::budget::Budget;
+use crate::costs::Costs;
 
 /// The forests of one data type that fit every UAV's limits on their own, sorted by energy.
 #[derive(Debug, Clone)]
@@ -226,7 +227,7 @@ mod tests {
     use uavflow_model::{DataType, Problem, Radio, Sensing, Uav};
 
     use super::*;
-    use crate::enumerate::forest::NO_LINK;
+    use crate::costs::NO_LINK;
     use crate::SolveOptions;
 
     /// Two UAVs with B*h = 29 bit (the loads below are abstract bits).

@@ -10,90 +10,9 @@
 
 use std::ops::ControlFlow;
 
-use uavflow_model::{Node, Problem, REL_TOL};
-
-/// Parent code of a UAV without an outgoing link (codes `0..n` are UAVs, `n` is the base).
-pub(super) const NO_LINK: u8 = u8::MAX;
-
-/// The node a parent code stands for (`None`: no link).
-pub(super) fn code_to_node(code: u8, n: usize) -> Option<Node> {
-    match usize::from(code) {
-        _ if code == NO_LINK => None,
-        c if c == n => Some(Node::Base),
-        c => Some(Node::Uav(c)),
-    }
-}
-
-/// Per-packet energy constants, transmit costs and constraint limits of one problem.
-#[derive(Debug, Clone)]
-pub(super) struct Costs {
-    /// Number of UAVs n.
-    pub n: usize,
-    /// Packet length L, bit.
-    pub packet_bits: f64,
-    /// eps_s * L, J per sensed packet.
-    pub sense_per_packet: f64,
-    /// eps_p * L, J per processed packet.
-    pub process_per_packet: f64,
-    /// eps_r * L, J per received packet.
-    pub receive_per_packet: f64,
-    /// Row-major n x (n+1): (eps_t + eps_rf d^beta) * L, J per sent packet; column n is the base.
-    pub tx_per_packet: Vec<f64>,
-    /// Cheapest transmit cost of each UAV to any other node, J per packet.
-    pub cheapest_tx_per_packet: Vec<f64>,
-    /// B*h plus half the checker's tolerance, bit: the (bw) limit the search applies.
-    pub capacity_limit: f64,
-    /// B*h, bit (for messages).
-    pub capacity_bits: f64,
-    /// Battery e_i plus half the checker's tolerance, J (infinite when the UAV has no limit).
-    pub battery_limit: Vec<f64>,
-}
-
-/// Half of the checker's slack above `limit` (`REL_TOL * max(1, |limit|)`): the search accepts
-/// a little less than the checker, so that rounding differences never make it return a plan the
-/// checker rejects.
-fn search_limit(limit: f64) -> f64 {
-    limit + 0.5 * REL_TOL * limit.abs().max(1.0)
-}
+use crate::costs::{Costs, NO_LINK};
 
 impl Costs {
-    /// Precomputes the constants of `problem` in the form the checker evaluates them.
-    pub fn new(problem: &Problem) -> Costs {
-        let n = problem.n();
-        let radio = problem.radio();
-        let l = radio.packet_bits;
-        let mut tx_per_packet = Vec::with_capacity(n * (n + 1));
-        let mut cheapest_tx_per_packet = Vec::with_capacity(n);
-        for i in 0..n {
-            let row = problem.tx_row(i);
-            tx_per_packet.extend(row.iter().map(|&c| c * l));
-            let cheapest = row
-                .iter()
-                .enumerate()
-                .filter(|&(k, _)| k != i)
-                .map(|(_, &c)| c * l)
-                .fold(f64::INFINITY, f64::min);
-            cheapest_tx_per_packet.push(cheapest);
-        }
-        let battery_limit: Vec<f64> = problem
-            .uavs()
-            .iter()
-            .map(|u| u.battery_j.map_or(f64::INFINITY, search_limit))
-            .collect();
-        Costs {
-            n,
-            packet_bits: l,
-            sense_per_packet: radio.sense_j_per_bit * l,
-            process_per_packet: radio.process_j_per_bit * l,
-            receive_per_packet: radio.receive_j_per_bit * l,
-            tx_per_packet,
-            cheapest_tx_per_packet,
-            capacity_limit: search_limit(radio.capacity_bits()),
-            capacity_bits: radio.capacity_bits(),
-            battery_limit,
-        }
-    }
-
     /// A lower bound (J) on the energy of any routing forest of one type whose sensors are
     /// `sensors`, each sensing `rate` packets: every sensor senses; a sensor with a child
     /// aggregates and processes at least its own packets, one without is a leaf and sends its
@@ -102,9 +21,9 @@ impl Costs {
         let mut sum = 0.0;
         let mut leaf_extra = f64::INFINITY;
         for i in sensors {
-            let t = self.cheapest_tx_per_packet[i];
-            let cheaper = t.min(self.process_per_packet);
-            sum += self.sense_per_packet + cheaper;
+            let t = self.cheapest_tx_pp[i];
+            let cheaper = t.min(self.per_packet.process_j);
+            sum += self.per_packet.sense_j + cheaper;
             leaf_extra = leaf_extra.min(t - cheaper);
         }
         if leaf_extra.is_finite() {
@@ -299,20 +218,11 @@ impl<'c> ForestEnumerator<'c> {
             let g = if aggregates { self.gamma } else { 1.0 };
             let out = g * (own + inflow);
             let to = usize::from(self.parent[i]);
-            // The same expressions, in the same order, as `UavEnergy::add_type`.
-            let sense = c.sense_per_packet * own;
-            let process = if aggregates {
-                c.process_per_packet * (own + inflow)
-            } else {
-                0.0
-            };
-            let receive = c.receive_per_packet * inflow;
-            let transmit = c.tx_per_packet[i * (n + 1) + to] * out;
-            let energy = sense + process + receive + transmit;
-            let load = c.packet_bits * (inflow + out);
-            self.energy_j[i] = energy;
-            self.load_bits[i] = load;
-            fits &= c.fits(i, load, energy);
+            // The checker's expression (`PacketEnergy::type_energy`), so the same bits.
+            let e = c.uav_energy(i, to, own, inflow, out, aggregates);
+            self.energy_j[i] = e.energy_j;
+            self.load_bits[i] = e.load_bits;
+            fits &= c.fits(i, e.load_bits, e.energy_j);
             if to < n {
                 self.inflow[to] += out;
                 self.pending[to] -= 1;
@@ -336,7 +246,52 @@ impl<'c> ForestEnumerator<'c> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use uavflow_model::{DataType, Radio, Sensing, Uav};
+    use crate::costs::code_to_node;
+    use proptest::prelude::*;
+    use uavflow_model::{evaluate, DataType, Plan, Problem, Radio, Routing, Sensing, Uav};
+    use uavflow_testkit::{arb_problem, Size};
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+        /// Every forest the enumerator visits carries the checker's energy and load of every
+        /// UAV and the checker's total energy, to the last bit (both use the model's
+        /// `PacketEnergy::type_energy` and sum in the same order).
+        #[test]
+        fn every_forest_costs_what_the_checker_says(
+            problem in arb_problem(Size { max_uavs: 4, max_types: 1 }),
+        ) {
+            let n = problem.n();
+            let t = problem.data_types()[0];
+            let sensors: Vec<Vec<usize>> = (0..n)
+                .map(|i| if problem.may_sense(i, 0) { vec![0] } else { Vec::new() })
+                .collect();
+            let costs = Costs::new(&problem);
+            let mut forests = ForestEnumerator::new(&costs);
+            forests.set_type(|i| problem.may_sense(i, 0), t.sensing_rate, t.gamma);
+            let mut mismatch = None;
+            let _ = forests.for_each(|f| {
+                let mut routing = Routing::new(n, 1);
+                for (i, &code) in f.parent.iter().enumerate() {
+                    routing.set(i, 0, code_to_node(code, n));
+                }
+                let plan = Plan::from_routing(&problem, sensors.clone(), &routing);
+                let eval = evaluate(&problem, &plan);
+                let same = f.total_j == eval.energy_j
+                    && (0..n).all(|i| {
+                        f.energy_j[i] == eval.uavs[i].energy_j
+                            && f.load_bits[i] == eval.uavs[i].load_bits
+                    });
+                if same {
+                    ControlFlow::Continue(())
+                } else {
+                    mismatch = Some(format!("{:?}: {:?} vs {:?}", f.parent, f.energy_j, eval.uavs));
+                    ControlFlow::Break(())
+                }
+            });
+            prop_assert!(mismatch.is_none(), "{:?}", mismatch);
+        }
+    }
 
     fn problem(n: usize, sensors: Vec<Vec<usize>>) -> Problem {
         let uavs = (0..n)

@@ -28,8 +28,8 @@ use std::time::Instant;
 use uavflow_model::{Problem, Sensing};
 
 use crate::budget::Budget;
+use crate::costs::Costs;
 use crate::{Solution, SolveError, SolveOptions, Solver};
-use forest::Costs;
 use search::Search;
 pub use size::{InstanceSize, MAX_COMBINATIONS, MAX_FORESTS};
 

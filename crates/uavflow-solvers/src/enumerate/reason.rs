@@ -3,7 +3,8 @@
 
 use uavflow_model::Problem;
 
-use super::forest::{Costs, Forest};
+use super::forest::Forest;
+use crate::costs::Costs;
 
 /// The least load (bit) and energy (J) of every UAV over the forests observed.
 #[derive(Debug, Clone)]

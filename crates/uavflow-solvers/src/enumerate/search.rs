@@ -7,11 +7,13 @@ use std::ops::ControlFlow;
 use uavflow_model::{Plan, Problem, Routing, SensorChoice};
 
 use super::combine::{combine, Combination, TypeTable};
-use super::forest::{code_to_node, Costs, ForestEnumerator};
+use super::forest::ForestEnumerator;
 use super::reason::{explain, Minima};
 use super::size::admissible_sets;
 use super::NAME;
 use crate::budget::Budget;
+use crate::costs::{chosen_sensors, code_to_node, Costs};
+use crate::reason::{beyond_limits, choice_precondition};
 use crate::{Solution, SolveError, SolveStats};
 
 /// The cheapest fitting forest found so far by a one-type search.
@@ -124,11 +126,7 @@ impl<'a> Search<'a> {
                 Some(best.energy_j.map_or(lb, |e| lb.min(e)))
             }
         };
-        let fallback = format!(
-            "no routing keeps every UAV within its bandwidth (B*h = {:.0} bit) and its battery \
-             at once",
-            costs.capacity_bits
-        );
+        let fallback = beyond_limits("no routing", costs.capacity_bits);
         let reason = || explain(self.problem, costs, &least, "", fallback);
         self.one_type_answer(&forests, &best, types.to_vec(), bound_j, reason)
     }
@@ -137,7 +135,6 @@ impl<'a> Search<'a> {
     pub fn choice(&mut self, choice: &SensorChoice) -> Result<Solution, SolveError> {
         let (n, t) = (self.problem.n(), self.problem.data_types()[0]);
         let costs = self.costs;
-        let eligible: Vec<usize> = (0..n).filter(|&i| choice.eligible[i]).collect();
         // Admissible sets (non-empty, meeting min_info) with a lower bound on their energy.
         let mut sets: Vec<(f64, u64)> = Vec::new();
         for mask in admissible_sets(choice) {
@@ -168,34 +165,14 @@ impl<'a> Search<'a> {
                 break;
             }
         }
-        let sensors = (0..n)
-            .map(|i| {
-                if best_mask >> i & 1 == 1 {
-                    vec![0]
-                } else {
-                    Vec::new()
-                }
-            })
-            .collect();
+        let sensors = chosen_sensors(n, best_mask);
         let reason = || {
-            if eligible.is_empty() {
-                return "(c1): no UAV is eligible to sense data type 0 (none is within sensing \
-                        range), so no sensor can be chosen"
-                    .to_string();
+            if let Some(reason) = choice_precondition(self.problem, choice, !sets.is_empty()) {
+                return reason;
             }
-            if sets.is_empty() {
-                return uavflow_model::infeasibility_reason(self.problem).unwrap_or_else(|| {
-                    format!(
-                        "(infocon): no non-empty set of eligible UAVs contributes at least \
-                         min_info = {}",
-                        choice.min_info
-                    )
-                });
-            }
-            let fallback = format!(
-                "no admissible choice of sensors has a routing that keeps every UAV within its \
-                 bandwidth (B*h = {:.0} bit) and its battery at once",
-                costs.capacity_bits
+            let fallback = beyond_limits(
+                "no admissible choice of sensors has a routing that",
+                costs.capacity_bits,
             );
             explain(
                 self.problem,
@@ -251,11 +228,8 @@ impl<'a> Search<'a> {
                 ));
             }
             if table.is_empty() {
-                let fallback = format!(
-                    "no routing of data type {z} keeps every UAV within its bandwidth (B*h = \
-                     {:.0} bit) and its battery at once",
-                    costs.capacity_bits
-                );
+                let fallback =
+                    beyond_limits(&format!("no routing of data type {z}"), costs.capacity_bits);
                 let scope = format!(" of data type {z}");
                 let reason = explain(self.problem, costs, &least, &scope, fallback);
                 return Ok(Solution::infeasible(NAME, reason, self.stats(&forests)));
@@ -279,11 +253,10 @@ impl<'a> Search<'a> {
                     Solution::limit_reached(NAME, bound, limit_text(), stats)
                 }
                 None => {
+                    let what = format!("no combination of routings of the {m} data types");
                     let fallback = format!(
-                        "no combination of routings of the {m} data types keeps every UAV within \
-                         its bandwidth (B*h = {:.0} bit) and its battery together, although \
-                         each type alone can be routed",
-                        costs.capacity_bits
+                        "{}, although each type alone can be routed",
+                        beyond_limits(&what, costs.capacity_bits)
                     );
                     let reason = explain(self.problem, costs, &least_sum, "", fallback);
                     Solution::infeasible(NAME, reason, stats)

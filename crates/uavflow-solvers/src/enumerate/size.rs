@@ -3,6 +3,7 @@
 
 use uavflow_model::{Problem, Sensing};
 
+use crate::costs::meets_min_info;
 use crate::SolveError;
 
 /// Most routing forests (summed over data types, and over sensor sets in sensor choice) the
@@ -73,12 +74,6 @@ pub(super) fn valid_forests_with_sensors(n: usize, s: usize) -> f64 {
             binomial(n - s, k) * with_leafless_non_sensors
         })
         .sum()
-}
-
-/// Whether a sensor set contributing `info` meets `min_info`, exactly as the checker decides
-/// (infocon), with the checker's tolerance; `info` must be summed in UAV index order.
-pub(super) fn meets_min_info(info: f64, min_info: f64) -> bool {
-    min_info <= info + uavflow_model::REL_TOL * info.abs().max(1.0)
 }
 
 /// The admissible sensor sets of `choice` as masks (bit i: UAV i senses): non-empty sets of

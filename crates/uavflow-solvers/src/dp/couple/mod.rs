@@ -27,12 +27,12 @@ mod scratch;
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};
 
-use super::costs::Costs;
 use super::lagrange::Prices;
 use super::memo::{Memo, Recall};
 use super::single::{TypeOutcome, TypeSolution, TypeSolver};
 use super::split::{best_violation, branch, fits, worst_violation, Floor, Split};
 use super::Budget;
+use crate::costs::Costs;
 use pseudo::{Origin, PseudoCosts};
 use scratch::Scratch;
 

@@ -2,11 +2,11 @@
 //! reserves (what they must use there in every forest) and by the node's splits, and the
 //! weights of the prices.
 
-use super::super::costs::Costs;
 use super::super::lagrange::Prices;
 use super::super::single::TypeSolver;
 use super::super::split::{Floor, Resource, Split};
 use super::super::subset::Caps;
+use crate::costs::Costs;
 
 /// Per-type caps and weights, rebuilt for every solve.
 pub(super) struct Scratch {
@@ -41,20 +41,16 @@ impl Scratch {
                 if o <= 0.0 {
                     continue;
                 }
-                let cheapest = (0..=n)
-                    .filter(|&j| j != i)
-                    .map(|j| costs.tx(i, j))
-                    .fold(f64::INFINITY, f64::min);
+                let cheapest = costs.cheapest_tx_pp[i];
                 // A sensor is a leaf (sends o) or, with a child (at least `floor` packets in),
                 // an aggregator (sends gamma (o + in)).
                 let agg_out = t.gamma * (o + floor);
-                rl[i] = costs.packet_bits * o.min(floor + agg_out);
-                let leaf = costs.sense_pp * o + cheapest * o;
-                let agg = costs.sense_pp * o
-                    + costs.process_pp * (o + floor)
-                    + costs.receive_pp * floor
-                    + cheapest * agg_out;
-                re[i] = leaf.min(agg);
+                let leaf = costs.per_packet.type_energy(o, 0.0, o, cheapest, false);
+                let agg = costs
+                    .per_packet
+                    .type_energy(o, floor, agg_out, cheapest, true);
+                rl[i] = leaf.load_bits.min(agg.load_bits);
+                re[i] = leaf.energy_j.min(agg.energy_j);
             }
             reserve_load.push(rl);
             reserve_energy.push(re);

@@ -117,8 +117,9 @@ impl SubsetDp {
                     let send = costs.tx(r, w) * e.out;
                     let sent = e.cost + caps.energy_weight[r] * send;
                     let x = e.out;
-                    let local = costs.receive_pp * x;
-                    let load = costs.packet_bits * (x + x);
+                    // A relay: senses nothing, receives x and sends x.
+                    let local = costs.per_packet.local_j(0.0, x, false);
+                    let load = costs.per_packet.load_bits(x, x);
                     let cost = sent + weight * local + price * load;
                     if e.local + send > caps.energy_j[r]
                         || load > lcap

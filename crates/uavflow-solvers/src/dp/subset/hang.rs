@@ -33,7 +33,7 @@ impl SubsetDp {
         let b = &self.bounds;
         let (per_one, per_many) = (
             b.arrive[p],
-            costs.receive_pp + costs.process_pp + t.gamma * b.reach[p],
+            costs.per_packet.receive_j + costs.per_packet.process_j + t.gamma * b.reach[p],
         );
         let pbit = if untracked {
             0

@@ -1,0 +1,120 @@
+//! Per-problem constants in the form the exact searches (`dp`, `enumerate`) use: energies per
+//! packet, transmit costs per packet, and the (bw) and battery limits with half the checker's
+//! tolerance; with the parent codes their forests are written in.
+
+use uavflow_model::{Node, PacketEnergy, Problem, UavEnergy, REL_TOL};
+
+/// Parent code of a UAV without an outgoing link (codes `0..n` are UAVs, `n` is the base).
+pub(crate) const NO_LINK: u8 = u8::MAX;
+
+/// The node a parent code stands for (`None`: no link).
+pub(crate) fn code_to_node(code: u8, n: usize) -> Option<Node> {
+    match usize::from(code) {
+        _ if code == NO_LINK => None,
+        c if c == n => Some(Node::Base),
+        c => Some(Node::Uav(c)),
+    }
+}
+
+/// The sensors of a sensor-choice plan whose set is `mask` (bit i: UAV i senses type 0), per
+/// UAV of a fleet of `n`.
+pub(crate) fn chosen_sensors(n: usize, mask: u64) -> Vec<Vec<usize>> {
+    (0..n)
+        .map(|i| {
+            if mask >> i & 1 == 1 {
+                vec![0]
+            } else {
+                Vec::new()
+            }
+        })
+        .collect()
+}
+
+/// Whether a sensor set contributing `info` meets `min_info` (infocon) as the checker decides,
+/// with its tolerance; `info` must be summed in UAV index order like the checker's.
+pub(crate) fn meets_min_info(info: f64, min_info: f64) -> bool {
+    min_info <= info + REL_TOL * info.abs().max(1.0)
+}
+
+/// Half of the checker's slack above `limit` (`REL_TOL * max(1, |limit|)`): the searches accept
+/// a little less than the checker, so rounding never makes them return a plan it rejects.
+fn search_limit(limit: f64) -> f64 {
+    limit + 0.5 * REL_TOL * limit.abs().max(1.0)
+}
+
+/// Per-packet energies, transmit costs and limits of one problem.
+#[derive(Debug, Clone)]
+pub(crate) struct Costs {
+    /// Number of UAVs n.
+    pub n: usize,
+    /// eps L per sensed, processed and received packet (J) and L (bit): the model's constants.
+    pub per_packet: PacketEnergy,
+    /// Row-major n x (n+1): (eps_t + eps_rf d^beta) * L, J per sent packet; column n is the base.
+    pub tx_pp: Vec<f64>,
+    /// Cheapest transmit cost of each UAV to any other node, J per packet.
+    pub cheapest_tx_pp: Vec<f64>,
+    /// B*h plus half the checker's tolerance, bit: the (bw) limit the search applies.
+    pub capacity_limit: f64,
+    /// B*h, bit (for messages).
+    pub capacity_bits: f64,
+    /// Battery e_i plus half the checker's tolerance, J (infinite when the UAV has no limit).
+    pub battery_limit: Vec<f64>,
+}
+
+impl Costs {
+    /// Precomputes the constants of `problem` exactly as the checker multiplies them.
+    pub fn new(problem: &Problem) -> Costs {
+        let n = problem.n();
+        let radio = problem.radio();
+        let per_packet = PacketEnergy::new(radio);
+        let l = per_packet.packet_bits;
+        let mut tx_pp = Vec::with_capacity(n * (n + 1));
+        let mut cheapest_tx_pp = Vec::with_capacity(n);
+        for i in 0..n {
+            let row = problem.tx_row(i);
+            tx_pp.extend(row.iter().map(|&c| c * l));
+            let cheapest = row
+                .iter()
+                .enumerate()
+                .filter(|&(k, _)| k != i)
+                .map(|(_, &c)| c * l)
+                .fold(f64::INFINITY, f64::min);
+            cheapest_tx_pp.push(cheapest);
+        }
+        Costs {
+            n,
+            per_packet,
+            tx_pp,
+            cheapest_tx_pp,
+            capacity_limit: search_limit(radio.capacity_bits()),
+            capacity_bits: radio.capacity_bits(),
+            battery_limit: problem
+                .uavs()
+                .iter()
+                .map(|u| u.battery_j.map_or(f64::INFINITY, search_limit))
+                .collect(),
+        }
+    }
+
+    /// Transmit cost from UAV `i` to parent code `to` (a UAV index or n for the base), J/packet.
+    #[inline]
+    pub fn tx(&self, i: usize, to: usize) -> f64 {
+        self.tx_pp[i * (self.n + 1) + to]
+    }
+
+    /// Energy (J) and load (bit) of UAV `i` for one type when it senses `own`, receives `inflow`
+    /// and sends `out` packets to parent code `to`: the model's [`PacketEnergy::type_energy`].
+    #[inline]
+    pub fn uav_energy(
+        &self,
+        i: usize,
+        to: usize,
+        own: f64,
+        inflow: f64,
+        out: f64,
+        aggregates: bool,
+    ) -> UavEnergy {
+        self.per_packet
+            .type_energy(own, inflow, out, self.tx(i, to), aggregates)
+    }
+}
