@@ -8,17 +8,10 @@ use uavflow_solvers::highs::{solve_relaxation, Highs, HighsSettings};
 use uavflow_solvers::{SolveOptions, Solver, Status};
 use uavflow_testkit::{seeded_problem, BandwidthRegime, Family};
 
+use crate::stats::median;
+
 /// Seeds per family.
 const SEEDS: u64 = 6;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    if v.is_empty() {
-        f64::NAN
-    } else {
-        v[v.len() / 2]
-    }
-}
 
 /// Runs the comparison and prints a Markdown table.
 pub fn run() -> Result<()> {
@@ -68,8 +61,8 @@ pub fn run() -> Result<()> {
                 let mean_gap = gaps.iter().sum::<f64>() / gaps.len().max(1) as f64;
                 rows.push(format!(
                     "| {n} | {m} | {bandwidth:?} | {delivery:?} | {mean_gap:.2}% | {:.1} | {:.0} |",
-                    median(times),
-                    median(nodes)
+                    median(&times),
+                    median(&nodes)
                 ));
             }
             for r in rows {

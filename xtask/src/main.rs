@@ -4,7 +4,9 @@
 mod bench;
 #[cfg(feature = "highs")]
 mod delivery;
+mod provenance;
 mod reproduce;
+mod stats;
 
 use std::process::ExitCode;
 

@@ -3,6 +3,8 @@
 use std::path::Path;
 use std::process::Command;
 
+use crate::provenance::{command_output, revision};
+
 /// The machine and source tree of a run.
 #[derive(Debug, Clone)]
 pub struct Machine {
@@ -24,35 +26,6 @@ pub struct Machine {
 
 fn read(path: &str) -> String {
     std::fs::read_to_string(path).unwrap_or_default()
-}
-
-fn command_output(cmd: &mut Command) -> Option<String> {
-    cmd.output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-}
-
-/// The short revision of `root`, with `-dirty` when `git status --porcelain` lists anything.
-pub fn revision(root: &Path) -> String {
-    let Some(rev) = command_output(
-        Command::new("git")
-            .args(["rev-parse", "--short", "HEAD"])
-            .current_dir(root),
-    ) else {
-        return "unknown".into();
-    };
-    let dirty = command_output(
-        Command::new("git")
-            .args(["status", "--porcelain"])
-            .current_dir(root),
-    )
-    .is_some_and(|s| !s.is_empty());
-    if dirty {
-        format!("{rev}-dirty")
-    } else {
-        rev
-    }
 }
 
 impl Machine {

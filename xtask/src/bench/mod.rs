@@ -25,6 +25,7 @@ use anyhow::{bail, Context, Result};
 use uavflow_model::Snapshot;
 use uavflow_solvers::Backend;
 
+use crate::provenance::root;
 use machine::Machine;
 use record::{Measurement, Outcome};
 use report::{Results, RunInfo};
@@ -114,13 +115,6 @@ fn parse(args: &[String]) -> Result<Options> {
         }
     }
     Ok(o)
-}
-
-/// Workspace root (the parent of `xtask/`).
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
 }
 
 fn features() -> String {

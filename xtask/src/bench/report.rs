@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use super::machine::Machine;
 use super::record::{one_line, Measurement, Outcome};
 use super::suite::{Group, Instance};
-use super::worker::median;
+use crate::stats::median;
 
 /// Relative tolerance of the agreement check on energies.
 pub const AGREE_REL: f64 = 1e-6;

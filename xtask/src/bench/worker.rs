@@ -9,6 +9,7 @@ use uavflow_solvers::{Backend, SolveError, SolveOptions, Solver, Status};
 
 use super::record::{Measurement, Outcome};
 use super::suite::{suite, Instance};
+use crate::stats::median;
 
 /// Everything a worker needs, passed on its command line.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,17 +91,6 @@ pub fn runs_for(first_s: f64, repeats: u32) -> u32 {
         repeats.min(3)
     } else {
         1
-    }
-}
-
-/// Median of `v` (mean of the two middle values for an even count); 0 when empty.
-pub fn median(v: &[f64]) -> f64 {
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    match s.len() {
-        0 => 0.0,
-        n if n % 2 == 1 => s[n / 2],
-        n => 0.5 * (s[n / 2 - 1] + s[n / 2]),
     }
 }
 
@@ -210,14 +200,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn repeat_rule_and_median() {
+    fn repeat_rule() {
         assert_eq!(runs_for(0.01, 5), 5);
         assert_eq!(runs_for(0.5, 5), 3);
         assert_eq!(runs_for(0.5, 2), 2);
         assert_eq!(runs_for(3.0, 5), 1);
-        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
-        assert_eq!(median(&[4.0, 1.0]), 2.5);
-        assert_eq!(median(&[]), 0.0);
     }
 
     #[test]

@@ -10,7 +10,7 @@ use anyhow::{bail, Context, Result};
 
 /// Runs the task; `args` may hold `--out DIR`.
 pub fn run(args: &[String]) -> Result<()> {
-    let root = snapshots::root();
+    let root = crate::provenance::root();
     let mut out_dir = root.join("target/reproduce");
     let mut it = args.iter();
     while let Some(a) = it.next() {

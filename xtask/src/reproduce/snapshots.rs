@@ -7,25 +7,9 @@ use anyhow::{bail, Context, Result};
 use uavflow_model::{baseline_plan, evaluate, Problem, Snapshot};
 use uavflow_solvers::{Backend, SolveError, SolveOptions, Status};
 
-/// Workspace root (the parent of `xtask/`).
-pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives inside the workspace")
-        .to_path_buf()
-}
-
-/// Short git revision of the workspace, or `unknown`.
-pub fn revision(root: &Path) -> String {
-    std::process::Command::new("git")
-        .args(["rev-parse", "--short", "HEAD"])
-        .current_dir(root)
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-        .unwrap_or_else(|| "unknown".into())
-}
+/// The git revision of the tree, `-dirty` when modified (the one definition is in
+/// `crate::provenance`; `mapping.rs` takes it from here).
+pub use crate::provenance::revision;
 
 /// Solves every snapshot of `tests/snapshots/paper`, prints the table and writes
 /// `out_dir/paper_snapshots.csv`.
