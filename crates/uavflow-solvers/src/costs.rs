@@ -1,6 +1,6 @@
 //! Per-problem constants in the form the exact searches (`dp`, `enumerate`) use: energies per
 //! packet, transmit costs per packet, and the (bw) and battery limits with half the checker's
-//! tolerance; with the parent codes their forests are written in.
+//! tolerance; and the parent codes their forests are written in.
 
 use uavflow_model::{Node, PacketEnergy, Problem, UavEnergy, REL_TOL};
 
@@ -14,26 +14,6 @@ pub(crate) fn code_to_node(code: u8, n: usize) -> Option<Node> {
         c if c == n => Some(Node::Base),
         c => Some(Node::Uav(c)),
     }
-}
-
-/// The sensors of a sensor-choice plan whose set is `mask` (bit i: UAV i senses type 0), per
-/// UAV of a fleet of `n`.
-pub(crate) fn chosen_sensors(n: usize, mask: u64) -> Vec<Vec<usize>> {
-    (0..n)
-        .map(|i| {
-            if mask >> i & 1 == 1 {
-                vec![0]
-            } else {
-                Vec::new()
-            }
-        })
-        .collect()
-}
-
-/// Whether a sensor set contributing `info` meets `min_info` (infocon) as the checker decides,
-/// with its tolerance; `info` must be summed in UAV index order like the checker's.
-pub(crate) fn meets_min_info(info: f64, min_info: f64) -> bool {
-    min_info <= info + REL_TOL * info.abs().max(1.0)
 }
 
 /// Half of the checker's slack above `limit` (`REL_TOL * max(1, |limit|)`): the searches accept

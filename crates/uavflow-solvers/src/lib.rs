@@ -22,6 +22,7 @@ mod milp_point;
 mod options;
 mod reason;
 pub mod report;
+mod sensor_sets;
 mod solution;
 mod solver;
 #[cfg(test)]

@@ -10,7 +10,8 @@ use super::forest::TypeData;
 use super::single::{TypeOutcome, TypeSolution, TypeSolver};
 use super::subset::Caps;
 use super::Budget;
-use crate::costs::{meets_min_info, Costs};
+use crate::costs::Costs;
+use crate::sensor_sets::admissible_sets;
 
 /// Most eligible UAVs whose subsets are enumerated.
 pub(super) const MAX_ELIGIBLE: usize = 20;
@@ -42,27 +43,18 @@ pub(super) fn solve(
     entries: &mut u64,
 ) -> Chosen {
     let n = costs.n;
-    let eligible: Vec<usize> = (0..n).filter(|&i| choice.eligible[i]).collect();
     let own_lb = universal_own_lb(costs, rate, gamma);
     let mut sets: Vec<(f64, u32)> = Vec::new();
-    for sub in 1u32..(1u32 << eligible.len()) {
-        let mut mask = 0u32;
-        for (b, &i) in eligible.iter().enumerate() {
-            if sub >> b & 1 == 1 {
-                mask |= 1 << i;
-            }
-        }
-        let mut info = 0.0;
+    for mask in admissible_sets(choice) {
+        // Fleets have at most MAX_UAVS = 32 UAVs (the size guard).
+        let mask = mask as u32;
         let mut lb = 0.0;
-        for (i, (&gain, &own)) in choice.info_gain.iter().zip(&own_lb).enumerate() {
+        for (i, &own) in own_lb.iter().enumerate() {
             if mask >> i & 1 == 1 {
-                info += gain;
                 lb += own;
             }
         }
-        if meets_min_info(info, choice.min_info) {
-            sets.push((lb, mask));
-        }
+        sets.push((lb, mask));
     }
     if sets.is_empty() {
         return Chosen::NoAdmissibleSet;

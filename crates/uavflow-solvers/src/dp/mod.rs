@@ -38,7 +38,8 @@ use std::time::Instant;
 use uavflow_model::{Plan, Problem, Routing, Sensing, SensorChoice};
 
 use crate::budget::Budget;
-use crate::costs::{chosen_sensors, Costs};
+use crate::costs::Costs;
+use crate::sensor_sets::chosen_sensors;
 use crate::{Solution, SolveError, SolveOptions, SolveStats, Solver};
 use forest::{set_routing, TypeData};
 use single::{TypeSolution, TypeSolver};

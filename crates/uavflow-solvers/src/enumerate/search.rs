@@ -9,11 +9,11 @@ use uavflow_model::{Plan, Problem, Routing, SensorChoice};
 use super::combine::{combine, Combination, TypeTable};
 use super::forest::ForestEnumerator;
 use super::reason::{explain, Minima};
-use super::size::admissible_sets;
 use super::NAME;
 use crate::budget::Budget;
-use crate::costs::{chosen_sensors, code_to_node, Costs};
+use crate::costs::{code_to_node, Costs};
 use crate::reason::{beyond_limits, choice_precondition};
+use crate::sensor_sets::{admissible_sets, chosen_sensors};
 use crate::{Solution, SolveError, SolveStats};
 
 /// The cheapest fitting forest found so far by a one-type search.

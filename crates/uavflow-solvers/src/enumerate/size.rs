@@ -3,7 +3,7 @@
 
 use uavflow_model::{Problem, Sensing};
 
-use crate::costs::meets_min_info;
+use crate::sensor_sets::admissible_sets;
 use crate::SolveError;
 
 /// Most routing forests (summed over data types, and over sensor sets in sensor choice) the
@@ -74,37 +74,6 @@ pub(super) fn valid_forests_with_sensors(n: usize, s: usize) -> f64 {
             binomial(n - s, k) * with_leafless_non_sensors
         })
         .sum()
-}
-
-/// The admissible sensor sets of `choice` as masks (bit i: UAV i senses): non-empty sets of
-/// eligible UAVs meeting min_info, in increasing order of their index among the eligible.
-pub(super) fn admissible_sets(
-    choice: &uavflow_model::SensorChoice,
-) -> impl Iterator<Item = u64> + '_ {
-    let eligible: Vec<usize> = (0..choice.eligible.len())
-        .filter(|&i| choice.eligible[i])
-        .collect();
-    (1u64..(1u64 << eligible.len()))
-        .map(move |sub| {
-            eligible
-                .iter()
-                .enumerate()
-                .filter(|&(b, _)| sub >> b & 1 == 1)
-                .fold(0u64, |m, (_, &i)| m | 1 << i)
-        })
-        .filter(|&mask| meets_min_info(info_of(mask, &choice.info_gain), choice.min_info))
-}
-
-/// The information contribution of the sensor set `mask` (bit i: UAV i senses), summed in UAV
-/// index order like the checker.
-pub(super) fn info_of(mask: u64, info_gain: &[f64]) -> f64 {
-    let mut info = 0.0;
-    for (i, g) in info_gain.iter().enumerate() {
-        if mask >> i & 1 == 1 {
-            info += g;
-        }
-    }
-    info
 }
 
 impl InstanceSize {
