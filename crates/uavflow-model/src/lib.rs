@@ -53,7 +53,7 @@ pub use check::{
 };
 pub use decision::evaluate_decision;
 pub use diagnose::infeasibility_reason;
-pub use energy::UavEnergy;
+pub use energy::{PacketEnergy, UavEnergy};
 pub use error::SnapshotError;
 pub use flow::TypeFlows;
 pub use motion::{

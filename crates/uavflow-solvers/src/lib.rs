@@ -9,6 +9,7 @@ mod backend;
 #[cfg(feature = "clarabel")]
 pub mod bnb;
 mod budget;
+mod costs;
 pub mod dp;
 pub mod enumerate;
 mod error;
@@ -21,7 +22,9 @@ mod interval;
 mod milp_point;
 pub mod motion;
 mod options;
+mod reason;
 pub mod report;
+mod sensor_sets;
 mod solution;
 mod solver;
 #[cfg(test)]
