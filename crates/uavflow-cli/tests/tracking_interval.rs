@@ -326,7 +326,7 @@ fn every_bad_tracking_input_exits_2_naming_the_field() {
 #[test]
 fn exporting_a_motion_file_exits_2_and_a_fixed_target_file_exports() {
     let file = tracking().join("contract_example.json");
-    let out = uavflow(&[
+    let out = uavflow([
         std::ffi::OsStr::new("export"),
         file.as_os_str(),
         std::ffi::OsStr::new("--format"),
@@ -340,7 +340,7 @@ fn exporting_a_motion_file_exits_2_and_a_fixed_target_file_exports() {
         "{err}"
     );
     let file = tracking().join("fixed_positions.json");
-    let out = uavflow(&[
+    let out = uavflow([
         std::ffi::OsStr::new("export"),
         file.as_os_str(),
         std::ffi::OsStr::new("--format"),
