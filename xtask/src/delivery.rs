@@ -8,7 +8,7 @@ use uavflow_solvers::highs::{solve_relaxation, Highs, HighsSettings};
 use uavflow_solvers::{SolveOptions, Solver, Status};
 use uavflow_testkit::{seeded_problem, BandwidthRegime, Family};
 
-use crate::stats::median;
+use uavflow_sim::median;
 
 /// Seeds per family.
 const SEEDS: u64 = 6;

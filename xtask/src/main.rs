@@ -6,7 +6,6 @@ mod bench;
 mod delivery;
 mod provenance;
 mod reproduce;
-mod stats;
 
 use std::process::ExitCode;
 

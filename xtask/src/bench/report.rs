@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use super::machine::Machine;
 use super::record::{one_line, Measurement, Outcome};
 use super::suite::{Group, Instance};
-use crate::stats::median;
+use uavflow_sim::median;
 
 /// Relative tolerance of the agreement check on energies.
 pub const AGREE_REL: f64 = 1e-6;

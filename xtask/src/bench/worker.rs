@@ -9,7 +9,7 @@ use uavflow_solvers::{Backend, SolveError, SolveOptions, Solver, Status};
 
 use super::record::{Measurement, Outcome};
 use super::suite::{suite, Instance};
-use crate::stats::median;
+use uavflow_sim::median;
 
 /// Everything a worker needs, passed on its command line.
 #[derive(Debug, Clone, PartialEq)]

@@ -124,7 +124,8 @@ fn total(values: impl Iterator<Item = f64>) -> f64 {
     values.fold(0.0, |a, b| a + b)
 }
 
-/// Median of `v` (mean of the two middle values for an even count), 0 when empty.
+/// Median of `v`, in `v`'s unit (mean of the two middle values for an even count), 0 when empty;
+/// the one median of the workspace (xtask's measurements use it too).
 pub fn median(v: &[f64]) -> f64 {
     let mut s = v.to_vec();
     s.sort_by(f64::total_cmp);
@@ -219,5 +220,7 @@ mod tests {
         assert_eq!(median(&[]), 0.0);
         assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
         assert_eq!(median(&[4.0, 1.0, 2.0, 3.0]), 2.5);
+        // Six values: (3 + 5) / 2 = 4.
+        assert_eq!(median(&[9.0, 1.0, 5.0, 3.0, 2.0, 7.0]), 4.0);
     }
 }
