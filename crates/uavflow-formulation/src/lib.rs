@@ -1,7 +1,7 @@
 //! The exact MILP of one uavflow decision interval, independent of any solver.
 //!
 //! With positions fixed, every product in the paper's model is exactly linearisable
-//! (`shared/design/model.md`, "Exactness"): c_ijz lambda_ijz = lambda_ijz under (c7), and
+//! (`docs/model.md`): c_ijz lambda_ijz = lambda_ijz under (c7), and
 //! a_iz T_iz is a binary times a bounded continuous quantity. [`build`] writes the program with
 //! rows named after the paper's labels, big-M values from [`bounds`], and delivery rows that
 //! forbid cycles ([`Delivery`]); [`decode`] turns a solution back into a `Plan` from its
