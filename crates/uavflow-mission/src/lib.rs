@@ -114,6 +114,15 @@ pub trait Mission {
     /// UAV), or `None` when the mission is complete.
     fn interval(&mut self, batteries_j: &[Option<f64>]) -> Result<Option<Interval>, MissionError>;
 
+    /// The mission's own decision for `interval` (a rule or a protocol flown for comparison,
+    /// such as every sensor sending straight to the base), or `None` (the default) to have the
+    /// runner solve the interval with the user's solver. The runner checks a mission's decision
+    /// exactly as it checks a solver's, and stops the run with the checker's reason when it
+    /// breaks a constraint.
+    fn decide(&mut self, _interval: &Interval) -> Result<Option<Decision>, MissionError> {
+        Ok(None)
+    }
+
     /// Applies the checked decision of `step`, advances the state by one interval h, and returns
     /// the interval's values of [`Mission::columns`].
     fn advance(&mut self, step: &Step<'_>) -> Result<Record, MissionError>;

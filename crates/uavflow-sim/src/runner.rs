@@ -1,7 +1,9 @@
 //! The mission runner: the time loop around a [`Solver`] that solves one interval at a time.
 //!
 //! Every interval k the runner asks the [`Mission`] for the interval at the current state (with
-//! the remaining batteries), solves it with the `&dyn Solver` it was given (a motion interval
+//! the remaining batteries), takes the mission's own decision when it makes one
+//! ([`Mission::decide`], a rule flown for comparison), or else solves the interval with the
+//! `&dyn Solver` it was given (a motion interval
 //! through [`uavflow_solvers::solve_interval`], which hands its fixed-position subproblems to
 //! that solver), re-checks the decision with the model's checker (motion constraints, then the
 //! plan at the end positions), evaluates the baseline plan at the same positions, applies the
@@ -74,6 +76,26 @@ fn check(
             message: format!("the end positions are not a valid interval: {e}"),
         }]),
     }
+}
+
+/// The stop of a mission's own decision that breaks nothing but batteries (eupdate): the first
+/// such UAV, what the decision needs from it and what it has left.
+fn battery_stop(k: usize, interval: &Interval, violations: &[Violation]) -> Option<StopReason> {
+    if !violations
+        .iter()
+        .all(|v| v.constraint == uavflow_model::Constraint::Battery)
+    {
+        return None;
+    }
+    let v = violations.first()?;
+    let uav = v.uav?;
+    let left_j = interval.start().uavs().get(uav)?.battery_j?;
+    Some(StopReason::BatteryDepleted {
+        interval: k,
+        uav,
+        needed_j: left_j + v.amount,
+        left_j,
+    })
 }
 
 /// The interval without battery limits, to tell a depleted battery from other infeasibility.
@@ -199,32 +221,66 @@ impl<'a> Runner<'a> {
             if matches!(interval, Interval::Moving(_)) && !info.decides_motion {
                 return Err(SimError::MotionUndeclared { interval: k });
             }
-            let answer =
-                solve_interval(self.solver, &interval, &self.options.solve).map_err(|source| {
-                    SimError::Solver {
-                        interval: k,
-                        source,
-                    }
-                })?;
-            let solution = answer.solution();
-            let limit = || StopReason::LimitReached {
-                interval: k,
-                reason: solution.reason().unwrap_or("no plan").to_string(),
-            };
-            let decision = match solution.status() {
-                Status::Optimal | Status::Feasible => match answer.decision() {
-                    Some(d) => d,
-                    None => break limit(),
-                },
-                Status::Infeasible => break self.diagnose(k, &interval, solution.reason())?,
-                Status::LimitReached => break limit(),
-            };
-            let (problem, evaluation) =
-                check(&interval, &decision).map_err(|violations| SimError::PlanRejected {
+            let own = self
+                .mission
+                .decide(&interval)
+                .map_err(|source| SimError::Mission {
                     interval: k,
-                    solver: self.solver.name(),
-                    violations,
+                    source,
                 })?;
+            let (decision, answer) = match own {
+                Some(d) => (d, None),
+                None => {
+                    let answer = solve_interval(self.solver, &interval, &self.options.solve)
+                        .map_err(|source| SimError::Solver {
+                            interval: k,
+                            source,
+                        })?;
+                    let solution = answer.solution();
+                    let limit = || StopReason::LimitReached {
+                        interval: k,
+                        reason: solution.reason().unwrap_or("no plan").to_string(),
+                    };
+                    let decision = match solution.status() {
+                        Status::Optimal | Status::Feasible => match answer.decision() {
+                            Some(d) => d,
+                            None => break limit(),
+                        },
+                        Status::Infeasible => {
+                            break self.diagnose(k, &interval, solution.reason())?
+                        }
+                        Status::LimitReached => break limit(),
+                    };
+                    (decision, Some(answer))
+                }
+            };
+            let solution = answer.as_ref().map(|a| a.solution());
+            let (problem, evaluation) = match (check(&interval, &decision), solution) {
+                (Ok(checked), _) => checked,
+                (Err(violations), None) => {
+                    if let Some(stop) = battery_stop(k, &interval, &violations) {
+                        break stop;
+                    }
+                    break StopReason::Infeasible {
+                        interval: k,
+                        reason: format!(
+                            "the mission's own decision breaks {}",
+                            violations
+                                .iter()
+                                .map(|v| v.to_string())
+                                .collect::<Vec<_>>()
+                                .join("; ")
+                        ),
+                    };
+                }
+                (Err(violations), Some(_)) => {
+                    return Err(SimError::PlanRejected {
+                        interval: k,
+                        solver: self.solver.name(),
+                        violations,
+                    })
+                }
+            };
             let baseline = evaluate(&problem, &baseline_plan(&problem));
             for (b, e) in batteries.iter_mut().zip(&evaluation.uavs) {
                 if let Some(left) = b {

@@ -31,6 +31,15 @@ pub enum TrackingError {
         /// The size given.
         got: String,
     },
+    /// A mission-configuration field is outside its domain; `field` is its path in
+    /// [`crate::TrackingConfig`] (for example `speed_mps`).
+    #[error("field `{field}`: {problem}")]
+    Config {
+        /// Path of the field.
+        field: String,
+        /// What is wrong and what would be accepted.
+        problem: String,
+    },
     /// A value that must be a finite number is NaN or infinite.
     #[error("{what} contains a value that is not a finite number")]
     NotFinite {

@@ -11,6 +11,10 @@
 //!   true distance and weighed by the filter at the distance to its estimate.
 //! - [`filter`]: the information filter in information form (hat q, Q), its prediction and
 //!   estimation steps, NEES, and the information contribution tr{H^T log(R^-1) H} of (infocon).
+//! - [`Tracker`]: the paper's tracking mission as a `uavflow_mission::Mission` (the optimiser
+//!   chooses sensors, routing and motion every interval against the filter's prediction), with
+//!   its [`TrackingConfig`] (the paper's setting by default) and the [`pursuit`] rule a team
+//!   would fly without the optimiser.
 //!
 //! One estimation and one prediction with the paper's matrices, from the paper's start
 //! hat q(1|0) = 0, Q(1|0) = I:
@@ -45,15 +49,21 @@
 //! # Ok::<(), uavflow_tracking::TrackingError>(())
 //! ```
 
+mod config;
+mod documented;
 mod error;
 pub mod filter;
 mod linalg;
+mod mission;
+pub mod pursuit;
 pub mod rng;
 pub mod sensor;
 pub mod target;
 
+pub use config::{Information, ProcessNoise, Strategy, TrackingConfig};
 pub use error::TrackingError;
 pub use filter::{info_contribution, FilterState, InformationFilter};
+pub use mission::{nees_band, Tracker};
 /// The linear-algebra crate of the public types ([`State`], [`StateMatrix`], R_i and Z_i).
 pub use nalgebra;
 pub use rng::Rng;

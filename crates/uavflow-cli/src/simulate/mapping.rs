@@ -14,7 +14,7 @@ use uavflow_sim::trace::{CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{config, ConfigError, Outcome, RunOptions, RunSettings, Summary};
 use uavflow_solvers::Backend;
 
-use super::{exit_code, failed, fleet_table, fly, invalid, stopped_line, CONFIG_FILE};
+use super::{exit_code, failed, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, KJ};
 use crate::exit::{Code, Failure};
 
 /// Arguments of `uavflow simulate mapping`.
@@ -162,7 +162,7 @@ fn summary_table(config: &MappingRun, s: &Summary, out: &Path) -> String {
         m.data_types.name(),
     );
     t.push_str(&stopped_line(s));
-    t.push_str(&fleet_table(s));
+    t.push_str(&fleet_table(s, KJ));
     let files: Vec<String> = [
         CSV_FILE,
         JSONL_FILE,

@@ -5,6 +5,7 @@
 //! live in its submodule.
 
 mod mapping;
+mod tracking;
 
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -54,12 +55,19 @@ pub enum MissionCommand {
     /// r_s = 100 m, zeta = 0.5, B = 10 Mbit/s).
     #[command(after_help = SIMULATE_EXIT_HELP)]
     Mapping(mapping::MappingArgs),
+    /// Track a moving target (the paper's target tracking): every 1 s the optimiser chooses
+    /// which UAVs sense, the routing and aggregation, and every UAV's speed and heading,
+    /// against the information filter's prediction. Without --config the paper's setting runs
+    /// (3 UAVs, B = 7 kbit/s, pi_min = 6 with ln, 10 J each, 60 intervals).
+    #[command(after_help = SIMULATE_EXIT_HELP)]
+    Tracking(tracking::TrackingArgs),
 }
 
 /// Runs `uavflow simulate`.
 pub fn run(args: &SimulateArgs) -> Result<Code, Failure> {
     match &args.mission {
         MissionCommand::Mapping(m) => mapping::run(m),
+        MissionCommand::Tracking(t) => tracking::run(t),
     }
 }
 
@@ -163,9 +171,32 @@ impl Observer for Progress {
     }
 }
 
-/// Kilojoules with three decimals.
-fn kj(j: f64) -> String {
-    format!("{:.3}", j / 1e3)
+/// The energy unit of a summary table: its name and how many of it make a joule.
+#[derive(Debug, Clone, Copy)]
+struct EnergyUnit {
+    /// Name in the column headers, such as `kJ`.
+    name: &'static str,
+    /// Joules per unit.
+    j_per_unit: f64,
+}
+
+/// Kilojoules, for missions that spend kJ (mapping).
+const KJ: EnergyUnit = EnergyUnit {
+    name: "kJ",
+    j_per_unit: 1e3,
+};
+
+/// Joules, for missions that spend J (tracking).
+const J: EnergyUnit = EnergyUnit {
+    name: "J",
+    j_per_unit: 1.0,
+};
+
+impl EnergyUnit {
+    /// `j` joules in this unit with three decimals.
+    fn show(self, j: f64) -> String {
+        format!("{:.3}", j / self.j_per_unit)
+    }
 }
 
 /// A fraction as a percentage with two decimals.
@@ -173,20 +204,21 @@ fn percent(saving: f64) -> String {
     format!("{:.2} %", 100.0 * saving)
 }
 
-/// The per-fleet and per-UAV table of a summary, and the solve times.
-fn fleet_table(s: &Summary) -> String {
+/// The per-fleet and per-UAV table of a summary in `unit`, and the solve times.
+fn fleet_table(s: &Summary, unit: EnergyUnit) -> String {
+    let kj = |j: f64| unit.show(j);
     let mut t = String::new();
     t.push_str(&format!(
         "{:<8} {:>14} {:>14} {:>9} {:>9} {:>11} {:>7} {:>7} {:>15}\n",
         "",
-        "energy (kJ)",
-        "baseline (kJ)",
+        format!("energy ({})", unit.name),
+        format!("baseline ({})", unit.name),
         "e/base",
         "saving",
         "aggregator",
         "relay",
         "sensor",
-        "battery (kJ)"
+        format!("battery ({})", unit.name)
     ));
     t.push_str(&format!(
         "{:<8} {:>14} {:>14} {:>9.4} {:>9} {:>11} {:>7} {:>7} {:>15}\n",
@@ -212,7 +244,7 @@ fn fleet_table(s: &Summary) -> String {
             u.aggregator_intervals,
             u.relay_intervals,
             u.sensor_intervals,
-            u.battery_left_j.map_or_else(|| "no limit".into(), kj),
+            u.battery_left_j.map_or_else(|| "no limit".into(), &kj),
         ));
     }
     t.push_str(&format!(

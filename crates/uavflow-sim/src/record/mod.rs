@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use uavflow_mission::Column;
 
 pub(crate) use row::IntervalRecord;
-pub use row::{normalised, LinkRow, LinkTarget, MotionRow, TraceRow, UavRow};
+pub use row::{normalised, LinkRow, LinkTarget, MotionRow, TraceRow, UavRow, RULE};
 pub use summary::{median, StopReason, Summary, UavSummary};
 
 /// What is known when a run starts.

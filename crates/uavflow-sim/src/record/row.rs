@@ -86,6 +86,10 @@ pub struct UavRow {
     pub motion: Option<MotionRow>,
 }
 
+/// Status and solver name of an interval whose decision the mission made itself (a rule or a
+/// protocol, re-checked by the model like a solver's plan).
+pub const RULE: &str = "rule";
+
 /// One finished decision interval.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TraceRow {
@@ -93,9 +97,9 @@ pub struct TraceRow {
     pub interval: usize,
     /// Mission time at the start of the interval, t_k, s.
     pub time_s: f64,
-    /// Solver status: `optimal` or `feasible`.
+    /// Solver status: `optimal` or `feasible`, or `rule` when the mission decided itself.
     pub status: String,
-    /// Backend name.
+    /// Backend name (`rule` when the mission decided itself).
     pub solver: String,
     /// Number of data types m.
     pub data_types: usize,
@@ -135,7 +139,8 @@ pub(crate) struct IntervalRecord<'a> {
     pub plan: &'a Plan,
     pub evaluation: &'a Evaluation,
     pub baseline: &'a Evaluation,
-    pub solution: &'a Solution,
+    /// The solver's answer, or `None` when the mission made the decision itself (a rule).
+    pub solution: Option<&'a Solution>,
     pub batteries_after_j: &'a [Option<f64>],
 }
 
@@ -179,20 +184,29 @@ impl TraceRow {
                 packets: l.packets,
             })
             .collect();
-        let stats = r.solution.stats();
+        let (status, solver, bound_j, seconds, nodes) = match r.solution {
+            Some(s) => (
+                s.status().as_str().to_string(),
+                s.solver().to_string(),
+                s.bound_j(),
+                s.stats().seconds,
+                s.stats().nodes,
+            ),
+            None => (RULE.to_string(), RULE.to_string(), None, 0.0, 0),
+        };
         TraceRow {
             interval: r.interval,
             time_s: r.time_s,
-            status: r.solution.status().as_str().to_string(),
-            solver: r.solution.solver().to_string(),
+            status,
+            solver,
             data_types: r.problem.m(),
             energy_j: r.evaluation.energy_j,
             baseline_j: r.baseline.energy_j,
             normalised: normalised(r.evaluation.energy_j, r.baseline.energy_j),
             baseline_feasible: r.baseline.is_feasible(),
-            bound_j: r.solution.bound_j(),
-            solve_s: stats.seconds,
-            nodes: stats.nodes,
+            bound_j,
+            solve_s: seconds,
+            nodes,
             uavs,
             links,
             mission: r.mission,

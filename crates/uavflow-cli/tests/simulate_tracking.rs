@@ -1,0 +1,160 @@
+//! End-to-end tests of `uavflow simulate tracking`: a short mission writes the trace with the
+//! tracker's columns and every UAV's motion, the pursuit strategy flies as a checked rule, a
+//! target out of reach stops the run with exit 1 and a reason, and bad values exit 2 naming the
+//! field.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
+
+fn uavflow(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_uavflow"))
+        .args(args)
+        .output()
+        .expect("the uavflow binary runs")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).expect("UTF-8")
+}
+
+/// A fresh folder under cargo's temporary directory.
+fn fresh(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("simulate_tracking")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(dir: &Path, name: &str, content: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, content).unwrap();
+    p
+}
+
+fn fly(dir: &Path, toml: &str) -> Output {
+    let config = write(dir, "mission.toml", toml);
+    let out = dir.join("out");
+    uavflow(&[
+        "simulate",
+        "tracking",
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--seed",
+        "3",
+    ])
+}
+
+#[test]
+fn a_short_mission_writes_the_trackers_columns_and_the_motion() {
+    let dir = fresh("short");
+    let out = fly(&dir, "[tracking]\nintervals = 4\n");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("mission complete"), "{stdout}");
+    assert!(stdout.contains("position RMSE"), "{stdout}");
+    let run = dir.join("out");
+    let csv = std::fs::read_to_string(run.join(CSV_FILE)).unwrap();
+    let header = csv.lines().next().unwrap();
+    for col in [
+        "uav2_speed_mps",
+        "uav0_end_x_m",
+        "truth_x_m",
+        "estimate_y_m",
+        "nees",
+        "information",
+        "baseline_b_j",
+    ] {
+        assert!(header.split(',').any(|h| h == col), "{col} missing");
+    }
+    let rows = read_jsonl(&run.join(JSONL_FILE)).unwrap();
+    assert_eq!(rows.len(), 4);
+    // The paper's start: the first interval plans against the origin (hat q(1|0) = 0), and the
+    // truth starts at (20, 20) m and moves by (10, 15) m per interval plus noise.
+    assert_eq!(rows[0].mission.get("predicted_x_m").unwrap(), 0.0);
+    assert_eq!(rows[0].mission.get("truth_x_m").unwrap(), 20.0);
+    for r in &rows {
+        // pi_min = 6 holds every interval, and every UAV moves within [10, 30] m/s.
+        assert!(r.mission.get("information").unwrap().as_f64().unwrap() >= 6.0 - 1e-9);
+        for u in &r.uavs {
+            let m = u.motion.unwrap();
+            assert!((10.0 - 1e-9..=30.0 + 1e-9).contains(&m.speed_mps));
+        }
+        // (b) is never below the optimised plan, whose sensors it keeps.
+        let b = r.mission.get("baseline_b_j").unwrap().as_f64().unwrap();
+        assert!(r.energy_j <= b * (1.0 + 1e-9));
+    }
+    let summary = read_summary(&run.join(SUMMARY_FILE)).unwrap();
+    assert_eq!(summary.info.seed, 3);
+    assert!(summary.mission.get("position_rmse_m").is_some());
+    assert_eq!(summary.mission.get("met_min_info_share").unwrap(), 1.0);
+}
+
+#[test]
+fn the_pursuit_strategy_flies_as_a_checked_rule() {
+    let dir = fresh("pursuit");
+    let out = fly(&dir, "[tracking]\nintervals = 3\nstrategy = \"pursuit\"\n");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let rows = read_jsonl(&dir.join("out").join(JSONL_FILE)).unwrap();
+    assert_eq!(rows.len(), 3);
+    for r in &rows {
+        assert_eq!(r.status, "rule");
+        // Every UAV in range senses and sends straight to the base: the plan is baseline (a).
+        assert!((r.energy_j - r.baseline_j).abs() <= 1e-12 * r.baseline_j);
+        assert!(r
+            .links
+            .iter()
+            .all(|l| l.to == uavflow_sim::record::LinkTarget::Base));
+    }
+}
+
+#[test]
+fn a_target_out_of_reach_stops_with_exit_1_and_keeps_the_trace() {
+    let dir = fresh("out_of_reach");
+    // The prediction is the origin, the UAVs start 5 km away: none can come within 200 m.
+    let out = fly(
+        &dir,
+        "[tracking]\nuavs_m = [[5000.0, 0.0], [5000.0, 100.0], [5100.0, 0.0]]\n",
+    );
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("interval 0 is infeasible"), "{stdout}");
+    let csv = std::fs::read_to_string(dir.join("out").join(CSV_FILE)).unwrap();
+    assert_eq!(csv.lines().count(), 1, "the header only");
+}
+
+#[test]
+fn bad_values_exit_2_naming_the_field() {
+    for (toml, field) in [
+        (
+            "[tracking]\nspeed_mps = [30.0, 10.0]\n",
+            "tracking.speed_mps",
+        ),
+        ("[tracking]\ncomm_range_m = 40.0\n", "tracking.comm_range_m"),
+        ("[tracking]\nintervals = 0\n", "tracking.intervals"),
+        (
+            "[tracking]\ninformation = \"log2\"\n",
+            "tracking.information",
+        ),
+        (
+            "[tracking.radio]\nbandwidth = 7000.0\n",
+            "tracking.radio.bandwidth",
+        ),
+        (
+            "[tracking]\nsensing_range_m = -1.0\n",
+            "tracking.sensing_range_m",
+        ),
+    ] {
+        let dir = fresh("bad");
+        let out = fly(&dir, toml);
+        assert_eq!(out.status.code(), Some(2), "{toml}");
+        let err = text(&out.stderr);
+        assert!(err.contains(&format!("`{field}`")), "{toml}: {err}");
+        assert!(out.stdout.is_empty());
+    }
+}
