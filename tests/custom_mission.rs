@@ -205,3 +205,78 @@ fn a_mission_of_its_own_with_motion_runs_through_the_runner() {
     // Two UAVs, four intervals, at least 10 m each per interval.
     assert!(flown >= 80.0 - 1e-6, "{flown}");
 }
+
+/// One UAV 100 m north of the base that decides itself: it senses and sends straight to the
+/// base every interval (a rule, not the optimiser), until its battery runs out.
+struct DirectRule {
+    battery_j: f64,
+}
+
+impl Mission for DirectRule {
+    fn name(&self) -> &str {
+        "direct-rule"
+    }
+
+    fn fleet_size(&self) -> usize {
+        1
+    }
+
+    fn initial_batteries_j(&self) -> Vec<Option<f64>> {
+        vec![Some(self.battery_j)]
+    }
+
+    fn interval(&mut self, batteries_j: &[Option<f64>]) -> Result<Option<Interval>, MissionError> {
+        let problem = Problem::new(
+            vec![Uav {
+                position: [0.0, 100.0],
+                battery_j: batteries_j[0],
+            }],
+            [0.0, 0.0],
+            vec![DataType {
+                gamma: 0.7,
+                sensing_rate: 5.0,
+            }],
+            Sensing::Fixed(vec![vec![0]]),
+            Radio::PAPER_TRACKING,
+        )?;
+        Ok(Some(Interval::Fixed(problem)))
+    }
+
+    fn decide(
+        &mut self,
+        interval: &Interval,
+    ) -> Result<Option<uavflow_model::Decision>, MissionError> {
+        Ok(Some(uavflow_model::Decision {
+            plan: uavflow_model::baseline_plan(interval.start()),
+            motion: None,
+        }))
+    }
+
+    fn advance(&mut self, _step: &Step<'_>) -> Result<Record, MissionError> {
+        Ok(Record::new())
+    }
+}
+
+#[test]
+fn a_missions_own_rule_is_checked_and_stops_when_its_battery_runs_out() {
+    // Each interval: 5 packets * 1024 bit * (50 + 45 + 0.1 * 100^2) nJ/bit = 5.6064 mJ. With
+    // 12 mJ, intervals 0 and 1 fly (11.2128 mJ), interval 2 needs 5.6064 mJ with 0.7872 mJ left.
+    let mut mission = DirectRule { battery_j: 12e-3 };
+    let solver = Backend::default_backend().solver().unwrap();
+    let outcome = Runner::new(&mut mission, solver.as_ref()).run().unwrap();
+    assert_eq!(outcome.rows.len(), 2);
+    assert!(outcome.rows.iter().all(|r| r.status == "rule"));
+    match outcome.summary.stop {
+        StopReason::BatteryDepleted {
+            interval,
+            uav,
+            needed_j,
+            left_j,
+        } => {
+            assert_eq!((interval, uav), (2, 0));
+            assert!((needed_j - 5.6064e-3).abs() < 1e-12, "{needed_j}");
+            assert!((left_j - 0.7872e-3).abs() < 1e-12, "{left_j}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
