@@ -6,23 +6,8 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{answer_json, snapshots, solve, stderr, stdout, uavflow};
+use common::{answer_json, snapshots, solve, solve_json, stderr, stdout, uavflow};
 use serde_json::Value;
-
-/// Runs `solve FILE --format json`, checks the exit status, and parses stdout (checked against
-/// the answer schema).
-fn solve_json(file: &Path, code: i32) -> Value {
-    let out = solve(file, &["--format", "json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(code),
-        "{}: stdout {} stderr {}",
-        file.display(),
-        stdout(&out),
-        stderr(&out)
-    );
-    answer_json(&out, &file.display().to_string())
-}
 
 /// Rows of `invalid/EXPECTED.md`: (file name, text stderr must contain).
 fn manifest() -> Vec<(String, String)> {

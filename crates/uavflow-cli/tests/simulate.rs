@@ -2,10 +2,12 @@
 //! from a TOML and from a JSON file, errors that name the field (exit 2), and SIGINT half way
 //! through a run, which must leave a valid trace of the finished intervals.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+mod common;
+
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+use common::{fresh, text, uavflow, write};
 use uavflow_mapping::MappingConfig;
 use uavflow_sim::config::{from_path, from_toml};
 use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
@@ -19,39 +21,12 @@ struct MappingRun {
     mapping: MappingConfig,
 }
 
-fn uavflow(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_uavflow"))
-        .args(args)
-        .output()
-        .expect("the uavflow binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).expect("UTF-8")
-}
-
-/// A fresh folder under cargo's temporary directory.
-fn fresh(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("simulate")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, content: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, content).unwrap();
-    p
-}
-
 /// A short mission: 7 lanes over 600 m x 300 m, about 40 intervals.
 const SMALL_TOML: &str = "[mapping.region]\nlength_m = 600.0\nwidth_m = 300.0\n";
 
 #[test]
 fn print_config_shows_the_papers_setting_as_a_file_to_edit() {
-    let out = uavflow(&["simulate", "mapping", "--print-config"]);
+    let out = uavflow(["simulate", "mapping", "--print-config"]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let printed = text(&out.stdout);
     assert_eq!(
@@ -69,9 +44,9 @@ fn print_config_shows_the_papers_setting_as_a_file_to_edit() {
 
 #[test]
 fn print_config_reflects_the_given_file() {
-    let dir = fresh("print_given");
+    let dir = fresh("simulate", "print_given");
     let file = write(&dir, "m.toml", "[mapping]\noverlap_factor = 0.9\n");
-    let out = uavflow(&[
+    let out = uavflow([
         "simulate",
         "mapping",
         "--print-config",
@@ -85,10 +60,10 @@ fn print_config_reflects_the_given_file() {
 
 #[test]
 fn a_short_mission_writes_trace_summary_and_figures() {
-    let dir = fresh("short");
+    let dir = fresh("simulate", "short");
     let file = write(&dir, "small.toml", SMALL_TOML);
     let out_dir = dir.join("run");
-    let out = uavflow(&[
+    let out = uavflow([
         "simulate",
         "mapping",
         "--config",
@@ -131,7 +106,7 @@ fn a_short_mission_writes_trace_summary_and_figures() {
 
 #[test]
 fn a_json_mission_file_is_read_as_json() {
-    let dir = fresh("json");
+    let dir = fresh("simulate", "json");
     let file = write(
         &dir,
         "small.json",
@@ -140,7 +115,7 @@ fn a_json_mission_file_is_read_as_json() {
                         "data_types": "overlap_cliques", "gamma": "one_minus_zeta"}}"#,
     );
     let out_dir = dir.join("run");
-    let out = uavflow(&[
+    let out = uavflow([
         "simulate",
         "mapping",
         "--config",
@@ -156,7 +131,7 @@ fn a_json_mission_file_is_read_as_json() {
 
 #[test]
 fn bad_configuration_values_name_the_field_and_exit_2() {
-    let dir = fresh("bad");
+    let dir = fresh("simulate", "bad");
     let cases = [
         (
             "zeta.toml",
@@ -188,7 +163,7 @@ fn bad_configuration_values_name_the_field_and_exit_2() {
     ];
     for (name, content, field) in cases {
         let file = write(&dir, name, content);
-        let out = uavflow(&["simulate", "mapping", "--config", file.to_str().unwrap()]);
+        let out = uavflow(["simulate", "mapping", "--config", file.to_str().unwrap()]);
         let stderr = text(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{name}: {stderr}");
         assert!(stderr.contains(field), "{name}: {stderr}");
@@ -199,14 +174,14 @@ fn bad_configuration_values_name_the_field_and_exit_2() {
         assert!(out.stdout.is_empty(), "{name}");
     }
     let missing = dir.join("does-not-exist.toml");
-    let out = uavflow(&["simulate", "mapping", "--config", missing.to_str().unwrap()]);
+    let out = uavflow(["simulate", "mapping", "--config", missing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("does-not-exist.toml"));
 }
 
 #[test]
 fn an_unknown_solver_lists_the_compiled_ones() {
-    let out = uavflow(&["simulate", "mapping", "--solver", "scip", "--print-config"]);
+    let out = uavflow(["simulate", "mapping", "--solver", "scip", "--print-config"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(
         text(&out.stderr).contains("enumerate"),
@@ -218,7 +193,7 @@ fn an_unknown_solver_lists_the_compiled_ones() {
 #[test]
 fn sigint_half_way_leaves_a_valid_trace_of_the_finished_intervals() {
     // Lanes 100 km long: several thousand intervals, far more than finish before the signal.
-    let dir = fresh("sigint");
+    let dir = fresh("simulate", "sigint");
     let file = write(
         &dir,
         "long.toml",

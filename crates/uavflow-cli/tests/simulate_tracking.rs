@@ -3,42 +3,18 @@
 //! target out of reach stops the run with exit 1 and a reason, and bad values exit 2 naming the
 //! field.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
+use std::path::Path;
+use std::process::Output;
+
+use common::{fresh, text, uavflow, write};
 use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
-
-fn uavflow(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_uavflow"))
-        .args(args)
-        .output()
-        .expect("the uavflow binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).expect("UTF-8")
-}
-
-/// A fresh folder under cargo's temporary directory.
-fn fresh(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("simulate_tracking")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, content: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, content).unwrap();
-    p
-}
 
 fn fly(dir: &Path, toml: &str) -> Output {
     let config = write(dir, "mission.toml", toml);
     let out = dir.join("out");
-    uavflow(&[
+    uavflow([
         "simulate",
         "tracking",
         "--config",
@@ -52,7 +28,7 @@ fn fly(dir: &Path, toml: &str) -> Output {
 
 #[test]
 fn a_short_mission_writes_the_trackers_columns_and_the_motion() {
-    let dir = fresh("short");
+    let dir = fresh("simulate_tracking", "short");
     let out = fly(&dir, "[tracking]\nintervals = 4\n");
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
@@ -97,7 +73,7 @@ fn a_short_mission_writes_the_trackers_columns_and_the_motion() {
 
 #[test]
 fn the_pursuit_strategy_flies_as_a_checked_rule() {
-    let dir = fresh("pursuit");
+    let dir = fresh("simulate_tracking", "pursuit");
     let out = fly(&dir, "[tracking]\nintervals = 3\nstrategy = \"pursuit\"\n");
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let rows = read_jsonl(&dir.join("out").join(JSONL_FILE)).unwrap();
@@ -115,7 +91,7 @@ fn the_pursuit_strategy_flies_as_a_checked_rule() {
 
 #[test]
 fn a_target_out_of_reach_stops_with_exit_1_and_keeps_the_trace() {
-    let dir = fresh("out_of_reach");
+    let dir = fresh("simulate_tracking", "out_of_reach");
     // The prediction is the origin, the UAVs start 5 km away: none can come within 200 m.
     let out = fly(
         &dir,
@@ -150,7 +126,7 @@ fn bad_values_exit_2_naming_the_field() {
             "tracking.sensing_range_m",
         ),
     ] {
-        let dir = fresh("bad");
+        let dir = fresh("simulate_tracking", "bad");
         let out = fly(&dir, toml);
         assert_eq!(out.status.code(), Some(2), "{toml}");
         let err = text(&out.stderr);

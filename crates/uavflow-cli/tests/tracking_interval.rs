@@ -6,26 +6,12 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{answer_json, solve, stderr, stdout, uavflow};
+use common::{answer_json, solve, solve_json, stderr, stdout, uavflow};
 use serde_json::Value;
 
 /// The `tests/snapshots/tracking` folder at the top of the repository.
 fn tracking() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/snapshots/tracking")
-}
-
-/// Runs `solve FILE --format json`, checks the exit status, and parses stdout.
-fn solve_json(file: &Path, code: i32) -> Value {
-    let out = solve(file, &["--format", "json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(code),
-        "{}: stdout {} stderr {}",
-        file.display(),
-        stdout(&out),
-        stderr(&out)
-    );
-    answer_json(&out, &file.display().to_string())
 }
 
 fn num(v: &Value, what: &str) -> f64 {

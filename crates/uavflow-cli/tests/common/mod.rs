@@ -44,6 +44,43 @@ pub fn stderr(out: &Output) -> String {
     String::from_utf8(out.stderr.clone()).expect("stderr is UTF-8")
 }
 
+/// Runs `solve FILE --format json`, checks the exit status, and parses stdout (checked against
+/// the answer schema).
+pub fn solve_json(file: &Path, code: i32) -> Value {
+    let out = solve(file, &["--format", "json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(code),
+        "{}: stdout {} stderr {}",
+        file.display(),
+        stdout(&out),
+        stderr(&out)
+    );
+    answer_json(&out, &file.display().to_string())
+}
+
+/// Text of a process's output bytes.
+pub fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).expect("UTF-8")
+}
+
+/// A fresh, empty folder `group/name` under cargo's temporary directory.
+pub fn fresh(group: &str, name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(group)
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Writes `content` to `dir/name` and returns the path.
+pub fn write(dir: &Path, name: &str, content: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, content).unwrap();
+    p
+}
+
 /// The validator of `docs/answer.schema.json`, the JSON Schema of the answer.
 pub fn answer_schema() -> &'static jsonschema::Validator {
     static SCHEMA: OnceLock<jsonschema::Validator> = OnceLock::new();
