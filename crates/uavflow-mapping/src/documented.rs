@@ -22,7 +22,13 @@ impl MappingConfig {
     pub fn to_documented_toml(&self) -> String {
         let m = self;
         let g = &m.guidance;
-        let radio = &m.radio;
+        let radio = uavflow_mission::file::radio_toml(
+            "mapping.radio",
+            &m.radio.into(),
+            &crate::PAPER_RADIO,
+            Some("1280 x 720 = 921600"),
+            Some("10 Mbit/s; the paper also runs 6 and 13 Mbit/s"),
+        );
         format!(
             r#"[mapping]
 # Number of UAVs n [3].
@@ -70,26 +76,7 @@ boundary_layer_rad = {eps}
 # Largest integration step of the kinematics, s [0.05]; the step used divides h.
 step_s = {step}
 
-[mapping.radio]
-# Packet length L, bit/packet [1280 x 720 = 921600].
-packet_bits = {l}
-# Channel bandwidth B, bit/s [10 Mbit/s; the paper also runs 6 and 13 Mbit/s].
-bandwidth_bps = {b}
-# Decision interval h, s [5].
-interval_s = {h}
-# Sensing energy eps_s, J/bit [50 nJ/bit].
-sense_j_per_bit = {es}
-# Processing energy eps_p, J/bit [10 nJ/bit].
-process_j_per_bit = {ep}
-# Receiving energy eps_r, J/bit [135 nJ/bit].
-receive_j_per_bit = {er}
-# Distance-independent transmitting energy eps_t, J/bit [45 nJ/bit].
-transmit_j_per_bit = {et}
-# Amplifier energy eps_rf, J/bit/m^beta [0.1 nJ/bit/m^2].
-amplifier_j_per_bit_m_beta = {erf}
-# Path-loss exponent beta [2].
-path_loss_exponent = {beta}
-"#,
+{radio}"#,
             uavs = m.uavs,
             bx = f(m.base_m[0]),
             by = f(m.base_m[1]),
@@ -109,15 +96,6 @@ path_loss_exponent = {beta}
             kappa = f(g.sliding_gain_rad_s),
             eps = f(g.boundary_layer_rad),
             step = f(g.step_s),
-            l = f(radio.packet_bits),
-            b = f(radio.bandwidth_bps),
-            h = f(radio.interval_s),
-            es = f(radio.sense_j_per_bit),
-            ep = f(radio.process_j_per_bit),
-            er = f(radio.receive_j_per_bit),
-            et = f(radio.transmit_j_per_bit),
-            erf = f(radio.amplifier_j_per_bit_m_beta),
-            beta = f(radio.path_loss_exponent),
         )
     }
 }

@@ -48,6 +48,7 @@
 //! # Ok::<(), MissionError>(())
 //! ```
 
+pub mod file;
 mod record;
 
 pub use record::{Column, Record};

@@ -21,7 +21,13 @@ impl TrackingConfig {
     /// (with serde, under a `tracking` key) gives back exactly this configuration.
     pub fn to_documented_toml(&self) -> String {
         let c = self;
-        let r = &c.radio;
+        let radio = uavflow_mission::file::radio_toml(
+            "tracking.radio",
+            &c.radio,
+            &uavflow_model::Radio::PAPER_TRACKING,
+            None,
+            Some("7 kbit/s; the paper also runs 5, 6, 8, 10 and 20 kbit/s"),
+        );
         let uavs = c
             .uavs_m
             .iter()
@@ -73,26 +79,7 @@ gamma = {gamma}
 # Sensing rate lambda_bar, packets per interval [5].
 sensing_rate_packets = {rate}
 
-[tracking.radio]
-# Packet length L, bit/packet [1024].
-packet_bits = {l}
-# Channel bandwidth B, bit/s [7 kbit/s; the paper also runs 5, 6, 8, 10 and 20 kbit/s].
-bandwidth_bps = {b}
-# Decision interval h, s [1].
-interval_s = {h}
-# Sensing energy eps_s, J/bit [50 nJ/bit].
-sense_j_per_bit = {es}
-# Processing energy eps_p, J/bit [10 nJ/bit].
-process_j_per_bit = {ep}
-# Receiving energy eps_r, J/bit [135 nJ/bit].
-receive_j_per_bit = {er}
-# Distance-independent transmitting energy eps_t, J/bit [45 nJ/bit].
-transmit_j_per_bit = {et}
-# Amplifier energy eps_rf, J/bit/m^beta [0.1 nJ/bit/m^2].
-amplifier_j_per_bit_m_beta = {erf}
-# Path-loss exponent beta [2].
-path_loss_exponent = {beta}
-"#,
+{radio}"#,
             base = list(&c.base_m),
             intervals = c.intervals,
             strategy = c.strategy.name(),
@@ -109,15 +96,6 @@ path_loss_exponent = {beta}
             rc = f(c.comm_range_m),
             gamma = f(c.gamma),
             rate = f(c.sensing_rate_packets),
-            l = f(r.packet_bits),
-            b = f(r.bandwidth_bps),
-            h = f(r.interval_s),
-            es = f(r.sense_j_per_bit),
-            ep = f(r.process_j_per_bit),
-            er = f(r.receive_j_per_bit),
-            et = f(r.transmit_j_per_bit),
-            erf = f(r.amplifier_j_per_bit_m_beta),
-            beta = f(r.path_loss_exponent),
         )
     }
 }
