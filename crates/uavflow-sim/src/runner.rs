@@ -23,7 +23,7 @@ use uavflow_model::{
     baseline_plan, evaluate, evaluate_decision, Decision, Evaluation, Interval, MotionProblem,
     Problem, Uav, Violation,
 };
-use uavflow_solvers::{solve_interval, SolveOptions, Solver, Status};
+use uavflow_solvers::{solve_interval, IntervalSolution, SolveOptions, Solver, Status};
 
 use crate::error::SimError;
 use crate::observer::Observer;
@@ -58,6 +58,10 @@ pub struct Runner<'a> {
     observers: Vec<&'a mut dyn Observer>,
 }
 
+/// An interval's decision and the solver's answer it came from (`None`: the mission's own), or
+/// why the interval cannot be flown.
+type Decided = Result<(Decision, Option<IntervalSolution>), StopReason>;
+
 /// The model's re-check of a decision ([`evaluate_decision`]): the problem it was checked
 /// against (end positions for a motion interval) and the evaluation, or the violations.
 fn check(
@@ -76,6 +80,22 @@ fn check(
             message: format!("the end positions are not a valid interval: {e}"),
         }]),
     }
+}
+
+/// The stop of a mission's own decision that breaks `violations`: a depleted battery when they
+/// are all (eupdate), otherwise an infeasible interval with the checker's words.
+fn rule_stop(k: usize, interval: &Interval, violations: &[Violation]) -> StopReason {
+    battery_stop(k, interval, violations).unwrap_or_else(|| StopReason::Infeasible {
+        interval: k,
+        reason: format!(
+            "the mission's own decision breaks {}",
+            violations
+                .iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join("; ")
+        ),
+    })
 }
 
 /// The stop of a mission's own decision that breaks nothing but batteries (eupdate): the first
@@ -221,59 +241,19 @@ impl<'a> Runner<'a> {
             if matches!(interval, Interval::Moving(_)) && !info.decides_motion {
                 return Err(SimError::MotionUndeclared { interval: k });
             }
-            let own = self
-                .mission
-                .decide(&interval)
-                .map_err(|source| SimError::Mission {
-                    interval: k,
-                    source,
-                })?;
-            let (decision, answer) = match own {
-                Some(d) => (d, None),
-                None => {
-                    let answer = solve_interval(self.solver, &interval, &self.options.solve)
-                        .map_err(|source| SimError::Solver {
-                            interval: k,
-                            source,
-                        })?;
-                    let solution = answer.solution();
-                    let limit = || StopReason::LimitReached {
-                        interval: k,
-                        reason: solution.reason().unwrap_or("no plan").to_string(),
-                    };
-                    let decision = match solution.status() {
-                        Status::Optimal | Status::Feasible => match answer.decision() {
-                            Some(d) => d,
-                            None => break limit(),
-                        },
-                        Status::Infeasible => {
-                            break self.diagnose(k, &interval, solution.reason())?
-                        }
-                        Status::LimitReached => break limit(),
-                    };
-                    (decision, Some(answer))
-                }
+            let (decision, answer) = match self.decide(k, &interval)? {
+                Ok(decided) => decided,
+                Err(stop) => break stop,
             };
             let solution = answer.as_ref().map(|a| a.solution());
-            let (problem, evaluation) = match (check(&interval, &decision), solution) {
-                (Ok(checked), _) => checked,
-                (Err(violations), None) => {
-                    if let Some(stop) = battery_stop(k, &interval, &violations) {
-                        break stop;
-                    }
-                    break StopReason::Infeasible {
-                        interval: k,
-                        reason: format!(
-                            "the mission's own decision breaks {}",
-                            violations
-                                .iter()
-                                .map(|v| v.to_string())
-                                .collect::<Vec<_>>()
-                                .join("; ")
-                        ),
-                    };
+            let (problem, evaluation) = match check(&interval, &decision) {
+                Ok(checked) => checked,
+                // A mission's own rule that breaks a constraint ends the run with the reason;
+                // a solver's plan that does is a bug of the solver.
+                Err(violations) if solution.is_none() => {
+                    break rule_stop(k, &interval, &violations)
                 }
-                (Err(violations), Some(_)) => {
+                Err(violations) => {
                     return Err(SimError::PlanRejected {
                         interval: k,
                         solver: self.solver.name(),
@@ -336,6 +316,41 @@ impl<'a> Runner<'a> {
             o.finish(&summary)?;
         }
         Ok(Outcome { rows, summary })
+    }
+
+    /// The decision of interval `k`: the mission's own, or the solver's answer (with the answer);
+    /// `Err(stop)` inside when the interval cannot be flown (infeasible, a limit without plan).
+    fn decide(&mut self, k: usize, interval: &Interval) -> Result<Decided, SimError> {
+        let own = self
+            .mission
+            .decide(interval)
+            .map_err(|source| SimError::Mission {
+                interval: k,
+                source,
+            })?;
+        if let Some(d) = own {
+            return Ok(Ok((d, None)));
+        }
+        let answer =
+            solve_interval(self.solver, interval, &self.options.solve).map_err(|source| {
+                SimError::Solver {
+                    interval: k,
+                    source,
+                }
+            })?;
+        let solution = answer.solution();
+        let limit = || StopReason::LimitReached {
+            interval: k,
+            reason: solution.reason().unwrap_or("no plan").to_string(),
+        };
+        Ok(match solution.status() {
+            Status::Optimal | Status::Feasible => match answer.decision() {
+                Some(d) => Ok((d, Some(answer))),
+                None => Err(limit()),
+            },
+            Status::Infeasible => Err(self.diagnose(k, interval, solution.reason())?),
+            Status::LimitReached => Err(limit()),
+        })
     }
 
     /// The stop reason of an infeasible interval: a battery, when the interval is feasible
