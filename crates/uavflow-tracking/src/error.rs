@@ -1,6 +1,8 @@
 //! Errors of the tracking layer: invalid parameters, mismatched dimensions, and matrices that
 //! must be positive definite but are not.
 
+use std::path::PathBuf;
+
 use thiserror::Error;
 
 /// Why a tracking computation was refused.
@@ -45,5 +47,13 @@ pub enum TrackingError {
     NotFinite {
         /// The value, with the paper's symbol.
         what: &'static str,
+    },
+    /// A figure could not be drawn or written.
+    #[error("figure {}: {message}", path.display())]
+    Figure {
+        /// The SVG file.
+        path: PathBuf,
+        /// The plotting library's message.
+        message: String,
     },
 }

@@ -15,6 +15,8 @@
 //!   chooses sensors, routing and motion every interval against the filter's prediction), with
 //!   its [`TrackingConfig`] (the paper's setting by default) and the [`pursuit`] rule a team
 //!   would fly without the optimiser.
+//! - [`History`]: what the tracker keeps of every finished interval ([`Tracker::history`]),
+//!   and [`figures`] drawn from it (trajectories, position error, batteries).
 //!
 //! One estimation and one prediction with the paper's matrices, from the paper's start
 //! hat q(1|0) = 0, Q(1|0) = I:
@@ -52,7 +54,9 @@
 mod config;
 mod documented;
 mod error;
+pub mod figures;
 pub mod filter;
+mod history;
 mod linalg;
 mod mission;
 pub mod pursuit;
@@ -63,6 +67,7 @@ pub mod target;
 pub use config::{Information, ProcessNoise, Strategy, TrackingConfig};
 pub use error::TrackingError;
 pub use filter::{info_contribution, FilterState, InformationFilter};
+pub use history::{History, IntervalHistory};
 pub use mission::{nees_band, Tracker};
 /// The linear-algebra crate of the public types ([`State`], [`StateMatrix`], R_i and Z_i).
 pub use nalgebra;

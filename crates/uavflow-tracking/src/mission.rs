@@ -19,6 +19,7 @@ use uavflow_model::{
 use crate::config::{ProcessNoise, Strategy, TrackingConfig};
 use crate::error::TrackingError;
 use crate::filter::InformationFilter;
+use crate::history::{History, IntervalHistory};
 use crate::pursuit::{pursue_fleet, STANDOFF_OF_RANGE};
 use crate::rng::Rng;
 use crate::sensor::{distance_m, SensorModel};
@@ -58,6 +59,7 @@ pub struct Tracker {
     positions: Vec<[f64; 2]>,
     interval: usize,
     totals: Totals,
+    history: History,
 }
 
 impl Tracker {
@@ -79,7 +81,14 @@ impl Tracker {
             ProcessNoise::Off => TruthNoise::Off,
         };
         let truth = TargetTruth::new(State::from(config.target_start), noise)?;
+        let history = History::new(
+            config.base_m,
+            config.uavs_m.clone(),
+            vec![config.battery_j; config.uavs_m.len()],
+            h,
+        );
         Ok(Tracker {
+            history,
             positions: config.uavs_m.clone(),
             totals: Totals {
                 sensed: vec![0; config.uavs_m.len()],
@@ -103,6 +112,12 @@ impl Tracker {
     /// The UAVs' positions at the start of the current interval, m.
     pub fn positions(&self) -> &[[f64; 2]] {
         &self.positions
+    }
+
+    /// Every finished interval so far (truth, estimate, covariance, UAV positions, sensors,
+    /// batteries), for the mission's figures.
+    pub fn history(&self) -> &History {
+        &self.history
     }
 
     /// The target's true state now.
@@ -335,6 +350,25 @@ impl Mission for Tracker {
         for &i in &chosen {
             t.sensed[i] += 1;
         }
+
+        let p = self.filter.covariance();
+        self.history.intervals.push(IntervalHistory {
+            interval: step.interval,
+            predicted_m: predicted,
+            truth_m: [truth[0], truth[1]],
+            estimate_m: estimate,
+            position_covariance_m2: [[p[(0, 0)], p[(0, 1)]], [p[(1, 0)], p[(1, 1)]]],
+            starts_m: self.positions.clone(),
+            ends_m: ends.clone(),
+            sensed: (0..ends.len()).map(|i| chosen.contains(&i)).collect(),
+            energy_j: step.evaluation.uavs.iter().map(|e| e.energy_j).collect(),
+            battery_after_j: problem
+                .uavs()
+                .iter()
+                .zip(&step.evaluation.uavs)
+                .map(|(u, e)| u.battery_j.map(|b| (b - e.energy_j).max(0.0)))
+                .collect(),
+        });
 
         self.filter.predict(&self.model)?;
         self.truth.advance(&self.model, &mut self.rng);
