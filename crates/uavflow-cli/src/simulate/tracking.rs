@@ -11,6 +11,10 @@ use uavflow_sim::figures::{
 use uavflow_sim::trace::{CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{config, ConfigError, Outcome, RunSettings, Summary};
 use uavflow_solvers::Backend;
+use uavflow_tracking::figures::{
+    batteries_svg, position_error_svg, trajectories_svg, BATTERIES_FILE, POSITION_ERROR_FILE,
+    TRAJECTORIES_FILE,
+};
 use uavflow_tracking::{Tracker, TrackingConfig, TrackingError};
 
 use super::{exit_code, failed, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, J};
@@ -35,8 +39,8 @@ pub struct TrackingArgs {
     pub solver: Backend,
 
     /// Output folder: trace.csv, trace.jsonl, summary.json, config.toml and the figures
-    /// (normalised_energy.svg, aggregators.svg). Created if needed; files of an earlier run
-    /// there are replaced.
+    /// (normalised_energy.svg, aggregators.svg, trajectories.svg, position_error.svg,
+    /// batteries.svg). Created if needed; files of an earlier run there are replaced.
     #[arg(long, value_name = "DIR", default_value = "tracking-run")]
     pub out: PathBuf,
 
@@ -125,21 +129,32 @@ pub fn run(args: &TrackingArgs) -> Result<Code, Failure> {
         &args.out,
         &config.to_documented_toml(),
     )?;
-    write_figures(&args.out, &config, &outcome)?;
+    write_figures(&args.out, &config, &outcome, &tracker)?;
     print!("{}", summary_table(&config, &outcome.summary, &args.out));
     Ok(exit_code(&outcome.summary.stop))
 }
 
-fn write_figures(out: &Path, config: &TrackingRun, outcome: &Outcome) -> Result<(), Failure> {
-    let b = config.tracking.radio.bandwidth_bps / 1e3;
-    let label = format!("B = {b} kbit/s, {}", config.tracking.strategy.name());
+fn write_figures(
+    out: &Path,
+    config: &TrackingRun,
+    outcome: &Outcome,
+    tracker: &Tracker,
+) -> Result<(), Failure> {
+    let c = &config.tracking;
+    let b = c.radio.bandwidth_bps / 1e3;
+    let label = format!("B = {b} kbit/s, {}", c.strategy.name());
     normalised_energy_svg(&out.join(ENERGY_FILE), &[(&label, &outcome.rows)]).map_err(failed)?;
-    aggregator_timeline_svg(
-        &out.join(AGGREGATORS_FILE),
-        &outcome.rows,
-        config.tracking.uavs_m.len(),
-    )
-    .map_err(failed)
+    aggregator_timeline_svg(&out.join(AGGREGATORS_FILE), &outcome.rows, c.uavs_m.len())
+        .map_err(failed)?;
+    let label = format!(
+        "{label}, pi_min = {} ({})",
+        c.min_info,
+        c.information.name()
+    );
+    let history = tracker.history();
+    trajectories_svg(&out.join(TRAJECTORIES_FILE), history, &label).map_err(failed)?;
+    position_error_svg(&out.join(POSITION_ERROR_FILE), history, &label).map_err(failed)?;
+    batteries_svg(&out.join(BATTERIES_FILE), history, &label).map_err(failed)
 }
 
 /// A number of the mission's summary, formatted, or `-` when absent.
@@ -198,6 +213,9 @@ fn summary_table(config: &TrackingRun, s: &Summary, out: &Path) -> String {
         CONFIG_FILE,
         ENERGY_FILE,
         AGGREGATORS_FILE,
+        TRAJECTORIES_FILE,
+        POSITION_ERROR_FILE,
+        BATTERIES_FILE,
     ]
     .iter()
     .map(|f| out.join(f).display().to_string())
