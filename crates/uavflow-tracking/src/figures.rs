@@ -183,7 +183,7 @@ pub fn trajectories_svg(path: &Path, history: &History, label: &str) -> Result<(
         chart
             .draw_series(LineSeries::new(p.iter().copied(), c.stroke_width(2)))
             .map_err(&err)?
-            .label(format!("UAV {i} (dot: sensed there)"))
+            .label(format!("UAV {i} (square: start; dot: sensed there)"))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         if let Some(&s) = p.first() {
             chart
@@ -264,7 +264,9 @@ pub fn position_error_svg(
             .draw_series(std::iter::once(Polygon::new(outline, shade.mix(0.35))))
             .map_err(&err)?
             .label("2 sqrt(P_xx + P_yy), the filter's 2-sigma")
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], shade.mix(0.35)));
+            .legend(move |(x, y)| {
+                Rectangle::new([(x, y - 5), (x + 20, y + 5)], shade.mix(0.35).filled())
+            });
     }
     let red = RGBColor(200, 40, 40);
     chart
@@ -410,7 +412,10 @@ mod tests {
         let text = whole_svg(&t);
         assert!(text.contains("x (m)") && text.contains("y (m)"));
         assert!(text.contains("Target and UAV trajectories: B = 7 kbit/s"));
-        assert!(text.contains("UAV 1 (dot: sensed there)") && text.contains("base station"));
+        assert!(
+            text.contains("UAV 1 (square: start; dot: sensed there)")
+                && text.contains("base station")
+        );
         // Sensing dots: UAV 0 once, UAV 1 twice, filled with the UAVs' colours.
         assert_eq!(text.matches(r##"fill="#285AC8""##).count(), 1, "{text}");
         assert_eq!(text.matches(r##"fill="#1E963C""##).count(), 2, "{text}");
