@@ -9,7 +9,7 @@ mod reproduce;
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cargo xtask reproduce [--out DIR]
+const USAGE: &str = "usage: cargo xtask reproduce [--out DIR] [--only snapshots|mapping|tracking]
        cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S]
        cargo run -p xtask --release --features highs -- bench [...]   (with HiGHS ratios)
        cargo run -p xtask --release --features highs -- delivery

@@ -14,7 +14,9 @@ use uavflow_sim::trace::{CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{config, ConfigError, Outcome, RunOptions, RunSettings, Summary};
 use uavflow_solvers::Backend;
 
-use super::{exit_code, failed, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, KJ};
+use super::{
+    exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, KJ,
+};
 use crate::exit::{Code, Failure};
 
 /// Arguments of `uavflow simulate mapping`.
@@ -163,19 +165,18 @@ fn summary_table(config: &MappingRun, s: &Summary, out: &Path) -> String {
     );
     t.push_str(&stopped_line(s));
     t.push_str(&fleet_table(s, KJ));
-    let files: Vec<String> = [
-        CSV_FILE,
-        JSONL_FILE,
-        SUMMARY_FILE,
-        CONFIG_FILE,
-        ENERGY_FILE,
-        AGGREGATORS_FILE,
-        VECTOR_FIELD_FILE,
-    ]
-    .iter()
-    .map(|f| out.join(f).display().to_string())
-    .collect();
-    t.push_str(&format!("files: {}\n", files.join(", ")));
+    t.push_str(&files_line(
+        out,
+        &[
+            CSV_FILE,
+            JSONL_FILE,
+            SUMMARY_FILE,
+            CONFIG_FILE,
+            ENERGY_FILE,
+            AGGREGATORS_FILE,
+            VECTOR_FIELD_FILE,
+        ],
+    ));
     t
 }
 

@@ -257,6 +257,15 @@ fn fleet_table(s: &Summary, unit: EnergyUnit) -> String {
     t
 }
 
+/// The `files: ...` line of a summary table: every file `names` in the output folder `out`.
+fn files_line(out: &Path, names: &[&str]) -> String {
+    let files: Vec<String> = names
+        .iter()
+        .map(|f| out.join(f).display().to_string())
+        .collect();
+    format!("files: {}\n", files.join(", "))
+}
+
 /// The `stopped after ...` line of a summary.
 fn stopped_line(s: &Summary) -> String {
     let planned = s

@@ -17,7 +17,9 @@ use uavflow_tracking::figures::{
 };
 use uavflow_tracking::{Tracker, TrackingConfig, TrackingError};
 
-use super::{exit_code, failed, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, J};
+use super::{
+    exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, J,
+};
 use crate::exit::{Code, Failure};
 
 /// Arguments of `uavflow simulate tracking`.
@@ -206,21 +208,20 @@ fn summary_table(config: &TrackingRun, s: &Summary, out: &Path) -> String {
         field(s, "nees_mean", 3),
         field(s, "met_min_info_share", 3),
     ));
-    let files: Vec<String> = [
-        CSV_FILE,
-        JSONL_FILE,
-        SUMMARY_FILE,
-        CONFIG_FILE,
-        ENERGY_FILE,
-        AGGREGATORS_FILE,
-        TRAJECTORIES_FILE,
-        POSITION_ERROR_FILE,
-        BATTERIES_FILE,
-    ]
-    .iter()
-    .map(|f| out.join(f).display().to_string())
-    .collect();
-    t.push_str(&format!("files: {}\n", files.join(", ")));
+    t.push_str(&files_line(
+        out,
+        &[
+            CSV_FILE,
+            JSONL_FILE,
+            SUMMARY_FILE,
+            CONFIG_FILE,
+            ENERGY_FILE,
+            AGGREGATORS_FILE,
+            TRAJECTORIES_FILE,
+            POSITION_ERROR_FILE,
+            BATTERIES_FILE,
+        ],
+    ));
     t
 }
 

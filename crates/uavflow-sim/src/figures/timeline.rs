@@ -44,7 +44,7 @@ pub fn aggregator_timeline_svg(
         .disable_y_mesh()
         .y_labels(n)
         .y_label_formatter(&label)
-        .x_desc("decision cycle k")
+        .x_desc("decision cycle k (h each)")
         .draw()
         .map_err(&err)?;
     let green = RGBColor(30, 150, 60);
