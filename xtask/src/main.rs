@@ -16,8 +16,10 @@ const USAGE: &str = "usage: cargo xtask reproduce [--out DIR] [--only snapshots|
 
 tasks:
   reproduce   solve the paper's example snapshots (tests/snapshots/paper) with every compiled
-              backend, check that the backends agree, print a table and write
-              DIR/paper_snapshots.csv (default DIR: target/reproduce)
+              backend and check that the backends agree, then fly the paper's mapping and
+              tracking missions; print each beside the paper's statement and write
+              DIR/paper_snapshots.csv, DIR/mapping.csv, DIR/tracking.csv and DIR/figures/
+              (default DIR: target/reproduce); --only runs one of the three parts
   bench       time every compiled backend (and SCIP when python3 imports pyscipopt) on the
               seeded suite, one thread, check that they agree, write docs/benchmarks.md,
               docs/benchmarks.csv and DIR/bench.csv (default DIR: target/bench); --quick runs
