@@ -9,7 +9,9 @@ mod reproduce;
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cargo xtask reproduce [--out DIR] [--only snapshots|mapping|tracking]
+const USAGE: &str =
+    "usage: cargo xtask reproduce [--out DIR] [--only snapshots|mapping|tracking] [--jobs N]
+                                 [--check | --refresh]
        cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S]
        cargo run -p xtask --release --features highs -- bench [...]   (with HiGHS ratios)
        cargo run -p xtask --release --features highs -- delivery
@@ -18,8 +20,13 @@ tasks:
   reproduce   solve the paper's example snapshots (tests/snapshots/paper) with every compiled
               backend and check that the backends agree, then fly the paper's mapping and
               tracking missions; print each beside the paper's statement and write
-              DIR/paper_snapshots.csv, DIR/mapping.csv, DIR/tracking.csv and DIR/figures/
-              (default DIR: target/reproduce); --only runs one of the three parts
+              DIR/paper_snapshots.csv, DIR/mapping.csv, DIR/tracking.csv, every figure of the
+              two experiments with its CSV in DIR/figures/ and the named values the documents
+              quote in DIR/quoted.json (default DIR: target/reproduce); --only runs one of the
+              three parts; --jobs N flies the missions on N threads (default: all cores; the
+              results do not depend on N); --check fails naming each value quoted in
+              docs/reproduction.md, docs/mapping.md, docs/tracking.md or README.md that differs
+              from the code beyond 0.5 % or one unit of its last digit; --refresh rewrites them
   bench       time every compiled backend (and SCIP when python3 imports pyscipopt) on the
               seeded suite, one thread, check that they agree, write docs/benchmarks.md,
               docs/benchmarks.csv and DIR/bench.csv (default DIR: target/bench); --quick runs

@@ -1,6 +1,7 @@
 //! The vector field of the paper's figure: the path from (150, 0) to (150, 300), tau = 20 m,
 //! chi = pi/3, with arrows of the desired course on a grid, the transition boundaries, and three
-//! flights of the unicycle under the heading command.
+//! flights of the unicycle under the heading command; and the survey scene: the region, its
+//! lanes, the base and the paths the UAVs flew.
 
 use std::path::Path;
 
@@ -9,7 +10,8 @@ use plotters::prelude::*;
 use crate::error::MappingError;
 use crate::guidance::{Line, VectorField};
 use crate::kinematics::Unicycle;
-use crate::GuidanceConfig;
+use crate::lanes::LanePlan;
+use crate::{GuidanceConfig, Region};
 
 /// File name of the vector-field figure in a run's output folder.
 pub const VECTOR_FIELD_FILE: &str = "vector_field.svg";
@@ -144,6 +146,117 @@ pub fn vector_field_svg(path: &Path, guidance: &GuidanceConfig) -> Result<(), Ma
             });
         }
     }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(&err)?;
+    root.present().map_err(&err)?;
+    Ok(())
+}
+
+/// Line colours of the UAVs' paths in the scene, then repeated.
+const UAV_COLOURS: [RGBColor; 6] = [
+    RGBColor(40, 90, 200),
+    RGBColor(200, 40, 40),
+    RGBColor(30, 150, 60),
+    RGBColor(150, 60, 170),
+    RGBColor(220, 130, 20),
+    RGBColor(20, 150, 160),
+];
+
+/// Writes the survey scene to `path` (SVG): the `region`, the lanes of `lanes` (dashed grey),
+/// the base at `base_m` and, for UAV i, the path through the positions `paths[i]` (all m).
+pub fn scene_svg(
+    path: &Path,
+    region: &Region,
+    base_m: [f64; 2],
+    lanes: &LanePlan,
+    paths: &[Vec<[f64; 2]>],
+) -> Result<(), MappingError> {
+    let err = drawing(path);
+    let (t, w) = (region.length_m, region.width_m);
+    let pad = 0.04 * t.max(w);
+    let root = SVGBackend::new(path, (760, 760)).into_drawing_area();
+    root.fill(&WHITE).map_err(&err)?;
+    let caption = format!(
+        "Survey: {} lanes over {t} m x {w} m, paths of {} UAVs",
+        lanes.lanes().len(),
+        paths.len()
+    );
+    let mut chart = ChartBuilder::on(&root)
+        .caption(caption, ("sans-serif", 18))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(55)
+        .build_cartesian_2d(-pad..t + pad, -pad..w + pad)
+        .map_err(&err)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (m)")
+        .y_desc("y (m)")
+        .draw()
+        .map_err(&err)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (t, 0.0), (t, w), (0.0, w), (0.0, 0.0)],
+            BLACK.stroke_width(1),
+        )))
+        .map_err(&err)?
+        .label("region")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));
+    let grey = RGBColor(170, 170, 170);
+    for (k, lane) in lanes.lanes().iter().enumerate() {
+        let series = chart
+            .draw_series(DashedLineSeries::new(
+                vec![(lane.bottom[0], lane.bottom[1]), (lane.top[0], lane.top[1])],
+                5,
+                5,
+                grey.stroke_width(1),
+            ))
+            .map_err(&err)?;
+        if k == 0 {
+            series.label("lanes").legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(1))
+            });
+        }
+    }
+    for (i, points) in paths.iter().enumerate() {
+        let colour = UAV_COLOURS[i % UAV_COLOURS.len()];
+        chart
+            .draw_series(LineSeries::new(
+                points.iter().map(|p| (p[0], p[1])),
+                colour.stroke_width(2),
+            ))
+            .map_err(&err)?
+            .label(format!("UAV {i}"))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+            });
+        if let Some(p) = points.first() {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [
+                        (p[0] - pad / 4.0, p[1] - pad / 4.0),
+                        (p[0] + pad / 4.0, p[1] + pad / 4.0),
+                    ],
+                    colour.filled(),
+                )))
+                .map_err(&err)?;
+        }
+    }
+    chart
+        .draw_series(std::iter::once(TriangleMarker::new(
+            (base_m[0], base_m[1]),
+            9,
+            BLACK.filled(),
+        )))
+        .map_err(&err)?
+        .label("base")
+        .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, BLACK.filled()));
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.9))

@@ -1,24 +1,42 @@
 //! `cargo xtask reproduce`: the paper's example intervals with every compiled backend, then the
 //! paper's mapping missions and its tracking missions with the default backend, each beside the
-//! paper's claim.
+//! paper's claim; every figure of the two experiments; the named values the documents quote
+//! (`quoted.json`), checked against the documents with `--check`.
 
 mod mapping;
+pub mod quotes;
 mod snapshots;
+pub mod sweep;
 mod tracking;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 
 /// The parts of the task, in the order they run.
 const PARTS: [&str; 3] = ["snapshots", "mapping", "tracking"];
 
-/// Runs the task; `args` may hold `--out DIR` and `--only PART` (snapshots, mapping or
-/// tracking; every part by default).
+/// Where and how a part runs.
+pub struct Ctx<'a> {
+    /// The workspace root.
+    pub root: &'a Path,
+    /// The output folder (`target/reproduce` by default).
+    pub out_dir: &'a Path,
+    /// Threads for the missions of a sweep.
+    pub jobs: usize,
+}
+
+/// Runs the task; `args` may hold `--out DIR`, `--only PART` (snapshots, mapping or tracking;
+/// every part by default), `--jobs N` (all cores by default), `--check` and `--refresh`.
 pub fn run(args: &[String]) -> Result<()> {
+    let started = Instant::now();
     let root = crate::provenance::root();
     let mut out_dir = root.join("target/reproduce");
     let mut only: Option<String> = None;
+    let mut jobs = sweep::default_jobs();
+    let mut check = false;
+    let mut refresh = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -32,18 +50,56 @@ pub fn run(args: &[String]) -> Result<()> {
                 }
                 only = Some(part.clone());
             }
-            other => bail!("unknown option `{other}` (only --out DIR, --only PART)"),
+            "--jobs" => {
+                let n = it.next().context("--jobs needs a number")?;
+                jobs = n
+                    .parse()
+                    .ok()
+                    .filter(|&n: &usize| n > 0)
+                    .with_context(|| format!("--jobs needs a positive number, not `{n}`"))?;
+            }
+            "--check" => check = true,
+            "--refresh" => refresh = true,
+            other => bail!(
+                "unknown option `{other}` (only --out DIR, --only PART, --jobs N, --check, --refresh)"
+            ),
         }
     }
+    std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
+    let ctx = Ctx {
+        root: &root,
+        out_dir: &out_dir,
+        jobs,
+    };
+    let mut q = quotes::Quotes::default();
     let runs = |part: &str| only.as_deref().is_none_or(|o| o == part);
     if runs("snapshots") {
         snapshots::run(&root, &out_dir)?;
     }
     if runs("mapping") {
-        mapping::run(&root, &out_dir)?;
+        mapping::run(&ctx, &mut q)?;
     }
     if runs("tracking") {
-        tracking::run(&root, &out_dir)?;
+        tracking::run(&ctx, &mut q)?;
     }
+    let path = out_dir.join("quoted.json");
+    q.write(&path)?;
+    println!(
+        "\nwrote {} (the values the documents quote)",
+        path.display()
+    );
+    if check || refresh {
+        let prefixes: Vec<String> = PARTS
+            .iter()
+            .filter(|p| runs(p))
+            .map(|p| format!("{p}."))
+            .collect();
+        let prefixes: Vec<&str> = prefixes.iter().map(String::as_str).collect();
+        quotes::check(&root, &q, &prefixes, refresh)?;
+    }
+    println!(
+        "reproduce: {:.1} s with {jobs} threads",
+        started.elapsed().as_secs_f64()
+    );
     Ok(())
 }

@@ -16,7 +16,9 @@ use uavflow_sim::{Outcome, RunOptions, Runner, StopReason, TraceRow};
 use uavflow_solvers::Backend;
 use uavflow_tracking::{Information, Strategy, Tracker, TrackingConfig};
 
+use super::quotes::Quotes;
 use super::snapshots::revision;
+use super::{sweep, Ctx};
 
 /// The bandwidths flown, kbit/s (the paper's figure "engobj" shows 5 to 20 kbit/s).
 pub const BANDWIDTHS_KBPS: [f64; 6] = [5.0, 6.0, 7.0, 8.0, 10.0, 20.0];
@@ -147,11 +149,12 @@ fn show(v: Option<f64>, digits: usize) -> String {
 
 /// Flies the default mission at `b_kbps` with `information` and `strategy`.
 fn fly(
-    solver: &dyn uavflow_solvers::Solver,
+    backend: Backend,
     b_kbps: f64,
     information: Information,
     strategy: Strategy,
 ) -> Result<Flown> {
+    let solver = backend.solver()?;
     let mut config = TrackingConfig {
         information,
         strategy,
@@ -160,7 +163,7 @@ fn fly(
     config.radio.bandwidth_bps = b_kbps * 1e3;
     let mut tracker = Tracker::new(config).context("building the tracking mission")?;
     let start = Instant::now();
-    let outcome = Runner::new(&mut tracker, solver)
+    let outcome = Runner::new(&mut tracker, solver.as_ref())
         .options(RunOptions {
             seed: SEED,
             ..RunOptions::default()
@@ -182,18 +185,26 @@ fn fly(
     })
 }
 
-/// Flies every case, prints the table, writes `out_dir/tracking.csv` and the figures with
-/// their CSVs under `out_dir/figures/`.
-pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
+/// The name of a reading in quoted values.
+fn key(information: Information) -> &'static str {
+    information.name()
+}
+
+/// Flies every case on `ctx.jobs` threads, prints the table, writes `out_dir/tracking.csv` and
+/// the figures with their CSVs under `out_dir/figures/`, and records the quoted values
+/// (`tracking.*`) in `q`.
+pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
+    let (root, out_dir) = (ctx.root, ctx.out_dir);
     let started = Instant::now();
     let backend = Backend::default_backend();
-    let solver = backend.solver()?;
     let rev = revision(root);
     println!(
         "\ntracking missions (the paper's setting: 3 UAVs, 60 intervals of 1 s, 10 J each, \
          pi_min = 6, literal (bw); seed {SEED}; solver {backend}):\n"
     );
-    println!(
+    let mut table = String::new();
+    let _ = writeln!(
+        table,
         "{:>8} {:<5} {:<9} {:>4} {:<22} {:>8} {:>6} {:>6} {:>6} {:>4} {:>4} {:>4} {:>5} {:>5} {:>7} {:>7} {:>7}  paper",
         "B (kb/s)",
         "info",
@@ -219,12 +230,20 @@ pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
          aggregator_intervals,relay_intervals,multi_sensor_intervals,optimal_share,\
          position_rmse_m,nees_mean,nees_mean_from_{NEES_SETTLED_FROM},met_min_info_share,seconds,paper\n",
     );
-    let mut flown: Vec<Flown> = Vec::new();
-    for information in [Information::Ln, Information::Log10] {
-        for b in BANDWIDTHS_KBPS {
-            let pursuit = fly(solver.as_ref(), b, information, Strategy::Pursuit)?;
-            let optimised = fly(solver.as_ref(), b, information, Strategy::Optimised)?;
-            for f in [&optimised, &pursuit] {
+    let cases: Vec<(Information, f64, Strategy)> = [Information::Ln, Information::Log10]
+        .into_iter()
+        .flat_map(|i| BANDWIDTHS_KBPS.map(|b| (i, b)))
+        .flat_map(|(i, b)| [(i, b, Strategy::Optimised), (i, b, Strategy::Pursuit)])
+        .collect();
+    let flown = sweep::map("tracking", &cases, ctx.jobs, |&(i, b, s)| {
+        fly(backend, b, i, s)
+    })?;
+    for pair in flown.chunks(2) {
+        let [optimised, pursuit] = pair else {
+            unreachable!("cases come in pairs")
+        };
+        {
+            for f in [optimised, pursuit] {
                 let s = &f.outcome.summary;
                 let (pursuit_j, c) = match f.strategy {
                     Strategy::Optimised => {
@@ -249,7 +268,33 @@ pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
                 let met = f.mission("met_min_info_share");
                 let nees_settled = f.nees_mean_from(NEES_SETTLED_FROM);
                 let statement = paper(f.b_kbps, f.strategy);
-                println!(
+                if f.strategy == Strategy::Optimised {
+                    let name = format!("tracking.{}.b{}", key(f.information), f.b_kbps);
+                    for (what, v) in [
+                        ("normalised_a", norm_a),
+                        ("normalised_b", norm_b),
+                        ("normalised_c", c),
+                        ("energy_j", any.then_some(s.energy_j)),
+                    ] {
+                        if let Some(v) = v {
+                            q.value(format!("{name}.{what}"), v);
+                        }
+                    }
+                    q.value(format!("{name}.intervals"), s.intervals as f64);
+                    q.value(format!("{name}.aggregator_intervals"), agg as f64);
+                    q.value(format!("{name}.relay_intervals"), rel as f64);
+                    q.value(format!("{name}.multi_sensor_intervals"), multi as f64);
+                    if let Some(r) = rmse {
+                        q.value(format!("{name}.position_rmse_m"), r);
+                    }
+                } else {
+                    q.value(
+                        format!("tracking.pursuit.b{}.intervals", f.b_kbps),
+                        s.intervals as f64,
+                    );
+                }
+                let _ = writeln!(
+                    table,
                     "{:>8} {:<5} {:<9} {:>4} {:<22} {:>8.4} {:>6} {:>6} {:>6} {:>4} {:>4} {:>4} {:>5} {:>5} {:>7} {:>7} {:>7}  {}",
                     f.b_kbps,
                     f.information.name(),
@@ -294,10 +339,10 @@ pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
                     csv_field(statement)
                 );
             }
-            flown.push(optimised);
-            flown.push(pursuit);
         }
     }
+    print!("{table}");
+    q.block("tracking.table", format!("```text\n{table}```\n"));
     std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let path = out_dir.join("tracking.csv");
     std::fs::write(&path, csv).with_context(|| format!("writing {}", path.display()))?;
@@ -321,6 +366,8 @@ pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
         solved.len(),
         100.0 * optimal as f64 / solved.len().max(1) as f64
     );
+    q.value("tracking.optimal_intervals", optimal as f64);
+    q.value("tracking.solved_intervals", solved.len() as f64);
     println!("wrote {}", path.display());
     figures(out_dir, &flown)?;
     println!(
