@@ -74,7 +74,7 @@ pub fn run(args: &[String]) -> Result<()> {
     let mut q = quotes::Quotes::default();
     let runs = |part: &str| only.as_deref().is_none_or(|o| o == part);
     if runs("snapshots") {
-        snapshots::run(&root, &out_dir)?;
+        snapshots::run(&root, &out_dir, &mut q)?;
     }
     if runs("mapping") {
         mapping::run(&ctx, &mut q)?;

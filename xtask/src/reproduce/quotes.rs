@@ -114,8 +114,13 @@ fn check_text(doc: &str, text: &str, quotes: &Quotes, prefixes: &[&str]) -> Chec
             (None, Some(g)) => (g, true),
         };
         let marker = if generated { GENERATED } else { QUOTE };
+        let shown = rest[..at].ends_with('`');
         out.push_str(&rest[..at + marker.len()]);
         rest = &rest[at + marker.len()..];
+        if shown {
+            // A marker in inline code describes the syntax; it quotes nothing.
+            continue;
+        }
         let Some(close) = rest.find(" -->") else {
             differences.push(format!("{doc}:{}: unterminated marker", line_of(rest)));
             break;
@@ -196,7 +201,9 @@ pub fn check(root: &Path, quotes: &Quotes, prefixes: &[&str], refresh: bool) -> 
         let path = root.join(doc);
         let text = std::fs::read_to_string(&path)
             .with_context(|| format!("reading {}", path.display()))?;
-        count += text.matches(QUOTE).count() + text.matches(GENERATED).count();
+        count += text.matches(QUOTE).count() + text.matches(GENERATED).count()
+            - text.matches(&format!("`{QUOTE}")).count()
+            - text.matches(&format!("`{GENERATED}")).count();
         let checked = check_text(doc, &text, quotes, prefixes);
         if refresh && checked.refreshed != text {
             std::fs::write(&path, &checked.refreshed)
@@ -252,6 +259,10 @@ mod tests {
         assert!(c.differences[0].contains("`a.x` is quoted as 0.496 but the code gives 0.486"));
         assert_eq!(c.refreshed, "v <!-- quote: a.x -->0.486\n");
         assert!(check_text("d", bad, &q, &["b."]).differences.is_empty());
+        let shown = "write `<!-- quote: NAME -->VALUE`\n";
+        assert!(check_text("d", shown, &q, &["a.", "N"])
+            .differences
+            .is_empty());
         let unknown = "<!-- quote: a.y -->1\n";
         assert_eq!(check_text("d", unknown, &q, &["a."]).differences.len(), 1);
     }

@@ -7,13 +7,16 @@ use anyhow::{bail, Context, Result};
 use uavflow_model::{baseline_plan, evaluate, Problem, Snapshot};
 use uavflow_solvers::{Backend, SolveError, SolveOptions, Status};
 
+use super::quotes::Quotes;
+
 /// The git revision of the tree, `-dirty` when modified (the one definition is in
 /// `crate::provenance`; `mapping.rs` takes it from here).
 pub use crate::provenance::revision;
 
-/// Solves every snapshot of `tests/snapshots/paper`, prints the table and writes
-/// `out_dir/paper_snapshots.csv`.
-pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
+/// Solves every snapshot of `tests/snapshots/paper`, prints the table, writes
+/// `out_dir/paper_snapshots.csv` and records `snapshots.NAME.energy_mj` (the first proven
+/// optimum) and `snapshots.NAME.baseline_mj` in `q`.
+pub fn run(root: &Path, out_dir: &Path, q: &mut Quotes) -> Result<()> {
     let dir = root.join("tests/snapshots/paper");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .with_context(|| format!("reading {}", dir.display()))?
@@ -102,6 +105,11 @@ pub fn run(root: &Path, out_dir: &Path) -> Result<()> {
             if solution.status() == Status::Optimal {
                 energies.push((backend, energy.unwrap_or(f64::NAN)));
             }
+        }
+        let stem = name.trim_end_matches(".json");
+        q.value(format!("snapshots.{stem}.baseline_mj"), baseline * 1e3);
+        if let Some(&(_, e0)) = energies.first() {
+            q.value(format!("snapshots.{stem}.energy_mj"), e0 * 1e3);
         }
         if let Some(&(first, e0)) = energies.first() {
             for &(b, e) in &energies[1..] {

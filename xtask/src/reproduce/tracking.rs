@@ -278,6 +278,9 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
                     ] {
                         if let Some(v) = v {
                             q.value(format!("{name}.{what}"), v);
+                            if let Some(base) = what.strip_prefix("normalised_") {
+                                q.value(format!("{name}.saving_{base}_pct"), 100.0 * (1.0 - v));
+                            }
                         }
                     }
                     q.value(format!("{name}.intervals"), s.intervals as f64);
