@@ -85,43 +85,43 @@ pub enum ProcessNoise {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TrackingConfig {
-    /// Start positions of the UAVs, m [(0, 100), (100, 0), (100, 100)].
+    /// Start positions of the UAVs, m \[(0, 100), (100, 0), (100, 100)\].
     pub uavs_m: Vec<[f64; 2]>,
-    /// Base-station position, m [(0, 0)].
+    /// Base-station position, m \[(0, 0)\].
     pub base_m: [f64; 2],
-    /// Initial energy e_i(0) of every UAV, J [10]; absent: no battery limit.
+    /// Initial energy e_i(0) of every UAV, J \[10\]; absent: no battery limit.
     pub battery_j: Option<f64>,
-    /// Number of decision intervals flown at most [60]; the run stops earlier when an interval
+    /// Number of decision intervals flown at most \[60\]; the run stops earlier when an interval
     /// cannot be flown (a battery, an infeasible interval).
     pub intervals: usize,
-    /// How the UAVs move and who routes ["optimised"].
+    /// How the UAVs move and who routes \["optimised"\].
     pub strategy: Strategy,
-    /// The target's start state (x, y, v_x, v_y), m and m/s [(20, 20, 10, 15)].
+    /// The target's start state (x, y, v_x, v_y), m and m/s \[(20, 20, 10, 15)\].
     pub target_start: [f64; 4],
     /// Diagonal of the process-noise covariance Q_0 (m^2, m^2, (m/s)^2, (m/s)^2)
-    /// [(2, 2, 0.04, 0.04)].
+    /// \[(2, 2, 0.04, 0.04)\].
     pub process_noise_diag: [f64; 4],
-    /// Whether the truth carries the process noise ["seeded"].
+    /// Whether the truth carries the process noise \["seeded"\].
     pub process_noise: ProcessNoise,
-    /// Sensing range r_s of (srange), m [200].
+    /// Sensing range r_s of (srange), m \[200\].
     pub sensing_range_m: f64,
-    /// Noise coefficient K of R_i = K d^beta I [1e-6].
+    /// Noise coefficient K of R_i = K d^beta I \[1e-6\].
     pub noise_coeff: f64,
-    /// Distance exponent of R_i = K d^beta I [2, the paper's beta].
+    /// Distance exponent of R_i = K d^beta I \[2, the paper's beta\].
     pub noise_exponent: f64,
-    /// The logarithm of the information contribution ["ln"].
+    /// The logarithm of the information contribution \["ln"\].
     pub information: Information,
-    /// Minimum information contribution pi_min of (infocon) [6].
+    /// Minimum information contribution pi_min of (infocon) \[6\].
     pub min_info: f64,
-    /// Speed range [v_min, v_max] of (yawcons), m/s [(10, 30)].
+    /// Speed range \[v_min, v_max\] of (yawcons), m/s \[(10, 30)\].
     pub speed_mps: [f64; 2],
-    /// Safety distance r_safe of (colcons), m [50].
+    /// Safety distance r_safe of (colcons), m \[50\].
     pub safety_m: f64,
-    /// Communication range r_c of (colcons), m [500].
+    /// Communication range r_c of (colcons), m \[500\].
     pub comm_range_m: f64,
-    /// Aggregation ratio gamma of the target's data type [0.7].
+    /// Aggregation ratio gamma of the target's data type \[0.7\].
     pub gamma: f64,
-    /// Sensing rate lambda_bar, packets per interval [5].
+    /// Sensing rate lambda_bar, packets per interval \[5\].
     pub sensing_rate_packets: f64,
     /// Radio and energy constants: L = 1024 bit, B = 7 kbit/s, h = 1 s and the paper's energies;
     /// a field left out of the table keeps the paper's tracking value.
