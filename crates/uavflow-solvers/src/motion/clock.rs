@@ -42,6 +42,12 @@ impl<'o> Clock<'o> {
             .map(|d| d.saturating_duration_since(Instant::now()))
     }
 
+    /// Seconds left before the deadline; infinite without a time limit.
+    #[cfg_attr(not(feature = "clarabel"), allow(dead_code))]
+    pub fn remaining_s(&self) -> f64 {
+        self.remaining().map_or(f64::INFINITY, |r| r.as_secs_f64())
+    }
+
     /// Whether the time limit has passed or a stop was requested.
     pub fn expired(&self) -> bool {
         self.options.stop_requested() || self.remaining().is_some_and(|r| r.is_zero())

@@ -48,8 +48,16 @@
 
 mod bound;
 mod clock;
+#[cfg(feature = "clarabel")]
+mod exact;
+#[cfg(feature = "clarabel")]
+mod geometry;
 mod lattice;
+#[cfg(feature = "clarabel")]
+mod scene;
 mod search;
+#[cfg(feature = "clarabel")]
+mod structure;
 #[cfg(test)]
 mod tests;
 
@@ -98,6 +106,10 @@ pub fn solve(
         }
         Relaxed::Bound(bound_j) => bound_j,
     };
+    #[cfg(feature = "clarabel")]
+    if exact::applies(problem) {
+        return solve_exact(solver, problem, &clock, bound_j, solves);
+    }
     let mut search = Search::new(solver, problem, &clock, bound_j);
     let limited = match search.run() {
         Ok(()) | Err(Halt::Closed) => false,
@@ -136,4 +148,70 @@ pub fn solve(
         Solution::feasible(name, &best.problem, plan, bound_j, stats(solves))?
     };
     IntervalSolution::moving(problem, best.problem, solution, Some(best.motion))
+}
+
+/// The exact search's answer for `problem` (`bound_j`: the relaxation's bound at the closest
+/// reachable positions, `solves` the subproblems solved for it), with the backend's routing at
+/// the best end positions when it is cheaper.
+#[cfg(feature = "clarabel")]
+fn solve_exact(
+    solver: &dyn Solver,
+    problem: &MotionProblem,
+    clock: &Clock<'_>,
+    bound_j: f64,
+    mut solves: u64,
+) -> Result<IntervalSolution, SolveError> {
+    let name = solver.name();
+    let answer = exact::search(problem, clock);
+    let stats = |nodes: u64| SolveStats {
+        seconds: clock.seconds(),
+        nodes,
+    };
+    let bound_j = answer.bound_j.max(bound_j);
+    let Some(found) = answer.best else {
+        let nodes = solves + answer.programs;
+        let solution = if answer.complete {
+            let reason = if answer.structures == 0 {
+                "no sensor set and routing can keep (bw), reach the sensing range (srange), meet \
+                 (infocon) and keep the batteries at any reachable end positions"
+                    .to_string()
+            } else {
+                format!(
+                    "no motion keeps (yawcons), (colcons), (srange), (infocon) and the batteries \
+                     for any of the {} sensor sets and routings that keep (bw) (proven over the \
+                     continuous motions)",
+                    answer.structures
+                )
+            };
+            Solution::infeasible(name, reason, stats(nodes))
+        } else {
+            Solution::limit_reached(
+                name,
+                Some(bound_j),
+                "a limit stopped the motion search before it found a feasible motion".into(),
+                stats(nodes),
+            )
+        };
+        return IntervalSolution::moving(problem, problem.start().clone(), solution, None);
+    };
+    let mut plan = found.plan;
+    let mut energy_j = found.energy_j;
+    if let Some(options) = clock.limited(clock.options())? {
+        solves += 1;
+        let routed = solver.solve(&found.problem, &options)?;
+        if let (Some(e), Some(p)) = (routed.energy_j(), routed.plan()) {
+            if e < energy_j {
+                energy_j = e;
+                plan = p.plan().clone();
+            }
+        }
+    }
+    let nodes = solves + answer.programs;
+    let bound_j = bound_j.min(energy_j);
+    let solution = if answer.complete && clock.options().gap_closed(energy_j, bound_j) {
+        Solution::optimal(name, &found.problem, plan, stats(nodes))?
+    } else {
+        Solution::feasible(name, &found.problem, plan, bound_j, stats(nodes))?
+    };
+    IntervalSolution::moving(problem, found.problem, solution, Some(found.motion))
 }

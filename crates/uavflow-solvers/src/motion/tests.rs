@@ -122,15 +122,10 @@ fn one_uav_ends_where_the_sensing_range_meets_its_reach() {
     assert!((m.speed_mps - 30.0).abs() < 1e-6, "{m:?}");
     assert!((m.heading_rad - (PI - (22.5 / 393.75f64.sqrt()).atan())).abs() < 1e-4);
     assert!((m.heading_rad - 2.2935).abs() < 1e-4);
-    // The relaxation ignores where the UAV must sense: its bound is the reach disk's nearest
-    // point to the base, 70 m: 5120 * (95e-9 + 0.1e-9 * 4900) = 2.9952e-3 J, so the gap stays
-    // open and the answer is only feasible.
-    assert_eq!(answer.solution().status(), Status::Feasible);
-    let bound = answer.solution().bound_j().unwrap();
-    assert!(
-        (2.9952e-3 * (1.0 - 1e-6)..=2.9952e-3).contains(&bound),
-        "{bound}"
-    );
+    // The exact search proves it: the structure's relaxation is the lens itself (the reach
+    // disk and the sensing disk, both convex), so its bound meets the plan.
+    assert_eq!(answer.solution().status(), Status::Optimal);
+    assert_eq!(answer.solution().bound_j(), Some(energy));
     assert_checked(&p, &answer);
 }
 
@@ -263,10 +258,12 @@ fn pairs_that_cannot_keep_colcons_are_infeasible() {
 }
 
 #[test]
-fn an_infeasibility_the_relaxation_cannot_see_is_not_claimed() {
+fn an_infeasibility_only_the_motion_shows_is_proven() {
     // The UAV starts on the target with r_s = 5 m but must fly at least 10 m: it always ends
-    // outside the sensing range, yet the relaxation (which drops v_min) has a plan. The search
-    // finds nothing and says so without claiming infeasibility.
+    // outside the sensing range. The relaxation at the closest reachable positions (which
+    // drops v_min) has a plan; the exact search sees that no end position within 5 m of the
+    // target is reachable (the annulus 10..30 m round the start is at least 10 m from it),
+    // so no sensor set exists.
     let p = interval(
         &[[50.0, 50.0]],
         Radio::PAPER_TRACKING,
@@ -274,10 +271,10 @@ fn an_infeasibility_the_relaxation_cannot_see_is_not_claimed() {
         PAPER_LIMITS,
     );
     let answer = solve(&Dp::default(), &p, &SolveOptions::default()).unwrap();
-    assert_eq!(answer.solution().status(), Status::LimitReached);
-    assert!(answer.solution().bound_j().is_some());
+    assert_eq!(answer.solution().status(), Status::Infeasible);
     let reason = answer.solution().reason().unwrap();
-    assert!(reason.contains("not proven infeasible"), "{reason}");
+    assert!(reason.contains("(srange)"), "{reason}");
+    assert!(answer.motion().is_none() && answer.decision().is_none());
 }
 
 #[test]
