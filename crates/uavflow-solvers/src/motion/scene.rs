@@ -43,9 +43,10 @@ impl InfoModel {
         self.min_info - slack
     }
 
-    /// The threshold an incumbent must meet: a quarter of the checker's tolerance below pi_min.
+    /// The threshold an incumbent must meet: half the checker's tolerance below pi_min (as the
+    /// fixed-position backends accept).
     pub fn accepted_min(&self) -> f64 {
-        self.min_info - 0.25 * REL_TOL * self.min_info.abs().max(1.0)
+        self.min_info - 0.5 * REL_TOL * self.min_info.abs().max(1.0)
     }
 
     /// The budget Lambda of `sensors` sensors against the threshold `min_info`: (infocon) reads

@@ -27,11 +27,12 @@ pub(crate) struct Structure {
     pub weight: [f64; MAX_N],
     /// C(S, F) = sum of `fixed_j`, J.
     pub constant_j: f64,
-    /// Per UAV, the longest link its battery allows (with the checker's tolerance), m; infinite
-    /// without a battery limit or without amplifier cost.
+    /// Per UAV, the longest link its battery allows, m, with e_i read as the fixed-position
+    /// backends read it (e_i plus half the checker's slack) and 1e-12 more for rounding: the
+    /// relaxations' limit. Infinite without a battery limit or without amplifier cost.
     pub link_max: [f64; MAX_N],
-    /// Per UAV, the longest link its battery allows without any tolerance, m.
-    pub link_max_exact: [f64; MAX_N],
+    /// The same without the 1e-12: the limit incumbents keep, m.
+    pub link_max_kept: [f64; MAX_N],
     /// A lower bound on E over every motion (`constant_j` plus each link's weight times its
     /// least possible length to the beta), J.
     pub cheap_j: f64,
@@ -327,7 +328,7 @@ fn constants(
         weight: [0.0; MAX_N],
         constant_j: 0.0,
         link_max: [f64::INFINITY; MAX_N],
-        link_max_exact: [f64::INFINITY; MAX_N],
+        link_max_kept: [f64::INFINITY; MAX_N],
         cheap_j: 0.0,
     };
     let regions: Vec<Region> = (0..n)
@@ -357,14 +358,15 @@ fn constants(
             return None;
         }
         if let Some(e) = batteries[i] {
-            let slack = REL_TOL * e.abs().max(1.0);
-            let loose = e + slack * (1.0 + 1e-6);
+            // Half the checker's slack, as `Costs::battery_limit` of the backends.
+            let kept = e + 0.5 * REL_TOL * e.abs().max(1.0);
+            let loose = kept * (1.0 + 1e-12);
             if fixed > loose {
                 return None;
             }
             if w > 0.0 {
                 s.link_max[i] = ((loose - fixed) / w).powf(1.0 / scene.beta);
-                s.link_max_exact[i] = ((e - fixed).max(0.0) / w).powf(1.0 / scene.beta);
+                s.link_max_kept[i] = ((kept - fixed).max(0.0) / w).powf(1.0 / scene.beta);
                 if least > s.link_max[i] {
                     return None;
                 }

@@ -103,13 +103,13 @@ pub(crate) fn motions(set: &Setting, st: &Structure, ends: &[[f64; 2]]) -> Optio
             }
         }
         for i in 0..n {
-            let max = st.link_max_exact[i];
+            let max = st.link_max_kept[i];
             if !st.active(i) || !max.is_finite() {
                 continue;
             }
             let to = usize::from(st.parent[i]);
             let c = if to < n { p[to] } else { scene.base };
-            if dist(p[i], c) > max + slack(max) {
+            if dist(p[i], c) > max * (1.0 + 1e-12) {
                 fine = false;
                 p[i] = at_distance(p[i], c, max * (1.0 - 1e-12), [1.0, 0.0]);
             }

@@ -6,6 +6,7 @@
 mod conic;
 mod finish;
 mod node;
+mod polish;
 mod program;
 
 use std::collections::BinaryHeap;
@@ -330,9 +331,19 @@ impl Search<'_> {
         }
     }
 
-    /// Makes motions of structure `k` towards `ends` and keeps them as the incumbent when the
-    /// model accepts them and their plan beats it.
+    /// Makes motions of structure `k` towards `ends` (and towards the local optimum Newton's
+    /// method finds from there) and keeps the better as the incumbent when the model accepts
+    /// it and its plan beats the incumbent.
     fn offer(&mut self, k: usize, ends: &[[f64; 2]]) {
+        if let Some(polished) = polish::polish(&self.set, &self.structures[k], ends) {
+            self.consider(k, &polished);
+        }
+        self.consider(k, ends);
+    }
+
+    /// Keeps the motions of structure `k` towards `ends` as the incumbent when the model
+    /// accepts them and their plan beats it.
+    fn consider(&mut self, k: usize, ends: &[[f64; 2]]) {
         let st = &self.structures[k];
         let Some(motion) = finish::motions(&self.set, st, ends) else {
             return;

@@ -489,7 +489,7 @@ pub(crate) fn restriction(
     }
     let t = frame.to(scene.t());
     let count = st.sensor_count();
-    let budget = scene.info.log_budget(count, scene.info.min_info);
+    let budget = scene.info.log_budget(count, scene.info.accepted_min());
     let single = count == 1 || scene.info.kappa == 0.0;
     for i in 0..n {
         let q = frame.to(scene.q[i]);
@@ -517,7 +517,7 @@ pub(crate) fn restriction(
         }
     }
     let link = links(set, st, c);
-    for (&d, &max) in link.iter().zip(&st.link_max_exact).take(n) {
+    for (&d, &max) in link.iter().zip(&st.link_max_kept).take(n) {
         if d != NONE && max.is_finite() {
             c.le0((&[(d, 1.0)], -max * (1.0 - 1e-12) / u));
         }

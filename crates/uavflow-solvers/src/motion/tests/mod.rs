@@ -11,6 +11,8 @@ use uavflow_model::{
 };
 use uavflow_testkit::{plan_from_choices, SplitMix64};
 
+mod reference;
+
 use super::bound::{lower_bound, relaxation, Relaxed};
 use super::clock::Clock;
 use super::solve;
@@ -453,4 +455,43 @@ fn the_bound_never_exceeds_a_sampled_feasible_decision() {
         "{intervals_with_samples} of 40"
     );
     assert!(feasible_samples >= 5000, "{feasible_samples}");
+}
+
+#[test]
+fn the_exact_search_is_never_beaten_by_the_reference() {
+    let mut rng = SplitMix64::new(0x7265_6665_7265_6e63);
+    let options = SolveOptions::default();
+    let mut compared = 0;
+    for case in 0..24 {
+        let p = random_interval(&mut rng);
+        let (speeds, headings) = if p.n() == 2 { (4, 32) } else { (3, 10) };
+        let reference = reference::reference(&p, speeds, headings, 2);
+        let answer = solve(&Dp::default(), &p, &options).unwrap();
+        let status = answer.solution().status();
+        eprintln!(
+            "case {case}: n {} status {status} energy {:?} bound {:?} reference {:?}",
+            p.n(),
+            answer.solution().energy_j(),
+            answer.solution().bound_j(),
+            reference.as_ref().map(|r| r.energy_j)
+        );
+        if answer.solution().plan().is_some() {
+            assert_checked(&p, &answer);
+        }
+        let Some(r) = reference else {
+            continue;
+        };
+        compared += 1;
+        assert_ne!(status, Status::Infeasible, "case {case}: {r:?}");
+        let e = answer.solution().energy_j().expect("a plan");
+        assert!(
+            e <= r.energy_j * (1.0 + 1e-9),
+            "case {case}: {e} J > reference {} J at {:?}",
+            r.energy_j,
+            r.controls
+        );
+        let b = answer.solution().bound_j().unwrap();
+        assert!(b <= r.energy_j * (1.0 + 1e-9), "case {case}: bound {b} J");
+    }
+    assert!(compared >= 12, "{compared} of 24");
 }
