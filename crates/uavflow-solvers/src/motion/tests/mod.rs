@@ -11,6 +11,8 @@ use uavflow_model::{
 };
 use uavflow_testkit::{plan_from_choices, SplitMix64};
 
+mod reference;
+
 use super::bound::{lower_bound, relaxation, Relaxed};
 use super::clock::Clock;
 use super::solve;
@@ -122,15 +124,10 @@ fn one_uav_ends_where_the_sensing_range_meets_its_reach() {
     assert!((m.speed_mps - 30.0).abs() < 1e-6, "{m:?}");
     assert!((m.heading_rad - (PI - (22.5 / 393.75f64.sqrt()).atan())).abs() < 1e-4);
     assert!((m.heading_rad - 2.2935).abs() < 1e-4);
-    // The relaxation ignores where the UAV must sense: its bound is the reach disk's nearest
-    // point to the base, 70 m: 5120 * (95e-9 + 0.1e-9 * 4900) = 2.9952e-3 J, so the gap stays
-    // open and the answer is only feasible.
-    assert_eq!(answer.solution().status(), Status::Feasible);
-    let bound = answer.solution().bound_j().unwrap();
-    assert!(
-        (2.9952e-3 * (1.0 - 1e-6)..=2.9952e-3).contains(&bound),
-        "{bound}"
-    );
+    // The exact search proves it: the structure's relaxation is the lens itself (the reach
+    // disk and the sensing disk, both convex), so its bound meets the plan.
+    assert_eq!(answer.solution().status(), Status::Optimal);
+    assert_eq!(answer.solution().bound_j(), Some(energy));
     assert_checked(&p, &answer);
 }
 
@@ -263,10 +260,12 @@ fn pairs_that_cannot_keep_colcons_are_infeasible() {
 }
 
 #[test]
-fn an_infeasibility_the_relaxation_cannot_see_is_not_claimed() {
+fn an_infeasibility_only_the_motion_shows_is_proven() {
     // The UAV starts on the target with r_s = 5 m but must fly at least 10 m: it always ends
-    // outside the sensing range, yet the relaxation (which drops v_min) has a plan. The search
-    // finds nothing and says so without claiming infeasibility.
+    // outside the sensing range. The relaxation at the closest reachable positions (which
+    // drops v_min) has a plan; the exact search sees that no end position within 5 m of the
+    // target is reachable (the annulus 10..30 m round the start is at least 10 m from it),
+    // so no sensor set exists.
     let p = interval(
         &[[50.0, 50.0]],
         Radio::PAPER_TRACKING,
@@ -274,10 +273,10 @@ fn an_infeasibility_the_relaxation_cannot_see_is_not_claimed() {
         PAPER_LIMITS,
     );
     let answer = solve(&Dp::default(), &p, &SolveOptions::default()).unwrap();
-    assert_eq!(answer.solution().status(), Status::LimitReached);
-    assert!(answer.solution().bound_j().is_some());
+    assert_eq!(answer.solution().status(), Status::Infeasible);
     let reason = answer.solution().reason().unwrap();
-    assert!(reason.contains("not proven infeasible"), "{reason}");
+    assert!(reason.contains("(srange)"), "{reason}");
+    assert!(answer.motion().is_none() && answer.decision().is_none());
 }
 
 #[test]
@@ -456,4 +455,43 @@ fn the_bound_never_exceeds_a_sampled_feasible_decision() {
         "{intervals_with_samples} of 40"
     );
     assert!(feasible_samples >= 5000, "{feasible_samples}");
+}
+
+#[test]
+fn the_exact_search_is_never_beaten_by_the_reference() {
+    let mut rng = SplitMix64::new(0x7265_6665_7265_6e63);
+    let options = SolveOptions::default();
+    let mut compared = 0;
+    for case in 0..24 {
+        let p = random_interval(&mut rng);
+        let (speeds, headings) = if p.n() == 2 { (4, 32) } else { (3, 10) };
+        let reference = reference::reference(&p, speeds, headings, 2);
+        let answer = solve(&Dp::default(), &p, &options).unwrap();
+        let status = answer.solution().status();
+        eprintln!(
+            "case {case}: n {} status {status} energy {:?} bound {:?} reference {:?}",
+            p.n(),
+            answer.solution().energy_j(),
+            answer.solution().bound_j(),
+            reference.as_ref().map(|r| r.energy_j)
+        );
+        if answer.solution().plan().is_some() {
+            assert_checked(&p, &answer);
+        }
+        let Some(r) = reference else {
+            continue;
+        };
+        compared += 1;
+        assert_ne!(status, Status::Infeasible, "case {case}: {r:?}");
+        let e = answer.solution().energy_j().expect("a plan");
+        assert!(
+            e <= r.energy_j * (1.0 + 1e-9),
+            "case {case}: {e} J > reference {} J at {:?}",
+            r.energy_j,
+            r.controls
+        );
+        let b = answer.solution().bound_j().unwrap();
+        assert!(b <= r.energy_j * (1.0 + 1e-9), "case {case}: bound {b} J");
+    }
+    assert!(compared >= 12, "{compared} of 24");
 }
