@@ -35,18 +35,19 @@ impl InfoModel {
         }
     }
 
-    /// A threshold a little below pi_min that every decision the checker accepts meets: twice
-    /// the checker's tolerance, plus the rounding of a sum of `sensors` terms of size c0.
+    /// The relaxations' threshold: half the checker's tolerance below pi_min, and the rounding
+    /// of a sum of `sensors` terms of size c0 below that.
     pub fn relaxed_min(&self, sensors: usize) -> f64 {
-        let slack = 2.0 * REL_TOL * self.min_info.abs().max(1.0)
+        let slack = 0.5 * REL_TOL * self.min_info.abs().max(1.0)
             + 1e-12 * sensors as f64 * (self.c0.abs() + self.kappa * 50.0);
         self.min_info - slack
     }
 
-    /// The threshold an incumbent must meet: half the checker's tolerance below pi_min (as the
-    /// fixed-position backends accept).
+    /// The threshold an incumbent must meet: three quarters of the checker's tolerance below
+    /// pi_min, below the relaxations' threshold, so that a relaxed point that meets its
+    /// relaxation's (infocon) meets it.
     pub fn accepted_min(&self) -> f64 {
-        self.min_info - 0.5 * REL_TOL * self.min_info.abs().max(1.0)
+        self.min_info - 0.75 * REL_TOL * self.min_info.abs().max(1.0)
     }
 
     /// The budget Lambda of `sensors` sensors against the threshold `min_info`: (infocon) reads

@@ -66,6 +66,9 @@ pub(crate) enum Outcome {
         value: f64,
         /// A lower bound on the optimum.
         bound: f64,
+        /// Whether Clarabel reached only its reduced accuracy (`AlmostSolved`), so that the
+        /// bound allows for the reduced tolerances.
+        reduced: bool,
     },
     /// Clarabel's certificate at full accuracy: no point meets the constraints.
     Infeasible,
@@ -249,6 +252,7 @@ impl Conic {
             value: self.objective(&sol.x),
             x: sol.x.clone(),
             bound,
+            reduced,
         }
     }
 }
@@ -302,7 +306,10 @@ mod tests {
         c.linear(x1, -6.0);
         c.linear(x2, -8.0);
         c.soc((&[], 1.0), &[(&[(x1, 1.0)], 0.0), (&[(x2, 1.0)], 0.0)]);
-        let Outcome::Solved { x, value, bound } = c.solve(ACCURATE) else {
+        let Outcome::Solved {
+            x, value, bound, ..
+        } = c.solve(ACCURATE)
+        else {
             panic!("not solved");
         };
         assert!(

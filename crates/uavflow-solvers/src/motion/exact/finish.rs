@@ -11,9 +11,9 @@ use crate::motion::structure::Structure;
 /// Rounds of mending before giving up.
 const ROUNDS: usize = 8;
 
-/// A quarter of the checker's slack above `limit`.
+/// Three quarters of the checker's slack above `limit` (the relaxations allow half of it).
 fn slack(limit: f64) -> f64 {
-    0.25 * REL_TOL * limit.abs().max(1.0)
+    0.75 * REL_TOL * limit.abs().max(1.0)
 }
 
 /// Moves `p` along the line from `c` so that it ends `target` from `c` (m); from a point on
@@ -31,8 +31,9 @@ fn at_distance(p: [f64; 2], c: [f64; 2], target: f64, fallback: [f64; 2]) -> [f6
 }
 
 /// Every UAV's motion towards `ends` (m) for structure `st`, mended until the end positions
-/// the motions reach keep (yawcons), (colcons) and the battery link limits with a quarter of
-/// the checker's slack, and (srange) and (infocon) for the structure's sensors; `None` when a
+/// the motions reach keep (yawcons) exactly, (colcons) with three quarters of the checker's
+/// slack, the battery link limits of the relaxations, (srange) exactly and (infocon) at
+/// [`crate::motion::scene::InfoModel::accepted_min`] for the structure's sensors; `None` when a
 /// few rounds of mending do not get there.
 pub(crate) fn motions(set: &Setting, st: &Structure, ends: &[[f64; 2]]) -> Option<Vec<Motion>> {
     let scene = &set.scene;
@@ -103,15 +104,15 @@ pub(crate) fn motions(set: &Setting, st: &Structure, ends: &[[f64; 2]]) -> Optio
             }
         }
         for i in 0..n {
-            let max = st.link_max_kept[i];
+            let max = st.link_max[i];
             if !st.active(i) || !max.is_finite() {
                 continue;
             }
             let to = usize::from(st.parent[i]);
             let c = if to < n { p[to] } else { scene.base };
-            if dist(p[i], c) > max * (1.0 + 1e-12) {
+            if dist(p[i], c) > max {
                 fine = false;
-                p[i] = at_distance(p[i], c, max * (1.0 - 1e-12), [1.0, 0.0]);
+                p[i] = at_distance(p[i], c, st.link_max_kept[i], [1.0, 0.0]);
             }
         }
         if fine {

@@ -25,6 +25,9 @@ use program::{relaxation, restriction, secant_slope, Relaxed, Setting, NONE};
 /// Clarabel's tolerance for relaxations (the bound allows for the gap it reaches).
 const RELAX_TOL: f64 = 1e-9;
 
+/// Clarabel's tolerance for a relaxation solved again after reaching only reduced accuracy.
+const RETRY_TOL: f64 = 1e-7;
+
 /// Clarabel's tolerance for restrictions (their answers become incumbents).
 const RESTRICT_TOL: f64 = 1e-10;
 
@@ -164,10 +167,30 @@ impl Search<'_> {
             return;
         };
         self.programs += 1;
-        let outcome = self.conic.solve(Accuracy {
+        let mut outcome = self.conic.solve(Accuracy {
             tol: RELAX_TOL,
             time_limit_s: self.clock.remaining_s(),
         });
+        if matches!(
+            outcome,
+            Outcome::Solved { reduced: true, .. } | Outcome::Unknown
+        ) {
+            // Clarabel's reduced accuracy leaves a wide margin: a looser full accuracy often
+            // gives a closer bound.
+            self.programs += 1;
+            let retry = self.conic.solve(Accuracy {
+                tol: RETRY_TOL,
+                time_limit_s: self.clock.remaining_s(),
+            });
+            let better = match (&retry, &outcome) {
+                (Outcome::Solved { bound: b, .. }, Outcome::Solved { bound: a, .. }) => b > a,
+                (Outcome::Solved { .. } | Outcome::Infeasible, Outcome::Unknown) => true,
+                _ => false,
+            };
+            if better {
+                outcome = retry;
+            }
+        }
         let (x, bound) = match outcome {
             Outcome::Infeasible => return,
             Outcome::Unknown => {
@@ -188,7 +211,7 @@ impl Search<'_> {
             self.offer(node.structure, &ends);
         }
         if self.best.is_none() || worst <= NEAR || node.depth == 0 {
-            self.improve(node.structure, ends);
+            self.improve(node.structure, &ends);
         }
         if self.closes(bound_j) {
             self.pruned_j = self.pruned_j.min(bound_j);
@@ -202,6 +225,17 @@ impl Search<'_> {
             if let Some(kids) = children(&node, v.split) {
                 self.queue.extend(kids.into_iter().map(Queued));
                 return;
+            }
+        }
+        // The relaxed point meets every constraint, yet its bound (Clarabel's margin) does not
+        // close the node: split it anyway, so that smaller relaxations bound it more closely.
+        if order.is_empty() {
+            let st = &self.structures[node.structure];
+            if let Some(split) = self.any_split(st, &node, &relaxed, &ends) {
+                if let Some(kids) = children(&node, split) {
+                    self.queue.extend(kids.into_iter().map(Queued));
+                    return;
+                }
             }
         }
         // Nothing left to split (or the relaxed point meets everything and still no
@@ -301,10 +335,41 @@ impl Search<'_> {
         out
     }
 
+    /// A split of `node` when no constraint is broken: the widest distance interval of a
+    /// sensor (at its middle), else the heading of a UAV with a link at its relaxed direction.
+    fn any_split(
+        &self,
+        st: &Structure,
+        node: &Node,
+        relaxed: &Relaxed,
+        ends: &[[f64; 2]],
+    ) -> Option<Split> {
+        let scene = &self.set.scene;
+        let widest = (0..scene.n)
+            .filter(|&k| relaxed.layout.sdist[k] != NONE)
+            .map(|k| (k, relaxed.sdist[k]))
+            .max_by(|a, b| (a.1[1] / a.1[0]).total_cmp(&(b.1[1] / b.1[0])));
+        if let Some((k, [lo, hi])) = widest {
+            if hi > lo * (1.0 + 1e-9) {
+                return Some(Split::Distance(k, [lo, hi], 0.5 * (lo + hi)));
+            }
+        }
+        (0..scene.n)
+            .filter(|&i| st.active(i))
+            .max_by(|&a, &b| {
+                let w = |i: usize| node.heading[i].map_or(std::f64::consts::TAU, |s| s.width);
+                w(a).total_cmp(&w(b))
+            })
+            .map(|i| {
+                let v = [ends[i][0] - scene.q[i][0], ends[i][1] - scene.q[i][1]];
+                Split::Heading(i, angle(v))
+            })
+    }
+
     /// Local improvement from `ends` for structure `k`: solve the restriction anchored there,
     /// re-anchor at its answer, repeat while the energy falls; each answer is offered.
-    fn improve(&mut self, k: usize, ends: Vec<[f64; 2]>) {
-        let mut anchor = ends;
+    fn improve(&mut self, k: usize, ends: &[[f64; 2]]) {
+        let mut anchor = ends.to_vec();
         let mut last = f64::INFINITY;
         for _ in 0..ROUNDS {
             if self.clock.expired() {
@@ -331,35 +396,37 @@ impl Search<'_> {
         }
     }
 
-    /// Makes motions of structure `k` towards `ends` (and towards the local optimum Newton's
-    /// method finds from there) and keeps the better as the incumbent when the model accepts
-    /// it and its plan beats the incumbent.
+    /// Makes motions of structure `k` towards the local optimum Newton's method finds from
+    /// `ends` (every constraint met exactly), or when that fails towards `ends` itself, and
+    /// keeps them as the incumbent when the model accepts them and their plan beats it.
     fn offer(&mut self, k: usize, ends: &[[f64; 2]]) {
         if let Some(polished) = polish::polish(&self.set, &self.structures[k], ends) {
-            self.consider(k, &polished);
+            if self.consider(k, &polished) {
+                return;
+            }
         }
         self.consider(k, ends);
     }
 
     /// Keeps the motions of structure `k` towards `ends` as the incumbent when the model
-    /// accepts them and their plan beats it.
-    fn consider(&mut self, k: usize, ends: &[[f64; 2]]) {
+    /// accepts them and their plan beats it; whether the model accepted them.
+    fn consider(&mut self, k: usize, ends: &[[f64; 2]]) -> bool {
         let st = &self.structures[k];
         let Some(motion) = finish::motions(&self.set, st, ends) else {
-            return;
+            return false;
         };
         if !self.problem.check_motion(&motion).is_empty() {
-            return;
+            return false;
         }
         let at: Vec<[f64; 2]> = motion.iter().map(|m| m.end_position).collect();
         let Ok(problem) = self.problem.at(&at) else {
-            return;
+            return false;
         };
         let (sensors, routing) = st.plan_parts(self.set.scene.n);
         let plan = Plan::from_routing(&problem, sensors, &routing);
         let evaluation = evaluate(&problem, &plan);
         if !evaluation.is_feasible() {
-            return;
+            return false;
         }
         let energy_j = evaluation.energy_j;
         if self.best.as_ref().is_none_or(|b| energy_j < b.energy_j) {
@@ -370,5 +437,6 @@ impl Search<'_> {
                 energy_j,
             });
         }
+        true
     }
 }

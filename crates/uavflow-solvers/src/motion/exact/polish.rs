@@ -273,7 +273,7 @@ pub(crate) fn polish(set: &Setting, st: &Structure, start: &[[f64; 2]]) -> Optio
         .map(|&i| st.weight[i] * u.powf(scene.beta) / energy_unit)
         .collect();
     let count = st.sensor_count();
-    let min = scene.info.accepted_min();
+    let min = scene.info.min_info;
     let info_scale = scene.info.kappa / min.abs().max(1.0);
     let mut local = Local {
         set,

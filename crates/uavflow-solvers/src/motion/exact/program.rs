@@ -14,10 +14,11 @@ use crate::motion::structure::{sensing_radii, Structure};
 /// Marks a variable that does not exist.
 pub(crate) const NONE: usize = usize::MAX;
 
-/// Slack of a relaxation's limits: twice the checker's tolerance, so that the relaxation holds
-/// every decision the checker accepts.
+/// Slack of a relaxation's limits: half the checker's tolerance, so that the relaxation holds
+/// every decision that keeps the limits within half the checker's slack (as the fixed-position
+/// backends read (bw) and the batteries).
 fn loosen(limit: f64) -> f64 {
-    2.0 * REL_TOL * limit.abs().max(1.0)
+    0.5 * REL_TOL * limit.abs().max(1.0)
 }
 
 /// The limits of a motion interval in m, as a relaxation (looser than the checker's) and as a
@@ -37,9 +38,9 @@ pub(crate) struct Limits {
 }
 
 impl Limits {
-    /// The relaxation's limits: the checker's acceptance with twice its tolerance (speeds in
-    /// m/s and distances in m; the sensing range, which the checker applies exactly, with a
-    /// 1e-12 relative slack).
+    /// The relaxation's limits: each with half the checker's slack (speeds in m/s and
+    /// distances in m; the sensing range, which the checker applies exactly, with a 1e-12
+    /// relative slack).
     pub fn loose(scene: &Scene) -> Limits {
         let h = scene.h;
         let [v_min, v_max] = scene.speeds;
@@ -489,7 +490,7 @@ pub(crate) fn restriction(
     }
     let t = frame.to(scene.t());
     let count = st.sensor_count();
-    let budget = scene.info.log_budget(count, scene.info.accepted_min());
+    let budget = scene.info.log_budget(count, scene.info.min_info);
     let single = count == 1 || scene.info.kappa == 0.0;
     for i in 0..n {
         let q = frame.to(scene.q[i]);

@@ -11,6 +11,7 @@ use uavflow_model::{
 };
 use uavflow_testkit::{plan_from_choices, SplitMix64};
 
+mod exact;
 mod reference;
 
 use super::bound::{lower_bound, relaxation, Relaxed};
