@@ -5,8 +5,10 @@
 //! a vector of random numbers into a sensor set and a routing, or `None` when the draw is not a
 //! delivering forest, so that a random search over valid plans is one `filter_map` away.
 
+mod motion;
 mod seeded;
 
+pub use motion::{seeded_motion_problem, MotionFamily};
 pub use seeded::{seeded_problem, BandwidthRegime, Family, SplitMix64};
 
 use proptest::prelude::*;
