@@ -62,4 +62,4 @@ pub use error::{ConfigError, SimError};
 pub use observer::Observer;
 pub use record::{median, RunInfo, StopReason, Summary, TraceRow, UavSummary};
 pub use runner::{Outcome, RunOptions, Runner};
-pub use trace::TraceWriter;
+pub use trace::{SnapshotWriter, TraceWriter};

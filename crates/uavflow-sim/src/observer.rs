@@ -1,5 +1,7 @@
-//! Observers of a run: the runner reports the start, every finished interval and the end to each
-//! of them (progress bars, trace files). An observer's error stops the run.
+//! Observers of a run: the runner reports the start, every interval's problem, every finished
+//! interval and the end to each of them (progress bars, trace files). An observer's error stops the run.
+
+use uavflow_model::Interval;
 
 use crate::error::SimError;
 use crate::record::{RunInfo, Summary, TraceRow};
@@ -8,6 +10,11 @@ use crate::record::{RunInfo, Summary, TraceRow};
 pub trait Observer {
     /// Called once before the first interval.
     fn start(&mut self, _info: &RunInfo) -> Result<(), SimError> {
+        Ok(())
+    }
+
+    /// Called with interval `k`'s problem before it is decided.
+    fn question(&mut self, _k: usize, _interval: &Interval) -> Result<(), SimError> {
         Ok(())
     }
 

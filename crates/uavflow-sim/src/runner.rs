@@ -241,6 +241,9 @@ impl<'a> Runner<'a> {
             if matches!(interval, Interval::Moving(_)) && !info.decides_motion {
                 return Err(SimError::MotionUndeclared { interval: k });
             }
+            for o in &mut self.observers {
+                o.question(k, &interval)?;
+            }
             let (decision, answer) = match self.decide(k, &interval)? {
                 Ok(decided) => decided,
                 Err(stop) => break stop,

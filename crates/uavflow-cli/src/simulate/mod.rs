@@ -16,8 +16,8 @@ use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use uavflow_mission::Mission;
 use uavflow_sim::{
-    Observer, Outcome, RunInfo, RunOptions, Runner, SimError, StopReason, Summary, TraceRow,
-    TraceWriter,
+    Observer, Outcome, RunInfo, RunOptions, Runner, SimError, SnapshotWriter, StopReason, Summary,
+    TraceRow, TraceWriter,
 };
 use uavflow_solvers::Solver;
 
@@ -88,12 +88,14 @@ fn failed(e: impl Into<anyhow::Error>) -> Failure {
 }
 
 /// Flies `mission` with `solver`: Ctrl-C handling, the trace files and `config.toml` (the text
-/// `config_toml`) in `out`, and a progress bar.
+/// `config_toml`) in `out`, every interval's snapshot in `snapshots` when given, and a
+/// progress bar.
 fn fly(
     mission: &mut dyn Mission,
     solver: &dyn Solver,
     options: RunOptions,
     out: &Path,
+    snapshots: Option<&Path>,
     config_toml: &str,
 ) -> Result<Outcome, Failure> {
     let stop = Arc::new(AtomicBool::new(false));
@@ -112,13 +114,19 @@ fn fly(
     std::fs::write(&config_path, config_toml)
         .map_err(|e| failed(anyhow!("{}: {e}", config_path.display())))?;
     let mut progress = Progress::default();
-    Runner::new(mission, solver)
+    let mut questions = snapshots
+        .map(SnapshotWriter::create)
+        .transpose()
+        .map_err(failed)?;
+    let mut runner = Runner::new(mission, solver)
         .options(options)
         .stop_flag(stop)
         .observer(&mut writer)
-        .observer(&mut progress)
-        .run()
-        .map_err(failed)
+        .observer(&mut progress);
+    if let Some(q) = questions.as_mut() {
+        runner = runner.observer(q);
+    }
+    runner.run().map_err(failed)
 }
 
 /// The exit status of a run that ended normally.

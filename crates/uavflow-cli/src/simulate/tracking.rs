@@ -50,6 +50,11 @@ pub struct TrackingArgs {
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
 
+    /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
+    /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
+    #[arg(long, value_name = "DIR")]
+    pub snapshots: Option<PathBuf>,
+
     /// Print the mission file (the paper's setting, or the one --config reads, with every
     /// field and its unit) on stdout and exit without flying.
     #[arg(long)]
@@ -129,6 +134,7 @@ pub fn run(args: &TrackingArgs) -> Result<Code, Failure> {
         solver.as_ref(),
         options,
         &args.out,
+        args.snapshots.as_deref(),
         &config.to_documented_toml(),
     )?;
     write_figures(&args.out, &config, &outcome, &tracker)?;

@@ -3,6 +3,9 @@
 //! interval), and the run's [`Summary`] as JSON at the end; readers load them back.
 
 pub mod csv;
+mod snapshots;
+
+pub use snapshots::SnapshotWriter;
 
 use std::fs::File;
 use std::io::{BufRead, BufReader, BufWriter, Write};
