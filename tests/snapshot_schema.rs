@@ -124,7 +124,7 @@ fn invalid_dir() -> PathBuf {
 }
 
 /// Every snapshot of the repository meant as valid input: `tests/snapshots/**` except
-/// `invalid/`, and `benches/snapshots/**`.
+/// `invalid/`, `benches/snapshots/**` and `benches/tracking-missions/**`.
 fn valid_snapshots() -> Vec<PathBuf> {
     let invalid = invalid_dir();
     let mut files: Vec<PathBuf> = json_files(&root().join("tests/snapshots"))
@@ -132,6 +132,7 @@ fn valid_snapshots() -> Vec<PathBuf> {
         .filter(|p| !p.starts_with(&invalid))
         .collect();
     files.extend(json_files(&root().join("benches/snapshots")));
+    files.extend(json_files(&root().join("benches/tracking-missions")));
     files
 }
 

@@ -13,8 +13,10 @@ mod decode;
 mod error;
 pub mod export;
 mod milp;
+mod motion;
 
 pub use build::{build, Delivery, FormulationOptions, IntervalMilp};
 pub use decode::{decode, encode};
 pub use error::FormulationError;
 pub use milp::{Milp, Row, Var, VarId, VarKind};
+pub use motion::{build_motion, AmplifierTerm, Information, MotionMinlp};

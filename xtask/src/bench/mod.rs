@@ -74,6 +74,8 @@ struct Options {
     out: Option<PathBuf>,
     repeats: Option<u32>,
     time_limit_s: Option<f64>,
+    /// Only the groups whose identifiers are listed (`--groups n03-motion,n05-motion`).
+    groups: Option<Vec<String>>,
 }
 
 fn parse(args: &[String]) -> Result<Options> {
@@ -82,6 +84,7 @@ fn parse(args: &[String]) -> Result<Options> {
         out: None,
         repeats: None,
         time_limit_s: None,
+        groups: None,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -108,9 +111,12 @@ fn parse(args: &[String]) -> Result<Options> {
                     })?;
                 o.time_limit_s = Some(s);
             }
+            "--groups" => {
+                o.groups = Some(value()?.split(',').map(|g| g.trim().to_string()).collect());
+            }
             other => bail!(
                 "unknown option `{other}` (bench takes --quick, --out DIR, --repeats N, \
-                 --time-limit S)"
+                 --time-limit S, --groups ID,...)"
             ),
         }
     }
@@ -166,7 +172,10 @@ fn write_snapshots(root: &Path, groups: &[Group]) -> Result<PathBuf> {
     }
     for g in groups {
         for inst in &g.instances {
-            let snapshot = Snapshot::from_problem(&inst.problem());
+            if matches!(inst.source, suite::Source::File(_)) {
+                continue;
+            }
+            let snapshot = Snapshot::from_interval(&inst.interval()?);
             let text = serde_json::to_string_pretty(&snapshot)? + "\n";
             let path = dir.join(format!("{}.json", inst.name));
             if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
@@ -238,6 +247,11 @@ const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N
   --out DIR       where the CSV and the report go (default target/bench)
   --repeats N     most runs per instance (default 5, 1 with --quick)
   --time-limit S  per-solve limit for every size (default 5 s up to 10 UAVs, 10 s beyond)
+  --groups IDS    only these groups, comma-separated (such as n03-motion,n05-motion); the
+                  report then goes to DIR only, never to docs/
+
+With UAVFLOW_BENCH_KEEP=1 in the environment, the folder of SCIP's model files (MPS, and the
+motion intervals' MINLP as JSON) is kept and its path printed.
 
 A full run also writes docs/benchmarks.md (between its markers), docs/benchmarks.csv and
 benches/snapshots/. See docs/benchmarks.md for what is measured and how.";
@@ -258,7 +272,17 @@ pub fn run(args: &[String]) -> Result<()> {
     let repeats = opts
         .repeats
         .unwrap_or(if opts.quick { 1 } else { DEFAULT_REPEATS });
-    let groups = suite(opts.quick);
+    let mut groups = suite(opts.quick);
+    if let Some(wanted) = &opts.groups {
+        let known: Vec<String> = groups.iter().map(|g| g.id.clone()).collect();
+        if let Some(bad) = wanted.iter().find(|w| !known.contains(w)) {
+            bail!(
+                "--groups: no group `{bad}` in the suite (groups: {})",
+                known.join(", ")
+            );
+        }
+        groups.retain(|g| wanted.contains(&g.id));
+    }
     let backends = Backend::compiled();
     let scip = if opts.quick {
         Err("not run in --quick (it checks the compiled backends only)".to_string())
@@ -300,13 +324,18 @@ pub fn run(args: &[String]) -> Result<()> {
             "HiGHS is not compiled in: no ratios (cargo run -p xtask --release --features highs -- bench)"
         );
     }
-    if !opts.quick {
+    let partial = opts.quick || opts.groups.is_some();
+    if !partial {
         let dir = write_snapshots(&root, &groups)?;
         eprintln!("suite snapshots in {}", dir.display());
     }
 
     std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
-    let stem = if opts.quick { "quick" } else { "bench" };
+    let stem = match (opts.quick, &opts.groups) {
+        (true, _) => "quick",
+        (false, Some(_)) => "partial",
+        (false, None) => "bench",
+    };
     let csv_path = out_dir.join(format!("{stem}.csv"));
     let mut csv = std::io::BufWriter::new(
         std::fs::File::create(&csv_path)
@@ -444,7 +473,7 @@ pub fn run(args: &[String]) -> Result<()> {
         } else if let Some(dir) = &scip_dir {
             let mut files = Vec::new();
             for inst in &g.instances {
-                files.push((inst.name.clone(), dir.write_mps(inst)?));
+                files.push((inst.name.clone(), dir.write_model(inst)?));
             }
             let run = child::run_children(
                 &inst_names,
@@ -480,7 +509,7 @@ pub fn run(args: &[String]) -> Result<()> {
     std::fs::write(&md_path, report::merge(None, &section))
         .with_context(|| format!("writing {}", md_path.display()))?;
     let mut written = vec![csv_path.clone(), md_path];
-    if !opts.quick && !interrupted {
+    if !partial && !interrupted {
         let doc = root.join("docs/benchmarks.md");
         let existing = std::fs::read_to_string(&doc).ok();
         std::fs::write(&doc, report::merge(existing.as_deref(), &section))

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use super::machine::Machine;
 use super::record::{one_line, Measurement, Outcome};
-use super::suite::{Group, Instance};
+use super::suite::{Group, Instance, Kind};
 use uavflow_sim::median;
 
 /// Relative tolerance of the agreement check on energies.
@@ -19,6 +19,9 @@ pub const END: &str = "<!-- cargo xtask bench: generated section ends -->";
 
 /// Name of the HiGHS backend, the reference of the ratios.
 pub const HIGHS: &str = "highs";
+/// The SCIP column's name: the reference of the motion groups (the same MINLP, through
+/// PySCIPOpt).
+pub const SCIP: &str = "scip";
 
 /// Everything a run measured.
 #[derive(Debug, Default)]
@@ -65,8 +68,26 @@ pub struct RunInfo {
     pub interrupted: bool,
 }
 
-fn agree(a: f64, b: f64) -> bool {
-    (a - b).abs() <= AGREE_REL * a.abs().max(b.abs()).max(1e-12)
+/// Relative agreement asked of SCIP on the motion groups: SCIP accepts a point that breaks a
+/// constraint by its feasibility tolerance (1e-6, relative to the side), and on these MINLPs
+/// that buys up to about 1e-6 of the energy (for example (infocon) met at pi_min - 1.1e-6). With
+/// `numerics/feastol` 1e-9 SCIP meets the other backends' optimum to 3e-9 on such an interval,
+/// but takes over 100 s.
+pub const SCIP_MOTION_AGREE_REL: f64 = 1e-5;
+
+fn agree_within(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * a.abs().max(b.abs()).max(1e-12)
+}
+
+/// Whether energies `a` of backend `x` and `b` of backend `y` on an instance of `g` agree.
+fn agree_on(g: &Group, (x, a): (&str, f64), (y, b): (&str, f64)) -> bool {
+    let scip_motion = matches!(g.kind, Kind::Motion | Kind::Mission) && (x == SCIP || y == SCIP);
+    let rel = if scip_motion {
+        SCIP_MOTION_AGREE_REL
+    } else {
+        AGREE_REL
+    };
+    agree_within(a, b, rel)
 }
 
 /// Every disagreement between backends on one instance: optimal energies that differ by more
@@ -88,7 +109,7 @@ pub fn disagreements(results: &Results) -> Vec<String> {
                 .collect();
             if let Some(&(b0, e0)) = optimal.first() {
                 for &(b, e) in &optimal[1..] {
-                    if !agree(e, e0) {
+                    if !agree_on(g, (b0, e0), (b, e)) {
                         out.push(format!(
                             "{}: optimum {b0} {e0:.9e} J vs {b} {e:.9e} J",
                             inst.name
@@ -114,12 +135,12 @@ pub fn disagreements(results: &Results) -> Vec<String> {
                     with_plan.join(", ")
                 ));
             }
-            let Some(opt) = optimal.iter().map(|o| o.1).reduce(f64::min) else {
+            let Some(&(opt_b, opt)) = optimal.iter().min_by(|x, y| x.1.total_cmp(&y.1)) else {
                 continue;
             };
             for m in ms.iter().filter(|m| m.outcome.at_limit()) {
                 if let Some(e) = m.energy_j {
-                    if e < opt && !agree(e, opt) {
+                    if e < opt && !agree_on(g, (opt_b, opt), (&m.backend, e)) {
                         out.push(format!(
                             "{}: {} has a plan of {e:.9e} J below the proven optimum {opt:.9e} J",
                             inst.name, m.backend
@@ -127,7 +148,7 @@ pub fn disagreements(results: &Results) -> Vec<String> {
                     }
                 }
                 if let Some(b) = m.bound_j {
-                    if b > opt && !agree(b, opt) {
+                    if b > opt && !agree_on(g, (opt_b, opt), (&m.backend, b)) {
                         out.push(format!(
                             "{}: {} claims a bound of {b:.9e} J above the proven optimum {opt:.9e} J",
                             inst.name, m.backend
@@ -283,21 +304,21 @@ fn time_cell(s: &Summary) -> String {
     cell
 }
 
-/// Ratios of `backend`'s time to HiGHS's over a group.
+/// Ratios of `backend`'s time to a reference backend's over a group.
 #[derive(Debug, Default)]
 struct Ratios {
-    /// Both proved: t / t_HiGHS.
+    /// Both proved: t / t_reference.
     exact: Vec<f64>,
-    /// HiGHS stopped at the limit, `backend` proved: the ratio is below these.
+    /// The reference stopped at the limit, `backend` proved: the ratio is below these.
     below: Vec<f64>,
-    /// `backend` stopped at the limit, HiGHS proved: the ratio is above these.
+    /// `backend` stopped at the limit, the reference proved: the ratio is above these.
     above: Vec<f64>,
 }
 
-fn ratios(results: &Results, g: &Group, backend: &str) -> Ratios {
+fn ratios(results: &Results, g: &Group, backend: &str, reference: &str) -> Ratios {
     let mut r = Ratios::default();
     for inst in &g.instances {
-        let (Some(m), Some(h)) = (results.get(inst, backend), results.get(inst, HIGHS)) else {
+        let (Some(m), Some(h)) = (results.get(inst, backend), results.get(inst, reference)) else {
             continue;
         };
         if h.median_s <= 0.0 || m.median_s <= 0.0 {
@@ -314,7 +335,7 @@ fn ratios(results: &Results, g: &Group, backend: &str) -> Ratios {
     r
 }
 
-fn ratio_cell(r: &Ratios, instances: usize) -> String {
+fn ratio_cell(r: &Ratios, instances: usize, reference: &str) -> String {
     let mut parts = Vec::new();
     if !r.exact.is_empty() {
         let worst = r.exact.iter().copied().fold(0.0, f64::max);
@@ -327,7 +348,7 @@ fn ratio_cell(r: &Ratios, instances: usize) -> String {
     if !r.below.is_empty() {
         let max = r.below.iter().copied().fold(0.0, f64::max);
         parts.push(format!(
-            "HiGHS at limit on {}: < {}",
+            "{reference} at limit on {}: < {}",
             r.below.len(),
             fmt_ratio(max)
         ));
@@ -347,8 +368,8 @@ fn ratio_cell(r: &Ratios, instances: usize) -> String {
     }
 }
 
-/// Why a backend has no ratio on a group: its own outcomes, or HiGHS's.
-fn no_ratio_reason(results: &Results, g: &Group, backend: &str) -> String {
+/// Why a backend has no ratio on a group: its own outcomes, or the reference's.
+fn no_ratio_reason(results: &Results, g: &Group, backend: &str, reference: &str) -> String {
     let why = |s: &Summary| {
         if s.total == 0 {
             "not run"
@@ -363,21 +384,35 @@ fn no_ratio_reason(results: &Results, g: &Group, backend: &str) -> String {
         }
     };
     let own = why(&summary(results, g, backend));
-    let highs = why(&summary(results, g, HIGHS));
-    match (own, highs) {
+    let theirs = why(&summary(results, g, reference));
+    let name = display(reference);
+    match (own, theirs) {
         ("", "") => "—".into(),
-        ("", h) => format!("— (HiGHS: {h})"),
+        ("", h) => format!("— ({name}: {h})"),
         (o, "") => format!("— ({o})"),
         (o, h) if o == h => format!("— (both: {o})"),
-        (o, h) => format!("— ({o}; HiGHS: {h})"),
+        (o, h) => format!("— ({o}; {name}: {h})"),
     }
 }
 
-/// The ratio cell of `backend` on `g`, or why there is none.
-fn ratio_or_reason(results: &Results, g: &Group, backend: &str) -> String {
-    let cell = ratio_cell(&ratios(results, g, backend), g.instances.len());
+/// How a reference backend is named in the report (`HiGHS`, `SCIP`).
+fn display(reference: &str) -> &str {
+    match reference {
+        HIGHS => "HiGHS",
+        SCIP => "SCIP",
+        other => other,
+    }
+}
+
+/// The ratio cell of `backend` on `g` against `reference`, or why there is none.
+fn ratio_or_reason(results: &Results, g: &Group, backend: &str, reference: &str) -> String {
+    let cell = ratio_cell(
+        &ratios(results, g, backend, reference),
+        g.instances.len(),
+        display(reference),
+    );
     if cell == "—" {
-        no_ratio_reason(results, g, backend)
+        no_ratio_reason(results, g, backend, reference)
     } else {
         cell
     }
@@ -426,13 +461,42 @@ pub fn headline(results: &Results) -> String {
         for g in &results.groups {
             let _ = write!(s, "| {} | {} |", g.title(), g.instances.len());
             for b in &others {
-                let _ = write!(s, " {} |", ratio_or_reason(results, g, b));
+                let _ = write!(s, " {} |", ratio_or_reason(results, g, b, HIGHS));
             }
             s += "\n";
         }
     } else {
         s += "HiGHS was not compiled in, so there are no ratios: run \
               `cargo run -p xtask --release --features highs -- bench` for them.\n";
+    }
+    let motion: Vec<&Group> = results
+        .groups
+        .iter()
+        .filter(|g| matches!(g.kind, Kind::Motion | Kind::Mission))
+        .collect();
+    if !motion.is_empty() {
+        s += "\n### Tracking intervals with motion against SCIP (ratio t / t_SCIP on the same \
+              MINLP: median · worst)\n\n";
+        if results.backends.iter().any(|b| b == SCIP) {
+            let ours: Vec<&String> = results.backends.iter().filter(|b| *b != SCIP).collect();
+            s += "| group | instances |";
+            for b in &ours {
+                let _ = write!(s, " {b} |");
+            }
+            s += "\n|---|---|";
+            s += &"---|".repeat(ours.len());
+            s += "\n";
+            for g in motion {
+                let _ = write!(s, "| {} | {} |", g.title(), g.instances.len());
+                for b in &ours {
+                    let _ = write!(s, " {} |", ratio_or_reason(results, g, b, SCIP));
+                }
+                s += "\n";
+            }
+        } else {
+            s += "SCIP did not run (PySCIPOpt not importable, or `--quick`), so there are no \
+                  ratios.\n";
+        }
     }
     s += "\n### Time to proven optimum (median · worst over the group's proved instances)\n\n";
     s += "| group | instances |";
@@ -490,7 +554,7 @@ fn group_section(results: &Results, g: &Group, limit_s: f64) -> String {
         let ratio = if b == HIGHS {
             "1".into()
         } else if highs_compiled(results) {
-            ratio_or_reason(results, g, b)
+            ratio_or_reason(results, g, b, HIGHS)
         } else {
             "HiGHS not compiled in".into()
         };
@@ -696,7 +760,6 @@ pub fn csv_row(
     limit_s: f64,
 ) -> String {
     let o = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
-    let f = &inst.family;
     [
         csv_field(&info.machine.revision),
         csv_field(&info.machine.host),
@@ -704,11 +767,11 @@ pub fn csv_row(
         if info.quick { "quick" } else { "full" }.to_string(),
         g.id.clone(),
         inst.name.clone(),
-        f.uavs.to_string(),
+        g.uavs.to_string(),
         g.kind.types().to_string(),
-        f.sensor_choice.to_string(),
-        inst.bandwidth_word().to_string(),
-        f.binding_batteries.to_string(),
+        matches!(g.kind, Kind::Choice | Kind::Motion | Kind::Mission).to_string(),
+        csv_field(&inst.bandwidth_word()),
+        inst.binding_batteries().to_string(),
         inst.seed.to_string(),
         csv_field(&m.backend),
         m.outcome.to_string(),

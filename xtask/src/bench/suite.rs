@@ -1,14 +1,27 @@
-//! The fixed benchmark suite: instance groups (fleet size x data types or sensor choice), each
-//! holding seeded problems in every bandwidth and battery regime.
+//! The fixed benchmark suite: instance groups (fleet size x data types, sensor choice, or
+//! tracking motion), each holding seeded problems in every bandwidth and battery regime (motion:
+//! every bandwidth and information reading).
 
-use uavflow_model::Problem;
-use uavflow_testkit::{seeded_problem, BandwidthRegime, Family};
+use anyhow::{Context, Result};
+use uavflow_model::{InfoBase, Interval, Snapshot};
+
+use crate::provenance::root;
+use uavflow_testkit::{
+    seeded_motion_problem, seeded_problem, BandwidthRegime, Family, MotionFamily,
+};
 
 /// Fleet sizes of the full suite, UAVs.
 pub const SIZES: [usize; 6] = [3, 5, 8, 10, 15, 20];
 
 /// Fleet sizes of `--quick`, UAVs.
 pub const QUICK_SIZES: [usize; 3] = [3, 5, 8];
+
+/// Fleet sizes of the motion groups (full suite and `--quick`), UAVs.
+pub const MOTION_SIZES: [usize; 2] = [3, 5];
+
+/// Bandwidths of the motion groups, bit/s: the paper's 7 kbit/s (every sensor straight to the
+/// base) and 20 kbit/s (a UAV can relay another's stream).
+pub const MOTION_BANDWIDTHS_BPS: [f64; 2] = [7000.0, 20000.0];
 
 /// What a group senses: fixed sensors with `m` data types, or sensor choice (one type).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -17,6 +30,10 @@ pub enum Kind {
     Types(usize),
     /// Sensor choice with information gains (tracking), one data type.
     Choice,
+    /// A tracking interval whose UAV motions are decisions too (one data type).
+    Motion,
+    /// Intervals of the paper's tracking missions with motion, from files.
+    Mission,
 }
 
 impl Kind {
@@ -28,6 +45,8 @@ impl Kind {
         match self {
             Kind::Types(m) => format!("t{m}"),
             Kind::Choice => "choice".into(),
+            Kind::Motion => "motion".into(),
+            Kind::Mission => "mission".into(),
         }
     }
 
@@ -37,6 +56,8 @@ impl Kind {
             Kind::Types(1) => "1 type".into(),
             Kind::Types(m) => format!("{m} types"),
             Kind::Choice => "sensor choice".into(),
+            Kind::Motion => "tracking with motion".into(),
+            Kind::Mission => "the paper's tracking missions".into(),
         }
     }
 
@@ -44,23 +65,91 @@ impl Kind {
     pub fn types(self) -> usize {
         match self {
             Kind::Types(m) => m,
-            Kind::Choice => 1,
+            Kind::Choice | Kind::Motion | Kind::Mission => 1,
         }
     }
 }
 
+/// The family an instance is drawn from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Source {
+    /// A fixed-position interval ([`seeded_problem`]).
+    Fixed(Family),
+    /// A tracking interval with motion ([`seeded_motion_problem`]).
+    Motion(MotionFamily),
+    /// A snapshot file under [`MISSION_DIR`], by file stem.
+    File(&'static str),
+}
+
+/// Folder (from the repository root) of the mission intervals' snapshot files.
+pub const MISSION_DIR: &str = "benches/tracking-missions";
+
+/// The mission intervals of the full suite (file stems in [`MISSION_DIR`]): intervals 0-50 in
+/// steps of 10 and the slowest one of each mission.
+const MISSION_FILES: [&str; 28] = [
+    "ln-b7k-k00",
+    "ln-b7k-k10",
+    "ln-b7k-k20",
+    "ln-b7k-k29",
+    "ln-b7k-k30",
+    "ln-b7k-k40",
+    "ln-b7k-k50",
+    "ln-b20k-k00",
+    "ln-b20k-k10",
+    "ln-b20k-k19",
+    "ln-b20k-k20",
+    "ln-b20k-k30",
+    "ln-b20k-k40",
+    "ln-b20k-k50",
+    "log10-b7k-k00",
+    "log10-b7k-k10",
+    "log10-b7k-k19",
+    "log10-b7k-k20",
+    "log10-b7k-k30",
+    "log10-b7k-k40",
+    "log10-b7k-k50",
+    "log10-b20k-k00",
+    "log10-b20k-k10",
+    "log10-b20k-k20",
+    "log10-b20k-k30",
+    "log10-b20k-k40",
+    "log10-b20k-k50",
+    "log10-b20k-k51",
+];
+
+/// The mission intervals of `--quick`: interval 20 of each mission.
+const QUICK_MISSION_FILES: [&str; 4] = [
+    "ln-b7k-k20",
+    "ln-b20k-k20",
+    "log10-b7k-k20",
+    "log10-b20k-k20",
+];
+
 /// One seeded problem of the suite.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Instance {
-    /// Unique name, for example `n08-t2-tightbw-lowbat-s1`.
+    /// Unique name, for example `n08-t2-tightbw-lowbat-s1` or `n05-motion-b20k-log10-s2`.
     pub name: String,
     /// The family it is drawn from.
-    pub family: Family,
+    pub source: Source,
     /// The seed.
     pub seed: u64,
 }
 
 impl Instance {
+    fn motion(family: MotionFamily, seed: u64) -> Self {
+        Instance {
+            name: format!(
+                "n{:02}-motion-b{}k-{}-s{seed}",
+                family.uavs,
+                family.bandwidth_bps / 1000.0,
+                family.information.name()
+            ),
+            source: Source::Motion(family),
+            seed,
+        }
+    }
+
     fn new(family: Family, kind: Kind, seed: u64) -> Self {
         let bw = match family.bandwidth {
             BandwidthRegime::Loose => "loosebw",
@@ -74,22 +163,46 @@ impl Instance {
         };
         Instance {
             name: format!("n{:02}-{}-{bw}-{bat}-s{seed}", family.uavs, kind.tag()),
-            family,
+            source: Source::Fixed(family),
             seed,
         }
     }
 
-    /// The problem (deterministic in family and seed).
-    pub fn problem(&self) -> Problem {
-        seeded_problem(self.family, self.seed)
+    /// The interval (deterministic in family and seed, or read from its file).
+    pub fn interval(&self) -> Result<Interval> {
+        Ok(match self.source {
+            Source::Fixed(f) => Interval::Fixed(seeded_problem(f, self.seed)),
+            Source::Motion(f) => Interval::Moving(seeded_motion_problem(f, self.seed)),
+            Source::File(stem) => {
+                let path = root().join(MISSION_DIR).join(format!("{stem}.json"));
+                let text = std::fs::read_to_string(&path)
+                    .with_context(|| format!("reading {}", path.display()))?;
+                Snapshot::parse_interval(&text)
+                    .with_context(|| format!("parsing {}", path.display()))?
+            }
+        })
     }
 
-    /// `loose`, `binding` or `tight` (the [`BandwidthRegime`]).
-    pub fn bandwidth_word(&self) -> &'static str {
-        match self.family.bandwidth {
-            BandwidthRegime::Loose => "loose",
-            BandwidthRegime::Binding => "binding",
-            BandwidthRegime::Tight => "tight",
+    /// `loose`, `binding` or `tight` (the [`BandwidthRegime`]); for motion the bandwidth and
+    /// the information reading, such as `7000 bit/s ln`.
+    pub fn bandwidth_word(&self) -> String {
+        match self.source {
+            Source::Fixed(f) => match f.bandwidth {
+                BandwidthRegime::Loose => "loose",
+                BandwidthRegime::Binding => "binding",
+                BandwidthRegime::Tight => "tight",
+            }
+            .into(),
+            Source::Motion(f) => format!("{} bit/s {}", f.bandwidth_bps, f.information.name()),
+            Source::File(stem) => stem.split("-k").next().unwrap_or(stem).to_string(),
+        }
+    }
+
+    /// Whether some batteries bind (motion instances: 10 J each, never binding).
+    pub fn binding_batteries(&self) -> bool {
+        match self.source {
+            Source::Fixed(f) => f.binding_batteries,
+            Source::Motion(_) | Source::File(_) => false,
         }
     }
 }
@@ -171,12 +284,75 @@ pub fn suite(quick: bool) -> Vec<Group> {
             });
         }
     }
+    for uavs in MOTION_SIZES {
+        groups.push(motion_group(uavs, quick));
+    }
+    let files: &[&'static str] = if quick {
+        &QUICK_MISSION_FILES
+    } else {
+        &MISSION_FILES
+    };
+    groups.push(Group {
+        id: format!("n03-{}", Kind::Mission.tag()),
+        uavs: 3,
+        kind: Kind::Mission,
+        instances: files
+            .iter()
+            .map(|&stem| Instance {
+                name: format!("n03-mission-{stem}"),
+                source: Source::File(stem),
+                seed: 0,
+            })
+            .collect(),
+    });
     groups
+}
+
+/// The motion group of `uavs` UAVs: every bandwidth of [`MOTION_BANDWIDTHS_BPS`] under both
+/// information readings, seeds 1-4 (`--quick`: 7 kbit/s with ln and 20 kbit/s with log10,
+/// seed 1).
+fn motion_group(uavs: usize, quick: bool) -> Group {
+    let mut instances = Vec::new();
+    for bandwidth_bps in MOTION_BANDWIDTHS_BPS {
+        for information in [InfoBase::Ln, InfoBase::Log10] {
+            let wanted = !quick || (bandwidth_bps < 10_000.0) == (information == InfoBase::Ln);
+            let seeds: &[u64] = if quick { &[1] } else { &[1, 2, 3, 4] };
+            for &seed in seeds.iter().filter(|_| wanted) {
+                let family = MotionFamily {
+                    uavs,
+                    bandwidth_bps,
+                    information,
+                };
+                instances.push(Instance::motion(family, seed));
+            }
+        }
+    }
+    Group {
+        id: format!("n{uavs:02}-{}", Kind::Motion.tag()),
+        uavs,
+        kind: Kind::Motion,
+        instances,
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_mission_file_reads_as_a_motion_interval() {
+        let files: Vec<Instance> = suite(false)
+            .into_iter()
+            .flat_map(|g| g.instances)
+            .filter(|i| matches!(i.source, Source::File(_)))
+            .collect();
+        assert_eq!(files.len(), MISSION_FILES.len());
+        for i in files {
+            let interval = i.interval().unwrap();
+            assert!(matches!(interval, Interval::Moving(_)), "{}", i.name);
+            assert_eq!(interval.n(), 3);
+        }
+    }
 
     #[test]
     fn names_are_unique_and_quick_is_a_subset() {

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use uavflow_solvers::{Backend, SolveError, SolveOptions, Solver, Status};
+use uavflow_solvers::{solve_interval, Backend, SolveError, SolveOptions, Solver, Status};
 
 use super::record::{Measurement, Outcome};
 use super::suite::{suite, Instance};
@@ -110,18 +110,23 @@ fn measure(
     options: &SolveOptions,
     repeats: u32,
 ) -> Measurement {
-    let problem = instance.problem();
     let name = solver.name();
+    let interval = match instance.interval() {
+        Ok(i) => i,
+        Err(e) => {
+            return Measurement::failed(&instance.name, name, Outcome::Error, format!("{e:#}"))
+        }
+    };
     let mut times = Vec::new();
     let mut first = None;
     let mut note = String::new();
     let mut runs = 1;
     while times.len() < runs as usize {
         let start = Instant::now();
-        let result = solver.solve(&problem, options);
+        let result = solve_interval(solver, &interval, options);
         let seconds = start.elapsed().as_secs_f64();
         let solution = match result {
-            Ok(s) => s,
+            Ok(s) => s.solution().clone(),
             Err(SolveError::TooLarge { message, .. }) => {
                 return Measurement::failed(&instance.name, name, Outcome::TooLarge, message)
             }
