@@ -54,7 +54,7 @@ fn workspace_dependencies() -> BTreeMap<String, Vec<(String, String)>> {
 }
 
 /// The crates below the missions: what an application may build on.
-const MISSION_BASE: &[&str] = &["uavflow-model", "uavflow-mission"];
+const MISSION_BASE: &[&str] = &["uavflow-model", "uavflow-mission", "uavflow-protocols"];
 
 /// Which workspace crates `name` may depend on outside dev-dependencies; `None`: any (the
 /// binaries and the facade at the top). A crate that depends on `uavflow-mission` and is none
@@ -68,7 +68,7 @@ fn allowed(name: &str, deps: &[(String, String)]) -> Option<Vec<&'static str>> {
         }),
         "uavflow-formulation" => Some(vec!["uavflow-model"]),
         "uavflow-solvers" => Some(vec!["uavflow-model", "uavflow-formulation", "uavflow-bnb"]),
-        "uavflow-mission" => Some(vec!["uavflow-model"]),
+        "uavflow-mission" | "uavflow-protocols" => Some(vec!["uavflow-model"]),
         "uavflow-sim" => Some(vec!["uavflow-model", "uavflow-solvers", "uavflow-mission"]),
         "uavflow-cli" | "xtask" | "uavflow" => None,
         "uavflow-mapping" | "uavflow-tracking" => Some(MISSION_BASE.to_vec()),

@@ -144,7 +144,7 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 /// is FNV-1a of `trace.csv` as that runner wrote it for `uavflow simulate mapping` (default
 /// setting, dp), with the `solve_s` column removed (lines joined by `\n`, final newline kept);
 /// here the same is taken of today's CSV without `solve_s` and without the survey's own
-/// `uav{i}_lane` columns, which are additions.
+/// columns (`uav{i}_lane`, `fallback`), which are additions.
 #[test]
 fn the_papers_mission_gives_the_same_trace_as_before_the_mission_layer() {
     let dir = out_dir("paper_mission_identity");
@@ -158,10 +158,12 @@ fn the_papers_mission_gives_the_same_trace_as_before_the_mission_layer() {
     let keep: Vec<usize> = (0..header.len())
         .filter(|&k| {
             let name = header[k];
-            name != "solve_s" && !(name.starts_with("uav") && name.ends_with("_lane"))
+            name != "solve_s"
+                && name != "fallback"
+                && !(name.starts_with("uav") && name.ends_with("_lane"))
         })
         .collect();
-    assert_eq!(keep.len(), header.len() - 1 - 3);
+    assert_eq!(keep.len(), header.len() - 1 - 3 - 1);
     let mut old = String::new();
     for line in std::iter::once(header.join(",")).chain(lines.map(str::to_string)) {
         let cells: Vec<&str> = line.split(',').collect();

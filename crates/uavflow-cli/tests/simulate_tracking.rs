@@ -74,7 +74,7 @@ fn a_short_mission_writes_the_trackers_columns_and_the_motion() {
 #[test]
 fn the_pursuit_strategy_flies_as_a_checked_rule() {
     let dir = fresh("simulate_tracking", "pursuit");
-    let out = fly(&dir, "[tracking]\nintervals = 3\nstrategy = \"pursuit\"\n");
+    let out = fly(&dir, "[tracking]\nintervals = 3\nstrategy = \"direct\"\n");
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let rows = read_jsonl(&dir.join("out").join(JSONL_FILE)).unwrap();
     assert_eq!(rows.len(), 3);
@@ -133,4 +133,39 @@ fn bad_values_exit_2_naming_the_field() {
         assert!(err.contains(&format!("`{field}`")), "{toml}: {err}");
         assert!(out.stdout.is_empty());
     }
+}
+
+#[test]
+fn a_protocol_strategy_flies_from_the_command_line_and_a_bad_name_exits_2() {
+    let dir = fresh("simulate_tracking", "strategy_flag");
+    let config = write(&dir, "mission.toml", "[tracking]\nintervals = 3\n");
+    let run = |strategy: &str| {
+        uavflow([
+            "simulate",
+            "tracking",
+            "--config",
+            config.to_str().unwrap(),
+            "--out",
+            dir.join("out").to_str().unwrap(),
+            "--strategy",
+            strategy,
+        ])
+    };
+    let out = run("pegasis");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stdout).contains("strategy pegasis"),
+        "{}",
+        text(&out.stdout)
+    );
+    let rows = read_jsonl(&dir.join("out").join(JSONL_FILE)).unwrap();
+    assert!(rows.iter().all(|r| r.status == "rule"));
+    // At 7 kbit/s a relay breaks (bw), so the chain's plan falls back to direct.
+    assert!(rows
+        .iter()
+        .all(|r| r.links.len() == r.uavs.iter().filter(|u| !u.sensor.is_empty()).count()));
+    let bad = run("leachc");
+    assert_eq!(bad.status.code(), Some(2));
+    let err = text(&bad.stderr);
+    assert!(err.contains("leachc") && err.contains("leach-c"), "{err}");
 }

@@ -77,7 +77,7 @@ fn a_short_mission_writes_and_lists_the_tracking_figures() {
     let t = whole_svg(&dir.join("out/trajectories.svg"));
     assert!(t.contains("x (m)") && t.contains("y (m)"));
     assert!(
-        t.contains("B = 7 kbit/s, optimised, pi_min = 6 (ln)"),
+        t.contains("B = 7 kbit/s, optimal, pi_min = 6 (ln)"),
         "caption"
     );
     let e = whole_svg(&dir.join("out/position_error.svg"));

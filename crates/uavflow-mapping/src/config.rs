@@ -5,6 +5,7 @@ use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 use uavflow_model::{DataType, Problem, Sensing, Uav};
+pub use uavflow_protocols::Strategy;
 
 use crate::error::MappingError;
 use crate::radio::RadioConfig;
@@ -145,6 +146,11 @@ pub struct MappingConfig {
     /// for mapping).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub battery_j: Option<f64>,
+    /// Who routes \["optimal"\]: the optimiser, or a protocol ([`Strategy`]).
+    pub strategy: Strategy,
+    /// Cluster-head probability p of `leach` and `leach-c`, in (0, 1]; absent: 1/n.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub head_probability: Option<f64>,
     /// Guidance and kinematics.
     pub guidance: GuidanceConfig,
     /// Radio and energy constants, SI units (paper: [`crate::PAPER_RADIO`]).
@@ -164,6 +170,8 @@ impl Default for MappingConfig {
             data_types: TypeRule::default(),
             gamma: GammaRule::default(),
             battery_j: None,
+            strategy: Strategy::Optimal,
+            head_probability: None,
             guidance: GuidanceConfig::default(),
             radio: RadioConfig::default(),
         }
@@ -198,6 +206,10 @@ impl MappingConfig {
 
     /// Checks every field; the error names the first offending one.
     pub fn validate(&self) -> Result<(), MappingError> {
+        if let Some(p) = self.head_probability {
+            uavflow_protocols::leach::check_head_probability(p)
+                .map_err(|e| MappingError::invalid("head_probability", e.to_string()))?;
+        }
         if !(1..=MAX_UAVS).contains(&self.uavs) {
             return Err(MappingError::invalid(
                 "uavs",

@@ -53,6 +53,13 @@ data_types = "{types}"
 gamma = "{gamma}"
 # Initial energy e_i(0) of every UAV, J; absent: no battery limit [the paper gives none].
 {battery}
+# Who routes ["optimal"]: "optimal" [the optimiser's proven least-energy plan], or a protocol:
+# "direct" [every sensor straight to the base], "mte" [cheapest multi-hop paths], "leach",
+# "leach-c", "pegasis". A protocol's plan that breaks a constraint is replaced by "direct"
+# (trace column `fallback`).
+strategy = "{strategy}"
+# Cluster-head probability p of "leach" and "leach-c", in (0, 1] [absent: 1/n].
+{head_probability}
 
 [mapping.region]
 # Length T along x, m [3000]; lanes are spaced along this side, lane 1 at x = 0.
@@ -87,6 +94,8 @@ step_s = {step}
             types = m.data_types.name(),
             gamma = m.gamma.name(),
             battery = optional("battery_j", m.battery_j.map(f), "5000.0"),
+            strategy = m.strategy.name(),
+            head_probability = optional("head_probability", m.head_probability.map(f), "0.5"),
             t = f(m.region.length_m),
             w = f(m.region.width_m),
             tau = f(g.transition_m),

@@ -42,7 +42,8 @@ pub mod sensing;
 mod survey;
 
 pub use config::{
-    GammaRule, GuidanceConfig, MappingConfig, Region, TypeRule, MAX_FLIGHT_S, MAX_LANES, MAX_UAVS,
+    GammaRule, GuidanceConfig, MappingConfig, Region, Strategy, TypeRule, MAX_FLIGHT_S, MAX_LANES,
+    MAX_UAVS,
 };
 pub use error::MappingError;
 pub use radio::{RadioConfig, PAPER_RADIO};

@@ -3,7 +3,8 @@
 //! trace gains each UAV's lane.
 
 use uavflow_mission::{Column, Mission, MissionError, Record, Step};
-use uavflow_model::Interval;
+use uavflow_model::{Decision, Interval};
+use uavflow_protocols::{Ruled, Strategy};
 
 use crate::survey::Survey;
 
@@ -25,7 +26,8 @@ impl Mission for Survey {
     }
 
     /// `uav{i}_lane`: the lane number kappa (1-based) UAV i flies at the start of the interval,
-    /// empty once it has finished its lanes.
+    /// empty once it has finished its lanes; `fallback`: why a protocol's plan was replaced by
+    /// the direct one, empty when it was not.
     fn columns(&self) -> Vec<Column> {
         (0..self.config().uavs)
             .map(|i| {
@@ -34,11 +36,43 @@ impl Mission for Survey {
                     "lane kappa (1-based) flown at the start of the interval; empty when done",
                 )
             })
+            .chain(std::iter::once(Column::new(
+                "fallback",
+                "why the protocol's plan was replaced by the direct one; empty when it was not",
+            )))
             .collect()
+    }
+
+    fn start(&mut self, seed: u64) -> Result<(), MissionError> {
+        let c = self.config();
+        self.protocol = match c.strategy {
+            Strategy::Optimal => None,
+            s => Some(Ruled::with_head_probability(s, seed, c.head_probability)?),
+        };
+        Ok(())
     }
 
     fn interval(&mut self, batteries_j: &[Option<f64>]) -> Result<Option<Interval>, MissionError> {
         Ok(self.problem(batteries_j)?.map(Interval::Fixed))
+    }
+
+    /// With a protocol: its plan of this round (the interval index), or the direct plan when
+    /// it breaks a constraint.
+    fn decide(&mut self, interval: &Interval) -> Result<Option<Decision>, MissionError> {
+        self.fallback = None;
+        let round = Survey::interval(self);
+        let Some(protocol) = self.protocol.as_mut() else {
+            return Ok(None);
+        };
+        let Interval::Fixed(problem) = interval else {
+            return Err("the mapping mission states fixed-position intervals only".into());
+        };
+        let ruled = protocol.plan(round, problem);
+        self.fallback = ruled.fallback;
+        Ok(Some(Decision {
+            plan: ruled.plan,
+            motion: None,
+        }))
     }
 
     /// The paths are fixed in mapping: the plan does not change the flight.
@@ -47,6 +81,7 @@ impl Mission for Survey {
         for i in 0..self.config().uavs {
             record.push(format!("uav{i}_lane"), self.lane_of(i));
         }
+        record.push("fallback", self.fallback.take().unwrap_or_default());
         Survey::advance(self);
         Ok(record)
     }
@@ -59,6 +94,7 @@ impl Mission for Survey {
         record.push("lane_spacing_m", c.lane_spacing_m());
         record.push("overlap_factor", c.overlap_factor);
         record.push("gamma", c.gamma_value());
+        record.push("strategy", c.strategy.name());
         record
     }
 }

@@ -13,6 +13,7 @@
 //! - Positions and the sensor assignment of an interval are those at its start.
 
 use uavflow_model::{DataType, Problem, Sensing, Uav};
+use uavflow_protocols::Ruled;
 
 use crate::config::MappingConfig;
 use crate::error::MappingError;
@@ -46,6 +47,10 @@ pub struct Survey {
     steps_per_interval: usize,
     step_s: f64,
     planned_intervals: usize,
+    /// The strategy's protocol (`None` for the optimiser), set up by the mission's start.
+    pub(crate) protocol: Option<Ruled>,
+    /// Why this interval's protocol plan was replaced by the direct one, if it was.
+    pub(crate) fallback: Option<String>,
 }
 
 impl Survey {
@@ -99,6 +104,8 @@ impl Survey {
             steps_per_interval,
             step_s: h / steps_per_interval as f64,
             planned_intervals: 0,
+            protocol: None,
+            fallback: None,
         };
         mission.planned_intervals = mission.dry_run()?;
         Ok(mission)

@@ -4,31 +4,9 @@
 
 use serde::{Deserialize, Serialize};
 use uavflow_model::{InfoBase, Radio};
+pub use uavflow_protocols::Strategy;
 
 use crate::error::TrackingError;
-
-/// How the UAVs move and who decides the routing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Strategy {
-    /// The optimiser chooses every UAV's speed and heading with the routing, every interval.
-    #[default]
-    Optimised,
-    /// What a team would fly without the optimiser: each UAV follows the pursuit rule
-    /// ([`crate::pursuit`]), every UAV within sensing range senses and sends straight to the
-    /// base (the mission's baseline (c)).
-    Pursuit,
-}
-
-impl Strategy {
-    /// The name used in mission files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Strategy::Optimised => "optimised",
-            Strategy::Pursuit => "pursuit",
-        }
-    }
-}
 
 /// The logarithm of the information contribution, as written in mission files.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -94,8 +72,12 @@ pub struct TrackingConfig {
     /// Number of decision intervals flown at most \[60\]; the run stops earlier when an interval
     /// cannot be flown (a battery, an infeasible interval).
     pub intervals: usize,
-    /// How the UAVs move and who routes \["optimised"\].
+    /// Who routes, and how the UAVs move \["optimal"\]: the optimiser (routing and motion), or
+    /// a protocol ([`Strategy`]) whose UAVs fly the pursuit rule ([`crate::pursuit`]).
     pub strategy: Strategy,
+    /// Cluster-head probability p of `leach` and `leach-c`, in (0, 1]; absent: 1/n.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub head_probability: Option<f64>,
     /// The target's start state (x, y, v_x, v_y), m and m/s \[(20, 20, 10, 15)\].
     pub target_start: [f64; 4],
     /// Diagonal of the process-noise covariance Q_0 (m^2, m^2, (m/s)^2, (m/s)^2)
@@ -136,7 +118,8 @@ impl Default for TrackingConfig {
             base_m: [0.0, 0.0],
             battery_j: Some(10.0),
             intervals: 60,
-            strategy: Strategy::Optimised,
+            strategy: Strategy::Optimal,
+            head_probability: None,
             target_start: [20.0, 20.0, 10.0, 15.0],
             process_noise_diag: [2.0, 2.0, 0.04, 0.04],
             process_noise: ProcessNoise::Seeded,
@@ -211,6 +194,10 @@ impl TrackingConfig {
     /// Checks the values the interval's own validation does not see; the error names the field
     /// (the rest, such as the radio, is checked with the first interval and named there).
     pub fn validate(&self) -> Result<(), TrackingError> {
+        if let Some(p) = self.head_probability {
+            uavflow_protocols::leach::check_head_probability(p)
+                .map_err(|e| invalid("head_probability", e.to_string()))?;
+        }
         if self.uavs_m.is_empty() {
             return Err(invalid("uavs_m", "give at least one UAV position"));
         }

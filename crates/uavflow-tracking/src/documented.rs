@@ -48,9 +48,14 @@ base_m = {base}
 {battery}
 # Decision intervals flown at most [60]; the run stops earlier when an interval cannot be flown.
 intervals = {intervals}
-# "optimised" [the optimiser chooses sensors, routing and every UAV's motion] or "pursuit" [each
-# UAV flies the pursuit rule, every UAV in sensing range sends straight to the base].
+# Who routes ["optimal"]: "optimal" [the optimiser chooses sensors, routing and every UAV's
+# motion]; or a protocol whose UAVs fly the pursuit rule, every UAV in sensing range sensing:
+# "direct" [straight to the base], "mte" [cheapest multi-hop paths], "leach", "leach-c",
+# "pegasis". A protocol's plan that breaks a constraint is replaced by "direct" (trace column
+# `fallback`).
 strategy = "{strategy}"
+# Cluster-head probability p of "leach" and "leach-c", in (0, 1] [absent: 1/n].
+{head_probability}
 # The target's start state (x, y, v_x, v_y), m and m/s [(20, 20, 10, 15)].
 target_start = {start}
 # Diagonal of the process-noise covariance Q_0 [(2, 2, 0.04, 0.04)], m^2 and (m/s)^2.
@@ -83,6 +88,10 @@ sensing_rate_packets = {rate}
             base = list(&c.base_m),
             intervals = c.intervals,
             strategy = c.strategy.name(),
+            head_probability = match c.head_probability {
+                Some(p) => format!("head_probability = {}", f(p)),
+                None => "# head_probability = 0.5".into(),
+            },
             start = list(&c.target_start),
             q0 = list(&c.process_noise_diag),
             noise = c.process_noise.name(),

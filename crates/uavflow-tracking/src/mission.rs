@@ -12,8 +12,8 @@
 
 use uavflow_mission::{Column, Mission, MissionError, Record, Step};
 use uavflow_model::{
-    baseline_plan, direct_plan, evaluate, Decision, Interval, Motion, MotionLimits, MotionProblem,
-    Problem, Sensing, Target, Uav,
+    direct_plan, evaluate, Decision, Interval, Motion, MotionLimits, MotionProblem, Problem,
+    Sensing, Target, Uav,
 };
 
 use crate::config::{ProcessNoise, Strategy, TrackingConfig};
@@ -24,6 +24,7 @@ use crate::pursuit::{pursue_fleet, STANDOFF_OF_RANGE};
 use crate::rng::Rng;
 use crate::sensor::{distance_m, SensorModel};
 use crate::target::{State, StateMatrix, TargetModel, TargetTruth, TruthNoise};
+use uavflow_protocols::Ruled;
 
 /// Two-sided 95 % band of the mean of `runs` independent chi-square(`dof`) values, by the
 /// Wilson-Hilferty approximation of the chi-square(dof * runs) quantiles (within 0.5 % of the
@@ -60,6 +61,10 @@ pub struct Tracker {
     interval: usize,
     totals: Totals,
     history: History,
+    /// The strategy's protocol (`None` for the optimiser), set up by [`Mission::start`].
+    protocol: Option<Ruled>,
+    /// Why this interval's protocol plan was replaced by the direct one, if it was.
+    fallback: Option<String>,
 }
 
 impl Tracker {
@@ -101,6 +106,8 @@ impl Tracker {
             filter: InformationFilter::paper(),
             rng: Rng::seed_from_u64(0),
             interval: 0,
+            protocol: None,
+            fallback: None,
         })
     }
 
@@ -182,9 +189,14 @@ impl Tracker {
         Ok(MotionProblem::new(start, target, self.limits())?)
     }
 
-    /// The pursuit rule's decision for `interval`: every UAV's pursuit motion, and every UAV
-    /// within sensing range at its end position sensing and sending straight to the base.
-    fn pursuit(&self, interval: &MotionProblem) -> Result<Decision, MissionError> {
+    /// A protocol's decision for `interval`: every UAV's pursuit motion, every UAV within
+    /// sensing range at its end position sensing, and the protocol's routing there (the direct
+    /// plan when it breaks a constraint).
+    fn pursuit(
+        &mut self,
+        interval: &MotionProblem,
+        protocol: &mut Ruled,
+    ) -> Result<Decision, MissionError> {
         let h = interval.interval_s();
         let t = interval.target().position;
         let standoff = STANDOFF_OF_RANGE * self.config.sensing_range_m;
@@ -200,8 +212,10 @@ impl Tracker {
         );
         let ends: Vec<[f64; 2]> = motion.iter().map(|m| m.end_position).collect();
         let at = interval.at(&ends)?;
+        let ruled = protocol.plan(self.interval, &at);
+        self.fallback = ruled.fallback;
         Ok(Decision {
-            plan: baseline_plan(&at),
+            plan: ruled.plan,
             motion: Some(motion),
         })
     }
@@ -267,6 +281,10 @@ impl Mission for Tracker {
                 "baseline_b_j",
                 "the plan's own sensors straight to the base, same positions, J",
             ),
+            (
+                "fallback",
+                "why the protocol's plan was replaced by the direct one; empty when it was not",
+            ),
         ]
         .into_iter()
         .map(|(n, d)| Column::new(n, d))
@@ -275,6 +293,14 @@ impl Mission for Tracker {
 
     fn start(&mut self, seed: u64) -> Result<(), MissionError> {
         self.rng = Rng::seed_from_u64(seed);
+        self.protocol = match self.config.strategy {
+            Strategy::Optimal => None,
+            s => Some(Ruled::with_head_probability(
+                s,
+                seed,
+                self.config.head_probability,
+            )?),
+        };
         Ok(())
     }
 
@@ -286,13 +312,16 @@ impl Mission for Tracker {
     }
 
     fn decide(&mut self, interval: &Interval) -> Result<Option<Decision>, MissionError> {
-        match (self.config.strategy, interval) {
-            (Strategy::Optimised, _) => Ok(None),
-            (Strategy::Pursuit, Interval::Moving(m)) => Ok(Some(self.pursuit(m)?)),
-            (Strategy::Pursuit, Interval::Fixed(_)) => {
-                Err("the tracking mission states motion intervals only".into())
-            }
-        }
+        self.fallback = None;
+        let Some(mut protocol) = self.protocol.take() else {
+            return Ok(None);
+        };
+        let decided = match interval {
+            Interval::Moving(m) => self.pursuit(m, &mut protocol).map(Some),
+            Interval::Fixed(_) => Err("the tracking mission states motion intervals only".into()),
+        };
+        self.protocol = Some(protocol);
+        decided
     }
 
     fn advance(&mut self, step: &Step<'_>) -> Result<Record, MissionError> {
@@ -339,6 +368,7 @@ impl Mission for Tracker {
         r.push("met_min_info", met);
         r.push("sensors", chosen.clone());
         r.push("baseline_b_j", baseline_b);
+        r.push("fallback", self.fallback.take().unwrap_or_default());
 
         let t = &mut self.totals;
         t.intervals += 1;

@@ -8,7 +8,7 @@ use uavflow_tracking::{Strategy, Tracker, TrackingConfig};
 #[test]
 fn one_pursuit_interval_is_kept_with_its_positions_sensors_and_batteries() {
     let config = TrackingConfig {
-        strategy: Strategy::Pursuit,
+        strategy: Strategy::Direct,
         ..TrackingConfig::default()
     };
     let mut tracker = Tracker::new(config).unwrap();

@@ -41,10 +41,10 @@ pub const SEED: u64 = 0;
 /// The paper's statement beside an optimised case at `b_kbps` (section "Simulation Results").
 fn paper(b_kbps: f64, strategy: Strategy) -> &'static str {
     match strategy {
-        Strategy::Pursuit => "baseline (c), not in the paper",
-        Strategy::Optimised if b_kbps <= 5.0 => "no saving below 5 kbit/s (threshold)",
-        Strategy::Optimised if b_kbps <= 6.0 => "saving up to 40 %",
-        Strategy::Optimised => "no further gain above 6 kbit/s",
+        Strategy::Optimal if b_kbps <= 5.0 => "no saving below 5 kbit/s (threshold)",
+        Strategy::Optimal if b_kbps <= 6.0 => "saving up to 40 %",
+        Strategy::Optimal => "no further gain above 6 kbit/s",
+        _ => "baseline (c), not in the paper",
     }
 }
 
@@ -233,7 +233,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
     let cases: Vec<(Information, f64, Strategy)> = [Information::Ln, Information::Log10]
         .into_iter()
         .flat_map(|i| BANDWIDTHS_KBPS.map(|b| (i, b)))
-        .flat_map(|(i, b)| [(i, b, Strategy::Optimised), (i, b, Strategy::Pursuit)])
+        .flat_map(|(i, b)| [(i, b, Strategy::Optimal), (i, b, Strategy::Direct)])
         .collect();
     let flown = sweep::map("tracking", &cases, ctx.jobs, |&(i, b, s)| {
         fly(backend, b, i, s)
@@ -246,14 +246,14 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
             for f in [optimised, pursuit] {
                 let s = &f.outcome.summary;
                 let (pursuit_j, c) = match f.strategy {
-                    Strategy::Optimised => {
+                    Strategy::Optimal => {
                         // (c) over the intervals both missions flew.
                         let k = s.intervals.min(pursuit.outcome.summary.intervals);
                         let p = pursuit.energy_of_first(k);
                         let e = f.energy_of_first(k);
                         ((k > 0).then_some(p), (k > 0 && p > 0.0).then(|| e / p))
                     }
-                    Strategy::Pursuit => (None, None),
+                    _ => (None, None),
                 };
                 let any = s.intervals > 0;
                 let norm_a = any.then_some(s.normalised);
@@ -268,7 +268,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
                 let met = f.mission("met_min_info_share");
                 let nees_settled = f.nees_mean_from(NEES_SETTLED_FROM);
                 let statement = paper(f.b_kbps, f.strategy);
-                if f.strategy == Strategy::Optimised {
+                if f.strategy == Strategy::Optimal {
                     let name = format!("tracking.{}.b{}", key(f.information), f.b_kbps);
                     for (what, v) in [
                         ("normalised_a", norm_a),
@@ -360,7 +360,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
     );
     let solved: Vec<&TraceRow> = flown
         .iter()
-        .filter(|f| f.strategy == Strategy::Optimised)
+        .filter(|f| f.strategy == Strategy::Optimal)
         .flat_map(|f| f.rows())
         .collect();
     let optimal = solved.iter().filter(|r| r.status == "optimal").count();
@@ -399,11 +399,11 @@ fn figures(out_dir: &Path, flown: &[Flown]) -> Result<()> {
     let optimised = |i: Information| {
         flown
             .iter()
-            .filter(move |f| f.strategy == Strategy::Optimised && f.information == i)
+            .filter(move |f| f.strategy == Strategy::Optimal && f.information == i)
     };
     let mut csv =
         String::from("information,bandwidth_bps,interval,energy_j,baseline_j,normalised\n");
-    for f in flown.iter().filter(|f| f.strategy == Strategy::Optimised) {
+    for f in flown.iter().filter(|f| f.strategy == Strategy::Optimal) {
         for r in f.rows() {
             let _ = writeln!(
                 csv,
@@ -484,16 +484,16 @@ mod tests {
     #[test]
     fn the_papers_statements_follow_the_bandwidth() {
         assert_eq!(
-            paper(5.0, Strategy::Optimised),
+            paper(5.0, Strategy::Optimal),
             "no saving below 5 kbit/s (threshold)"
         );
-        assert_eq!(paper(6.0, Strategy::Optimised), "saving up to 40 %");
+        assert_eq!(paper(6.0, Strategy::Optimal), "saving up to 40 %");
         assert_eq!(
-            paper(20.0, Strategy::Optimised),
+            paper(20.0, Strategy::Optimal),
             "no further gain above 6 kbit/s"
         );
         assert_eq!(
-            paper(7.0, Strategy::Pursuit),
+            paper(7.0, Strategy::Direct),
             "baseline (c), not in the paper"
         );
     }

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde::{Deserialize, Serialize};
 use uavflow_mapping::figures::{vector_field_svg, VECTOR_FIELD_FILE};
-use uavflow_mapping::{MappingConfig, MappingError, Survey};
+use uavflow_mapping::{MappingConfig, MappingError, Strategy, Survey};
 use uavflow_sim::figures::{
     aggregator_timeline_svg, normalised_energy_svg, AGGREGATORS_FILE, ENERGY_FILE,
 };
@@ -14,6 +14,7 @@ use uavflow_sim::trace::{CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{config, ConfigError, Outcome, RunOptions, RunSettings, Summary};
 use uavflow_solvers::Backend;
 
+use super::parse_strategy;
 use super::{
     exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, KJ,
 };
@@ -42,6 +43,11 @@ pub struct MappingArgs {
     /// of an earlier run there are replaced.
     #[arg(long, value_name = "DIR", default_value = "mapping-run")]
     pub out: PathBuf,
+
+    /// Who routes (overrides the mission file's `strategy`): `optimal` (the optimiser), or a
+    /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
+    #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
+    pub strategy: Option<Strategy>,
 
     /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
     /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
@@ -112,10 +118,13 @@ impl MappingRun {
 /// Runs `uavflow simulate mapping`.
 pub fn run(args: &MappingArgs) -> Result<Code, Failure> {
     let file = args.config.as_deref();
-    let config = match file {
+    let mut config = match file {
         Some(path) => MappingRun::from_path(path).map_err(|e| invalid(e, file))?,
         None => MappingRun::default(),
     };
+    if let Some(s) = args.strategy {
+        config.mapping.strategy = s;
+    }
     if args.print_config {
         print!("{}", config.to_documented_toml());
         return Ok(Code::Plan);

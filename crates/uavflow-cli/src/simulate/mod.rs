@@ -71,6 +71,12 @@ pub fn run(args: &SimulateArgs) -> Result<Code, Failure> {
     }
 }
 
+/// Parses `--strategy NAME` (clap reports the error and exits 2).
+fn parse_strategy(s: &str) -> Result<uavflow_protocols::Strategy, String> {
+    s.parse()
+        .map_err(|e: uavflow_protocols::ProtocolError| e.to_string())
+}
+
 /// An invalid-input failure (exit 2) whose message starts with the file, when there is one.
 fn invalid(e: impl std::fmt::Display, file: Option<&Path>) -> Failure {
     let message = match file {

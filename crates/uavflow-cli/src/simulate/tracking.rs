@@ -15,8 +15,9 @@ use uavflow_tracking::figures::{
     batteries_svg, position_error_svg, trajectories_svg, BATTERIES_FILE, POSITION_ERROR_FILE,
     TRAJECTORIES_FILE,
 };
-use uavflow_tracking::{Tracker, TrackingConfig, TrackingError};
+use uavflow_tracking::{Strategy, Tracker, TrackingConfig, TrackingError};
 
+use super::parse_strategy;
 use super::{
     exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, J,
 };
@@ -49,6 +50,11 @@ pub struct TrackingArgs {
     /// Seed of the target's process noise and the measurement noise (overrides `run.seed`).
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
+
+    /// Who routes (overrides the mission file's `strategy`): `optimal` (the optimiser), or a
+    /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
+    #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
+    pub strategy: Option<Strategy>,
 
     /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
     /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
@@ -120,6 +126,9 @@ pub fn run(args: &TrackingArgs) -> Result<Code, Failure> {
     };
     if let Some(seed) = args.seed {
         config.run.seed = seed;
+    }
+    if let Some(s) = args.strategy {
+        config.tracking.strategy = s;
     }
     if args.print_config {
         print!("{}", config.to_documented_toml());

@@ -1,0 +1,110 @@
+//! The protocols as mission strategies: on the paper's mapping mission every protocol's plan is
+//! checked by the runner like a solver's (trace status `rule`), and no protocol spends less than
+//! the optimiser in any interval (the survey's paths, hence every interval's problem, do not
+//! depend on the plans without battery limits). In tracking at 20 kbit/s, where relaying fits
+//! the bandwidth, the protocols relay and aggregate, and a plan that breaks (bw) falls back to
+//! the direct one with the reason in the trace.
+
+use uavflow_mapping::{MappingConfig, Survey};
+use uavflow_mission::Mission;
+use uavflow_protocols::Strategy;
+use uavflow_sim::record::LinkTarget;
+use uavflow_sim::{Outcome, Runner, StopReason};
+use uavflow_solvers::Backend;
+use uavflow_tracking::{Tracker, TrackingConfig};
+
+fn fly(mission: &mut dyn Mission) -> Outcome {
+    let solver = Backend::default_backend().solver().unwrap();
+    Runner::new(mission, solver.as_ref()).run().unwrap()
+}
+
+fn mapping(strategy: Strategy) -> Outcome {
+    let mut survey = Survey::new(MappingConfig {
+        strategy,
+        ..MappingConfig::default()
+    })
+    .unwrap();
+    fly(&mut survey)
+}
+
+#[test]
+fn no_protocol_beats_the_optimiser_in_any_interval_of_the_papers_survey() {
+    let optimal = mapping(Strategy::Optimal);
+    assert_eq!(optimal.summary.stop, StopReason::MissionComplete);
+    for strategy in Strategy::ALL.into_iter().filter(|s| !s.is_optimal()) {
+        let flown = mapping(strategy);
+        assert_eq!(
+            flown.summary.stop,
+            StopReason::MissionComplete,
+            "{strategy}"
+        );
+        assert_eq!(flown.rows.len(), optimal.rows.len(), "{strategy}");
+        for (r, o) in flown.rows.iter().zip(&optimal.rows) {
+            assert_eq!(r.status, "rule", "{strategy} interval {}", r.interval);
+            assert!(
+                r.energy_j >= o.energy_j * (1.0 - 1e-9),
+                "{strategy} interval {}: {} J below the optimum {} J",
+                r.interval,
+                r.energy_j,
+                o.energy_j
+            );
+            // The same problem: the same baseline.
+            assert!((r.baseline_j - o.baseline_j).abs() <= 1e-9 * o.baseline_j);
+        }
+        let total = |o: &Outcome| o.rows.iter().map(|r| r.energy_j).sum::<f64>();
+        assert!(total(&flown) >= total(&optimal), "{strategy}");
+    }
+    // Direct is the baseline itself, interval by interval.
+    let direct = mapping(Strategy::Direct);
+    for r in &direct.rows {
+        assert!((r.energy_j - r.baseline_j).abs() <= 1e-9 * r.baseline_j);
+    }
+}
+
+fn tracking(strategy: Strategy) -> Outcome {
+    let mut config = TrackingConfig {
+        strategy,
+        intervals: 20,
+        ..TrackingConfig::default()
+    };
+    config.radio.bandwidth_bps = 20_000.0;
+    let mut tracker = Tracker::new(config).unwrap();
+    fly(&mut tracker)
+}
+
+fn fallback(r: &uavflow_sim::TraceRow) -> &str {
+    r.mission.get("fallback").unwrap().as_str().unwrap()
+}
+
+#[test]
+fn tracking_protocols_relay_where_the_bandwidth_allows_and_fall_back_where_it_does_not() {
+    for strategy in [Strategy::Mte, Strategy::Pegasis] {
+        let flown = tracking(strategy);
+        let relayed = flown
+            .rows
+            .iter()
+            .filter(|r| r.links.iter().any(|l| l.to != LinkTarget::Base))
+            .count();
+        assert!(relayed > 0, "{strategy} never relays at 20 kbit/s");
+        for r in &flown.rows {
+            assert_eq!(r.status, "rule");
+            if !fallback(r).is_empty() {
+                assert!(r.links.iter().all(|l| l.to == LinkTarget::Base));
+            }
+        }
+    }
+    // LEACH-C with 3 UAVs and p = 1/3 elects one head; when all three sense, the head receives
+    // 2 x 5120 bit and sends 0.7 x 3 x 5120 = 10752 bit: 20992 bit > B h = 20000 bit, so (bw)
+    // breaks and the interval is flown direct.
+    let flown = tracking(Strategy::LeachC);
+    let mut all_three = 0;
+    for r in &flown.rows {
+        if r.uavs.iter().filter(|u| !u.sensor.is_empty()).count() == 3 {
+            all_three += 1;
+            let why = fallback(r);
+            assert!(why.contains("(bw)") && why.contains("20992 bit"), "{why}");
+            assert!(r.links.iter().all(|l| l.to == LinkTarget::Base));
+        }
+    }
+    assert!(all_three > 0);
+}
