@@ -13,7 +13,9 @@ use uavflow_sim::figures::{
     aggregator_timeline_svg, normalised_energy_svg, AGGREGATORS_FILE, ENERGY_FILE,
 };
 use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
-use uavflow_sim::{Observer, RunOptions, Runner, SimError, StopReason, TraceRow, TraceWriter};
+use uavflow_sim::{
+    Observer, RunOptions, Runner, SimError, StopReason, TraceRow, TraceWriter, Until,
+};
 use uavflow_solvers::Backend;
 
 fn out_dir(name: &str) -> PathBuf {
@@ -103,7 +105,13 @@ fn batteries_drain_by_each_intervals_energy_and_the_run_says_which_one_ran_out()
     };
     let mut mission = Survey::new(config).unwrap();
     let solver = Backend::default_backend().solver().unwrap();
-    let outcome = Runner::new(&mut mission, solver.as_ref()).run().unwrap();
+    let outcome = Runner::new(&mut mission, solver.as_ref())
+        .options(RunOptions {
+            until: Until::First,
+            ..RunOptions::default()
+        })
+        .run()
+        .unwrap();
     let StopReason::BatteryDepleted {
         interval,
         uav,
@@ -130,6 +138,47 @@ fn batteries_drain_by_each_intervals_energy_and_the_run_says_which_one_ran_out()
     }
     assert!((left[uav] - left_j).abs() < 1e-9);
     assert!(outcome.summary.uavs[uav].battery_left_j.unwrap() < needed_j);
+    let l = &outcome.summary.lifetime;
+    assert_eq!(l.first_depleted, Some(interval));
+    assert_eq!((l.half_depleted, l.last_depleted), (None, None));
+}
+
+#[test]
+fn with_every_uav_short_of_energy_the_run_goes_on_to_the_last_one() {
+    // With 20 kJ each the relay UAV 2 runs out first (interval 20 of the run above); with it
+    // out, UAVs 0 and 1 would each have to send their own data straight to the base, which
+    // neither can afford any more: all three are out at interval 20, in that order (each named
+    // by the cheapest plan without their limits), and the run stops at LND.
+    let config = MappingConfig {
+        battery_j: Some(20_000.0),
+        ..small()
+    };
+    let mut mission = Survey::new(config).unwrap();
+    let solver = Backend::default_backend().solver().unwrap();
+    let outcome = Runner::new(&mut mission, solver.as_ref()).run().unwrap();
+    let l = &outcome.summary.lifetime;
+    let fnd = l.first_depleted.unwrap();
+    assert_eq!(l.depletions.len(), 3);
+    assert_eq!(l.depletions[0].uav, 2);
+    assert!(l
+        .depletions
+        .iter()
+        .all(|d| d.interval == fnd && d.needed_j > d.left_j));
+    assert_eq!((l.half_depleted, l.last_depleted), (Some(fnd), Some(fnd)));
+    assert_eq!(outcome.rows.len(), fnd);
+    assert!(matches!(
+        outcome.summary.stop,
+        StopReason::BatteryDepleted { .. }
+    ));
+    // The delivered bits before FND are the sum over the intervals before it.
+    let bits: f64 = outcome
+        .rows
+        .iter()
+        .flat_map(|r| &r.links)
+        .filter(|k| k.to == uavflow_sim::record::LinkTarget::Base)
+        .map(|k| k.packets * 921_600.0)
+        .sum();
+    assert!((l.delivered_bits_before[0].unwrap() - bits).abs() <= 1e-9 * bits);
 }
 
 #[test]

@@ -108,3 +108,59 @@ fn tracking_protocols_relay_where_the_bandwidth_allows_and_fall_back_where_it_do
     }
     assert!(all_three > 0);
 }
+
+#[test]
+fn direct_tracking_runs_out_uav_by_uav_and_each_stops_sensing() {
+    // The pursuit mission at 7 kbit/s with 10 J each: every UAV in range senses and sends
+    // straight to the base, the farthest-flying UAVs drain first; after each runs out the others
+    // still meet pi_min, until the last.
+    let config = TrackingConfig {
+        strategy: Strategy::Direct,
+        ..TrackingConfig::default()
+    };
+    let mut tracker = Tracker::new(config).unwrap();
+    let flown = fly(&mut tracker);
+    let l = &flown.summary.lifetime;
+    assert_eq!(l.depletions.len(), 3, "{l:?}");
+    let order: Vec<usize> = l.depletions.iter().map(|d| d.uav).collect();
+    let mut distinct = order.clone();
+    distinct.sort_unstable();
+    distinct.dedup();
+    assert_eq!(distinct, vec![0, 1, 2]);
+    assert!(l
+        .depletions
+        .windows(2)
+        .all(|w| w[0].interval < w[1].interval));
+    assert_eq!(l.half_depleted, Some(l.depletions[1].interval));
+    assert_eq!(l.last_depleted, Some(l.depletions[2].interval));
+    assert!(matches!(
+        flown.summary.stop,
+        StopReason::BatteryDepleted { .. }
+    ));
+    for d in &l.depletions {
+        assert!(d.needed_j > d.left_j);
+        for r in flown.rows.iter().filter(|r| r.interval >= d.interval) {
+            assert!(r.uavs[d.uav].sensor.is_empty(), "interval {}", r.interval);
+            assert_eq!(r.uavs[d.uav].energy_j, 0.0);
+        }
+    }
+    // --until first stops at FND, with the same first depletion.
+    let mut tracker = Tracker::new(TrackingConfig {
+        strategy: Strategy::Direct,
+        ..TrackingConfig::default()
+    })
+    .unwrap();
+    let solver = Backend::default_backend().solver().unwrap();
+    let first = Runner::new(&mut tracker, solver.as_ref())
+        .options(uavflow_sim::RunOptions {
+            until: uavflow_sim::Until::First,
+            ..Default::default()
+        })
+        .run()
+        .unwrap();
+    assert_eq!(first.rows.len(), l.depletions[0].interval);
+    assert_eq!(
+        first.summary.lifetime.depletions,
+        l.depletions[..1].to_vec()
+    );
+}

@@ -30,6 +30,12 @@ pub enum MappingError {
     /// configuration); the inner error names the snapshot field.
     #[error("the interval is not a valid problem: {0}")]
     Problem(#[from] SnapshotError),
+    /// Every UAV that would sense in this interval is out of energy.
+    #[error("interval {interval}: every UAV that would sense is out of energy")]
+    NoSensorLeft {
+        /// The interval (0-based).
+        interval: usize,
+    },
     /// A figure could not be drawn.
     #[error("{}: cannot draw the figure: {message}", .path.display())]
     Figure {
@@ -54,7 +60,9 @@ impl MappingError {
         match self {
             MappingError::Invalid { field, .. } => Some(field),
             MappingError::Problem(e) => Some(e.field()),
-            MappingError::NeverFinishes { .. } | MappingError::Figure { .. } => None,
+            MappingError::NeverFinishes { .. }
+            | MappingError::NoSensorLeft { .. }
+            | MappingError::Figure { .. } => None,
         }
     }
 }

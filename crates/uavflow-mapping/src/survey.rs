@@ -242,11 +242,43 @@ impl Survey {
                 battery_j: batteries_j.get(i).copied().flatten(),
             })
             .collect();
+        // A UAV out of energy (0 J left) no longer senses; a data type only it sensed is gone,
+        // and the others are numbered again in order.
+        let out = |i: usize| {
+            batteries_j
+                .get(i)
+                .copied()
+                .flatten()
+                .is_some_and(|b| b <= 0.0)
+        };
+        let mut sensors = assignment.sensors(c.uavs);
+        for (i, s) in sensors.iter_mut().enumerate() {
+            if out(i) {
+                s.clear();
+            }
+        }
+        let mut kept = 0;
+        let renumber: Vec<Option<usize>> = (0..assignment.types())
+            .map(|z| {
+                sensors.iter().any(|s| s.contains(&z)).then(|| {
+                    kept += 1;
+                    kept - 1
+                })
+            })
+            .collect();
+        for s in &mut sensors {
+            *s = s.iter().filter_map(|&z| renumber[z]).collect();
+        }
+        if kept == 0 {
+            return Err(MappingError::NoSensorLeft {
+                interval: self.interval,
+            });
+        }
         let problem = Problem::new(
             uavs,
             c.base_m,
-            vec![data_type; assignment.types()],
-            Sensing::Fixed(assignment.sensors(c.uavs)),
+            vec![data_type; kept],
+            Sensing::Fixed(sensors),
             c.radio.into(),
         )?;
         Ok(Some(problem))

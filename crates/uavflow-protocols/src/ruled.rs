@@ -1,16 +1,17 @@
 //! A protocol with the fallback every strategy shares: a plan that breaks a constraint is
 //! replaced by the direct plan, and why is kept for the trace.
 
-use uavflow_model::{baseline_plan, evaluate, Plan, Problem};
+use uavflow_model::{evaluate, Plan, Problem};
 
 use crate::error::ProtocolError;
 use crate::leach::{Leach, LeachC};
 use crate::mte::Mte;
 use crate::pegasis::Pegasis;
 use crate::strategy::Strategy;
+use crate::topology::live_direct_plan;
 use crate::Protocol;
 
-/// The direct protocol: every sensor straight to the base.
+/// The direct protocol: every sensor with energy left straight to the base.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct Direct;
 
@@ -20,7 +21,7 @@ impl Protocol for Direct {
     }
 
     fn plan(&mut self, _round: usize, problem: &Problem) -> Plan {
-        baseline_plan(problem)
+        live_direct_plan(problem)
     }
 }
 
@@ -119,7 +120,7 @@ impl Ruled {
                 "{}'s plan breaks {broken}; every sensor sends straight to the base instead",
                 protocol.name()
             )),
-            plan: baseline_plan(problem),
+            plan: live_direct_plan(problem),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! A protocol's topology (every UAV's next hop) turned into a plan: each sensed stream follows
 //! the next hops to the base, and the model derives flows and aggregators ((3a), (ai)).
 
-use uavflow_model::{baseline_sensors, Node, Plan, Problem, Routing};
+use uavflow_model::{baseline_sensors, direct_plan, Node, Plan, Problem, Routing};
 
 /// Whether UAV `i` has energy left to act as a head or relay: no battery limit, or a remaining
 /// battery above 0 J.
@@ -9,13 +9,29 @@ pub fn alive(problem: &Problem, i: usize) -> bool {
     problem.uavs()[i].battery_j.is_none_or(|b| b > 0.0)
 }
 
-/// The plan in which the sensors of [`baseline_sensors`] (the fixed assignment, or every UAV in
-/// sensing range) send along `next` (UAV i's next hop `next[i]`). Only the UAVs on some sensed
+/// The sensors of [`baseline_sensors`] (the fixed assignment, or every UAV in sensing range)
+/// that have energy left ([`alive`]).
+pub fn live_sensors(problem: &Problem) -> Vec<Vec<usize>> {
+    let mut sensors = baseline_sensors(problem);
+    for (i, s) in sensors.iter_mut().enumerate() {
+        if !alive(problem, i) {
+            s.clear();
+        }
+    }
+    sensors
+}
+
+/// Every live sensor ([`live_sensors`]) straight to the base.
+pub fn live_direct_plan(problem: &Problem) -> Plan {
+    direct_plan(problem, live_sensors(problem))
+}
+
+/// The plan in which the [`live_sensors`] send along `next` (UAV i's next hop `next[i]`). Only the UAVs on some sensed
 /// stream's path get a link of that type. A stream whose path does not reach the base within n
 /// hops (a cycle in `next`) is sent straight to the base from where it was sensed.
 pub fn plan_along(problem: &Problem, next: &[Node]) -> Plan {
     let (n, m) = (problem.n(), problem.m());
-    let sensors = baseline_sensors(problem);
+    let sensors = live_sensors(problem);
     let mut routing = Routing::new(n, m);
     for (i, types) in sensors.iter().enumerate() {
         let reaches = {

@@ -2,9 +2,10 @@
 //! it keeps every constraint of the model, or it is the direct plan with the reason.
 
 use proptest::prelude::*;
-use uavflow_model::{baseline_plan, baseline_sensors, evaluate, Node, Problem, Snapshot};
+use uavflow_model::{baseline_plan, evaluate, Node, Problem, Snapshot};
 use uavflow_protocols::leach::{Leach, LeachC};
 use uavflow_protocols::mte::cheapest_next_hops;
+use uavflow_protocols::topology::{live_direct_plan, live_sensors};
 use uavflow_protocols::{pegasis, Ruled, Strategy};
 use uavflow_testkit::{arb_problem, Size};
 
@@ -125,6 +126,30 @@ fn a_plan_that_breaks_the_bandwidth_falls_back_to_direct_with_the_reason() {
 }
 
 #[test]
+fn a_uav_without_energy_left_neither_senses_nor_relays() {
+    // UAV 1 (1000 m) has 0 J, and the mission has taken its sensing away: MTE would relay UAV 0
+    // (2000 m) through it, but it is out, so UAV 0 goes direct.
+    let p = Snapshot::parse_problem(
+        r#"{ "uavs": [ { "position": [2000.0, 0.0] },
+                       { "position": [1000.0, 0.0], "battery_j": 0.0 } ],
+          "base": [0.0, 0.0],
+          "data_types": [ { "gamma": 0.7, "sensing_rate": 5.0 } ],
+          "sensors": [ [0], [] ],
+          "radio": { "packet_bits": 1024, "bandwidth_bps": 1e9, "interval_s": 1.0,
+            "sense_j_per_bit": 5e-8, "process_j_per_bit": 1e-8, "receive_j_per_bit": 1.35e-7,
+            "transmit_j_per_bit": 4.5e-8, "amplifier_j_per_bit_m_beta": 1e-10,
+            "path_loss_exponent": 2.0 } }"#,
+    )
+    .unwrap();
+    let mut ruled = Ruled::new(Strategy::Mte, 0).unwrap();
+    let r = ruled.plan(0, &p);
+    assert!(r.fallback.is_none(), "{:?}", r.fallback);
+    assert_eq!(r.plan.sensors, vec![vec![0], vec![]]);
+    assert_eq!(link_of(&r.plan, 0), Some(Node::Base));
+    assert_eq!(link_of(&r.plan, 1), None);
+}
+
+#[test]
 fn the_optimiser_is_not_a_protocol_and_p_is_checked() {
     assert!(Ruled::new(Strategy::Optimal, 0).is_err());
     for bad in [0.0, -0.1, 1.5, f64::NAN] {
@@ -145,13 +170,13 @@ proptest! {
         for strategy in Strategy::ALL.into_iter().filter(|s| !s.is_optimal()) {
             let mut ruled = Ruled::new(strategy, seed).unwrap();
             let r = ruled.plan(round, &problem);
-            prop_assert_eq!(&r.plan.sensors, &baseline_sensors(&problem));
+            prop_assert_eq!(&r.plan.sensors, &live_sensors(&problem));
             match r.fallback {
                 None => prop_assert!(
                     evaluate(&problem, &r.plan).is_feasible(),
                     "{} plan breaks the model without a fallback", strategy
                 ),
-                Some(_) => prop_assert_eq!(&r.plan, &baseline_plan(&problem)),
+                Some(_) => prop_assert_eq!(&r.plan, &live_direct_plan(&problem)),
             }
         }
     }

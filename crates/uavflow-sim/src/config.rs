@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use uavflow_solvers::SolveOptions;
 
 use crate::error::ConfigError;
+use crate::record::Until;
 use crate::runner::RunOptions;
 
 /// Settings of the run itself (not of the mission): the `[run]` table of a mission file.
@@ -23,6 +24,8 @@ pub struct RunSettings {
     /// Wall-clock limit of each solve, s; absent: no limit.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub solve_time_limit_s: Option<f64>,
+    /// When the run ends as batteries run out: `first`, `half` or `last` (the default).
+    pub until: Until,
 }
 
 impl RunSettings {
@@ -56,6 +59,7 @@ impl RunSettings {
             seed: self.seed,
             max_intervals: self.max_intervals,
             solve,
+            until: self.until,
         })
     }
 
@@ -70,7 +74,12 @@ seed = {seed}
 {max_intervals}
 # Wall-clock limit of each solve, s; absent: no limit.
 {time_limit}
+# With finite batteries, a UAV that cannot take part in an interval any more is out (it no
+# longer senses or relays) and the run goes on; it stops when "first" [the first UAV is out,
+# FND], "half" [half of them, HND] or "last" [every UAV, LND] is.
+until = "{until}"
 "#,
+            until = self.until.name(),
             seed = self.seed,
             max_intervals = optional(
                 "max_intervals",
@@ -194,6 +203,7 @@ mod tests {
             seed: 7,
             max_intervals: Some(3),
             solve_time_limit_s: Some(2.5),
+            until: Until::First,
         };
         let file: File = from_toml(&run.to_documented_toml()).unwrap();
         assert_eq!(file.run, run);

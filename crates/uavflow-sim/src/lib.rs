@@ -60,6 +60,8 @@ pub mod trace;
 pub use config::RunSettings;
 pub use error::{ConfigError, SimError};
 pub use observer::Observer;
-pub use record::{median, RunInfo, StopReason, Summary, TraceRow, UavSummary};
+pub use record::{
+    median, Depletion, Lifetime, RunInfo, StopReason, Summary, TraceRow, UavSummary, Until,
+};
 pub use runner::{Outcome, RunOptions, Runner};
 pub use trace::{SnapshotWriter, TraceWriter};

@@ -25,6 +25,8 @@ use uavflow_model::{
 };
 use uavflow_solvers::{solve_interval, IntervalSolution, SolveOptions, Solver, Status};
 
+use crate::record::{Depletion, Lifetime, Until};
+
 use crate::error::SimError;
 use crate::observer::Observer;
 use crate::record::{IntervalRecord, RunInfo, StopReason, Summary, TraceRow};
@@ -38,6 +40,9 @@ pub struct RunOptions {
     pub max_intervals: Option<usize>,
     /// Options of every solve (time limit, gaps).
     pub solve: SolveOptions,
+    /// When the run ends as batteries run out: at the first UAV out of energy, at half of
+    /// them, or (the default) at the last.
+    pub until: Until,
 }
 
 /// The result of a run that ended normally.
@@ -118,14 +123,15 @@ fn battery_stop(k: usize, interval: &Interval, violations: &[Violation]) -> Opti
     })
 }
 
-/// The interval without battery limits, to tell a depleted battery from other infeasibility.
+/// The interval without battery limits, to tell a depleted battery from other infeasibility;
+/// a UAV out of energy (0 J left) stays at 0 J, so that the relaxed plan leaves it out too.
 fn without_batteries(interval: &Interval) -> Option<Interval> {
     let start = interval.start();
     let unlimited: Vec<Uav> = start
         .uavs()
         .iter()
         .map(|u| Uav {
-            battery_j: None,
+            battery_j: u.battery_j.filter(|&b| b <= 0.0),
             ..*u
         })
         .collect();
@@ -213,6 +219,8 @@ impl<'a> Runner<'a> {
         let mut rows: Vec<TraceRow> = Vec::new();
         let mut time_s = 0.0;
         let mut interval_s = 0.0;
+        let mut packet_bits = 0.0;
+        let mut depletions: Vec<Depletion> = Vec::new();
         let stop = loop {
             let k = rows.len();
             if self.stop_requested() {
@@ -244,9 +252,13 @@ impl<'a> Runner<'a> {
             for o in &mut self.observers {
                 o.question(k, &interval)?;
             }
+            packet_bits = interval.start().radio().packet_bits;
             let (decision, answer) = match self.decide(k, &interval)? {
                 Ok(decided) => decided,
-                Err(stop) => break stop,
+                Err(stop) => match self.deplete(stop, &mut batteries, &mut depletions) {
+                    Some(stop) => break stop,
+                    None => continue,
+                },
             };
             let solution = answer.as_ref().map(|a| a.solution());
             let (problem, evaluation) = match check(&interval, &decision) {
@@ -254,7 +266,11 @@ impl<'a> Runner<'a> {
                 // A mission's own rule that breaks a constraint ends the run with the reason;
                 // a solver's plan that does is a bug of the solver.
                 Err(violations) if solution.is_none() => {
-                    break rule_stop(k, &interval, &violations)
+                    let stop = rule_stop(k, &interval, &violations);
+                    match self.deplete(stop, &mut batteries, &mut depletions) {
+                        Some(stop) => break stop,
+                        None => continue,
+                    }
                 }
                 Err(violations) => {
                     return Err(SimError::PlanRejected {
@@ -314,7 +330,15 @@ impl<'a> Runner<'a> {
             }
             rows.push(row);
         };
-        let summary = Summary::new(info, stop, &rows, interval_s, self.mission.summary());
+        let lifetime = Lifetime::new(n, &rows, packet_bits, depletions);
+        let summary = Summary::new(
+            info,
+            stop,
+            &rows,
+            interval_s,
+            self.mission.summary(),
+            lifetime,
+        );
         for o in &mut self.observers {
             o.finish(&summary)?;
         }
@@ -354,6 +378,38 @@ impl<'a> Runner<'a> {
             Status::Infeasible => Err(self.diagnose(k, interval, solution.reason())?),
             Status::LimitReached => Err(limit()),
         })
+    }
+
+    /// What a stop means for the run: a UAV out of energy is recorded, its battery set to 0 J
+    /// (the missions then leave it out: it no longer senses or relays) and the interval tried
+    /// again (`None`), unless that makes [`RunOptions::until`]'s count, or the UAV had already
+    /// run out (the mission still needs it), or the stop is not a battery's: `Some(stop)`.
+    fn deplete(
+        &self,
+        stop: StopReason,
+        batteries: &mut [Option<f64>],
+        depletions: &mut Vec<Depletion>,
+    ) -> Option<StopReason> {
+        let StopReason::BatteryDepleted {
+            interval,
+            uav,
+            needed_j,
+            left_j,
+        } = stop
+        else {
+            return Some(stop);
+        };
+        if depletions.iter().any(|d| d.uav == uav) || uav >= batteries.len() {
+            return Some(stop);
+        }
+        depletions.push(Depletion {
+            interval,
+            uav,
+            needed_j,
+            left_j,
+        });
+        batteries[uav] = Some(0.0);
+        (depletions.len() >= self.options.until.threshold(batteries.len())).then_some(stop)
     }
 
     /// The stop reason of an infeasible interval: a battery, when the interval is feasible

@@ -84,7 +84,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
             .unwrap_or(f64::NAN)
     };
     println!(
-        "{:<9} {:<9} {:>9} {:<28} {:>14} {:>12} {:>9} {:>10}",
+        "{:<9} {:<9} {:>9} {:<28} {:>14} {:>12} {:>9} {:>10} {:>5} {:>5} {:>5}",
         "mission",
         "strategy",
         "intervals",
@@ -92,11 +92,15 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         "energy (J)",
         "J/interval",
         "of direct",
-        "fallbacks"
+        "fallbacks",
+        "FND",
+        "HND",
+        "LND"
     );
     let rev = revision(ctx.root);
+    let mark = |k: Option<usize>| k.map_or("-".to_string(), |k| k.to_string());
     let mut csv = String::from(
-        "revision,solver,mission,strategy,intervals,stop,energy_j,direct_j,share_of_direct,fallbacks\n",
+        "revision,solver,mission,strategy,intervals,stop,energy_j,direct_j,share_of_direct,fallbacks,fnd,hnd,lnd\n",
     );
     for (case, o) in cases.iter().zip(&flown) {
         let s = &o.summary;
@@ -116,7 +120,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         let stop = s.stop.describe();
         let stop: String = stop.chars().take(28).collect();
         println!(
-            "{:<9} {:<9} {:>9} {:<28} {:>14.4} {:>12.5} {:>9.3} {:>10}",
+            "{:<9} {:<9} {:>9} {:<28} {:>14.4} {:>12.5} {:>9.3} {:>10} {:>5} {:>5} {:>5}",
             case.mission(),
             case.strategy().name(),
             s.intervals,
@@ -124,17 +128,23 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
             s.energy_j,
             per_interval,
             share,
-            fallbacks
+            fallbacks,
+            mark(s.lifetime.first_depleted),
+            mark(s.lifetime.half_depleted),
+            mark(s.lifetime.last_depleted),
         );
         csv.push_str(&format!(
-            "{rev},{backend},{},{},{},\"{}\",{:e},{:e},{:e},{fallbacks}\n",
+            "{rev},{backend},{},{},{},\"{}\",{:e},{:e},{:e},{fallbacks},{},{},{}\n",
             case.mission(),
             case.strategy().name(),
             s.intervals,
             s.stop.describe().replace('"', "'"),
             s.energy_j,
             d,
-            share
+            share,
+            s.lifetime.first_depleted.map_or(String::new(), |k| k.to_string()),
+            s.lifetime.half_depleted.map_or(String::new(), |k| k.to_string()),
+            s.lifetime.last_depleted.map_or(String::new(), |k| k.to_string()),
         ));
         let name = format!("strategies.{}.{}", case.mission(), case.strategy().name());
         match case {
@@ -145,6 +155,16 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         q.value(format!("{name}_per_interval_j"), per_interval);
         q.value(format!("{name}_intervals"), s.intervals as f64);
         q.value(format!("{name}_fallbacks"), fallbacks as f64);
+        let l = &s.lifetime;
+        for (tag, k) in [
+            ("fnd", l.first_depleted),
+            ("hnd", l.half_depleted),
+            ("lnd", l.last_depleted),
+        ] {
+            if let Some(k) = k {
+                q.value(format!("{name}_{tag}"), k as f64);
+            }
+        }
     }
     let path = ctx.out_dir.join("strategies.csv");
     std::fs::write(&path, csv).with_context(|| format!("writing {}", path.display()))?;

@@ -14,10 +14,10 @@ use uavflow_sim::trace::{CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{config, ConfigError, Outcome, RunOptions, RunSettings, Summary};
 use uavflow_solvers::Backend;
 
-use super::parse_strategy;
 use super::{
     exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, KJ,
 };
+use super::{parse_strategy, parse_until};
 use crate::exit::{Code, Failure};
 
 /// Arguments of `uavflow simulate mapping`.
@@ -48,6 +48,12 @@ pub struct MappingArgs {
     /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
     #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
     pub strategy: Option<Strategy>,
+
+    /// With finite batteries, when the run stops as UAVs run out of energy (overrides
+    /// `run.until`): `first` (FND), `half` (HND) or `last` (LND, the default). A UAV that is
+    /// out no longer senses or relays, and the others fly on.
+    #[arg(long, value_name = "WHEN", value_parser = parse_until)]
+    pub until: Option<uavflow_sim::Until>,
 
     /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
     /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
@@ -124,6 +130,9 @@ pub fn run(args: &MappingArgs) -> Result<Code, Failure> {
     };
     if let Some(s) = args.strategy {
         config.mapping.strategy = s;
+    }
+    if let Some(u) = args.until {
+        config.run.until = u;
     }
     if args.print_config {
         print!("{}", config.to_documented_toml());
@@ -217,9 +226,12 @@ mod tests {
                 seed: 7,
                 max_intervals: Some(3),
                 solve_time_limit_s: Some(2.5),
+                until: uavflow_sim::Until::Half,
             },
             mapping: MappingConfig {
                 battery_j: Some(100.0),
+                strategy: Strategy::LeachC,
+                head_probability: Some(0.5),
                 data_types: TypeRule::OverlapCliques,
                 gamma: GammaRule::OneMinusZeta,
                 ..MappingConfig::default()

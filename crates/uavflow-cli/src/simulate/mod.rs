@@ -286,10 +286,36 @@ fn stopped_line(s: &Summary) -> String {
         .info
         .planned_intervals
         .map_or_else(String::new, |p| format!(" of {p}"));
-    format!(
-        "stopped after {}{planned} intervals ({} s of flight): {}\n\n",
+    let mut line = format!(
+        "stopped after {}{planned} intervals ({} s of flight): {}\n",
         s.intervals,
         s.mission_time_s,
         s.stop.describe(),
-    )
+    );
+    let l = &s.lifetime;
+    if !l.depletions.is_empty() {
+        let out: Vec<String> = l
+            .depletions
+            .iter()
+            .map(|d| format!("UAV {} at interval {}", d.uav, d.interval))
+            .collect();
+        let mark = |name: &str, k: Option<usize>, bits: Option<f64>| match (k, bits) {
+            (Some(k), Some(b)) => format!("{name} {k} ({b:.0} bit delivered before)"),
+            _ => format!("{name} -"),
+        };
+        line.push_str(&format!(
+            "lifetime: {}; {}, {}, {}\n",
+            out.join(", "),
+            mark("FND", l.first_depleted, l.delivered_bits_before[0]),
+            mark("HND", l.half_depleted, l.delivered_bits_before[1]),
+            mark("LND", l.last_depleted, l.delivered_bits_before[2]),
+        ));
+    }
+    line.push('\n');
+    line
+}
+
+/// Parses `--until first|half|last` (clap reports the error and exits 2).
+fn parse_until(s: &str) -> Result<uavflow_sim::Until, String> {
+    s.parse()
 }

@@ -17,10 +17,10 @@ use uavflow_tracking::figures::{
 };
 use uavflow_tracking::{Strategy, Tracker, TrackingConfig, TrackingError};
 
-use super::parse_strategy;
 use super::{
     exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, J,
 };
+use super::{parse_strategy, parse_until};
 use crate::exit::{Code, Failure};
 
 /// Arguments of `uavflow simulate tracking`.
@@ -55,6 +55,12 @@ pub struct TrackingArgs {
     /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
     #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
     pub strategy: Option<Strategy>,
+
+    /// With finite batteries, when the run stops as UAVs run out of energy (overrides
+    /// `run.until`): `first` (FND), `half` (HND) or `last` (LND, the default). A UAV that is
+    /// out no longer senses or relays, and the others fly on.
+    #[arg(long, value_name = "WHEN", value_parser = parse_until)]
+    pub until: Option<uavflow_sim::Until>,
 
     /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
     /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
@@ -129,6 +135,9 @@ pub fn run(args: &TrackingArgs) -> Result<Code, Failure> {
     }
     if let Some(s) = args.strategy {
         config.tracking.strategy = s;
+    }
+    if let Some(u) = args.until {
+        config.run.until = u;
     }
     if args.print_config {
         print!("{}", config.to_documented_toml());
@@ -252,6 +261,29 @@ mod tests {
             from_toml::<TrackingRun>(&text).unwrap(),
             TrackingRun::default()
         );
+    }
+
+    #[test]
+    fn a_file_with_a_protocol_and_its_head_probability_parses_back() {
+        let mut run = TrackingRun::default();
+        run.tracking.strategy = Strategy::Leach;
+        run.tracking.head_probability = Some(0.5);
+        run.run.until = uavflow_sim::Until::Half;
+        let text = run.to_documented_toml();
+        assert_eq!(from_toml::<TrackingRun>(&text).unwrap(), run);
+        let err = from_toml::<TrackingRun>("[tracking]\nstrategy = \"leachc\"\n").unwrap_err();
+        assert!(err.to_string().contains("strategy"), "{err}");
+        let bad = from_toml::<TrackingRun>("[tracking]\nhead_probability = 2.0\n")
+            .and_then(|r| {
+                r.tracking
+                    .validate()
+                    .map_err(|e| uavflow_sim::ConfigError::Invalid {
+                        field: "tracking.head_probability".into(),
+                        problem: e.to_string(),
+                    })
+            })
+            .unwrap_err();
+        assert!(bad.to_string().contains("head_probability"), "{bad}");
     }
 
     #[test]

@@ -1,13 +1,15 @@
 //! What a run records, as plain data: the run's start information ([`RunInfo`]), one
-//! [`TraceRow`] per finished interval, why the run stopped ([`StopReason`]) and its totals
-//! ([`Summary`]). The writers and readers of these live in [`crate::trace`].
+//! [`TraceRow`] per finished interval, why the run stopped ([`StopReason`]), its totals
+//! ([`Summary`]) and its [`Lifetime`]. The writers and readers of these live in [`crate::trace`].
 
+mod lifetime;
 mod row;
 mod summary;
 
 use serde::{Deserialize, Serialize};
 use uavflow_mission::Column;
 
+pub use lifetime::{Depletion, Lifetime, Until};
 pub(crate) use row::IntervalRecord;
 pub use row::{normalised, LinkRow, LinkTarget, MotionRow, TraceRow, UavRow, RULE};
 pub use summary::{median, StopReason, Summary, UavSummary};

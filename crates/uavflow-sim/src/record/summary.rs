@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 use uavflow_mission::Record;
 
+use super::lifetime::Lifetime;
 use super::row::{normalised, TraceRow, UavRow};
 use super::RunInfo;
 
@@ -117,6 +118,9 @@ pub struct Summary {
     /// The mission's own summary fields.
     #[serde(default, skip_serializing_if = "Record::is_empty")]
     pub mission: Record,
+    /// FND, HND, LND and the data delivered (every UAV out of energy, in order).
+    #[serde(default)]
+    pub lifetime: Lifetime,
 }
 
 /// The sum of `values` in order, starting from +0 (an empty sum is 0, not -0).
@@ -138,13 +142,14 @@ pub fn median(v: &[f64]) -> f64 {
 
 impl Summary {
     /// The summary of `rows` (in interval order) for a run that stopped for `stop`, with the
-    /// mission's own fields `mission`.
+    /// mission's own fields `mission` and its `lifetime`.
     pub fn new(
         info: RunInfo,
         stop: StopReason,
         rows: &[TraceRow],
         interval_s: f64,
         mission: Record,
+        lifetime: Lifetime,
     ) -> Summary {
         let n = info.uavs;
         let energy_j = total(rows.iter().map(|r| r.energy_j));
@@ -190,6 +195,7 @@ impl Summary {
             solve_s_median: median(&solve),
             solve_s_worst: solve.iter().copied().fold(0.0, f64::max),
             mission,
+            lifetime,
         }
     }
 }
@@ -209,7 +215,14 @@ mod tests {
             decides_motion: false,
             columns: Vec::new(),
         };
-        let s = Summary::new(info, StopReason::Interrupted, &[], 5.0, Record::new());
+        let s = Summary::new(
+            info,
+            StopReason::Interrupted,
+            &[],
+            5.0,
+            Record::new(),
+            Lifetime::default(),
+        );
         assert!(s.energy_j == 0.0 && s.energy_j.is_sign_positive());
         assert!(s.uavs[1].baseline_j.is_sign_positive());
         assert_eq!(s.normalised, 1.0);
