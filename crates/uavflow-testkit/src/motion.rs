@@ -2,8 +2,7 @@
 //! target, for the benchmark suite and cross-backend tests of the motion search.
 
 use uavflow_model::{
-    DataType, InfoBase, MotionLimits, MotionProblem, Problem, Radio, Sensing, SensorChoice, Target,
-    Uav,
+    DataType, InfoBase, MotionLimits, MotionProblem, Problem, Radio, Sensing, Target, Uav,
 };
 
 use crate::SplitMix64;

@@ -60,13 +60,18 @@
 //!   chord through the ends of the inner arc for v_min, within a direction sector the half-plane
 //!   u . (p_i - p_j) >= r_safe cos(D / 2) for r_safe, and on a distance interval the secant of
 //!   the concave log for (infocon). A relaxed point that breaks a nonconvex constraint splits
-//!   the node on it; sectors and intervals shrink towards the true set.
+//!   the node on it; sectors and intervals shrink towards the true set. Violations that can
+//!   raise the bound are split first: r_safe between two UAVs that both have links and no link
+//!   joining them (a link's length variable is already at least r_safe, and a UAV without a
+//!   link is not in the objective), v_min of a UAV with a link, and (infocon).
 //! - Incumbents come from restrictions at anchor points (the nonconvex constraints replaced by
 //!   tangent half-planes and the log by its tangent: every point they give is feasible),
 //!   re-anchored for a few rounds, then mended to meet every constraint strictly (`finish.rs`)
-//!   and polished by Newton's method on the active constraints (`polish.rs`). The best one is
-//!   routed again by the backend at its end positions (which can only lower its energy) and
-//!   checked by the model.
+//!   and polished by Newton's method on the active constraints (`polish.rs`); they start at the
+//!   roots, while there is no incumbent, and at near-feasible relaxed points more than 0.1 %
+//!   below the incumbent (relaxed points that meet every constraint are always tried). The
+//!   best one is routed again by the backend at its end positions (which can only lower its
+//!   energy) and checked by the model.
 //! - `optimal` when the queue's least bound meets the best energy within the options' gaps
 //!   (the search is complete), otherwise `feasible` with that bound; a complete search without
 //!   any feasible decision proves the interval `infeasible`. On the paper's default

@@ -13,6 +13,9 @@ pub(crate) type Affine<'a> = (&'a [(usize, f64)], f64);
 /// Relative floor of the bound's margin, for rounding in Clarabel's objective sums.
 const MARGIN_FLOOR: f64 = 1e-12;
 
+/// Factor on the measured margin of an answer at Clarabel's reduced accuracy.
+const REDUCED_FACTOR: f64 = 2.0;
+
 /// The rows of one cone type: each row is s = b - a x with its terms in `terms`.
 #[derive(Debug, Clone, Default)]
 struct Rows {
@@ -258,9 +261,14 @@ impl Conic {
 }
 
 /// A lower bound on the optimum from Clarabel's primal and dual objectives `p`, `d` and relative
-/// residuals: min(p, d) less |p - d| + (r_prim + r_dual) s + 1e-12 s with s = max(1, |p|, |d|);
-/// at reduced accuracy (or without both estimates) less the full reduced tolerance
-/// `tols.0 + tols.1 s` instead. `None` when neither estimate is finite.
+/// residuals: min(p, d) less |p - d| + (r_prim + r_dual) s + 1e-12 s with s = max(1, |p|, |d|),
+/// that margin doubled at reduced accuracy; without both estimates and both residuals, less the
+/// full tolerance `tols.0 + tols.1 s` instead. `None` when neither estimate is finite.
+///
+/// At reduced accuracy the margin is still the measured one: Clarabel reports the objectives
+/// and residuals of the iterate it returns (when it stops for insufficient progress it steps
+/// back to the previous iterate together with its objectives and residuals), so they measure
+/// that iterate exactly as at full accuracy; the factor 2 allows for a stalled iterate.
 fn lower_bound(
     p: f64,
     d: f64,
@@ -277,10 +285,15 @@ fn lower_bound(
     };
     let s = p.abs().max(d.abs()).max(1.0);
     let exact = p.is_finite() && d.is_finite() && r_prim.is_finite() && r_dual.is_finite();
-    let margin = if reduced || !exact {
-        tols.0 + tols.1 * s
+    let margin = if exact {
+        let measured = (p - d).abs() + (r_prim.max(0.0) + r_dual.max(0.0)) * s + MARGIN_FLOOR * s;
+        if reduced {
+            REDUCED_FACTOR * measured
+        } else {
+            measured
+        }
     } else {
-        (p - d).abs() + (r_prim.max(0.0) + r_dual.max(0.0)) * s + MARGIN_FLOOR * s
+        tols.0 + tols.1 * s
     };
     Some(lowest - margin)
 }
@@ -334,6 +347,24 @@ mod tests {
         assert!((value - 2.0).abs() < 1e-8 && bound <= 2.0);
         c.ge0((&[(x, 1.0)], -6.0));
         assert_eq!(c.solve(ACCURATE), Outcome::Infeasible);
+    }
+
+    #[test]
+    fn margins_of_the_bound() {
+        // p = 1, d = 0.999999, r_prim = 1e-9, r_dual = 1e-10: s = 1, the measured margin is
+        // 1e-6 + 1.1e-9 + 1e-12 = 1.001101e-6 below min(p, d) = 0.999999.
+        let full = lower_bound(1.0, 0.999_999, 1e-9, 1e-10, (1e-9, 1e-9), false).unwrap();
+        assert!((full - 0.999_997_998_899).abs() < 1e-15, "{full}");
+        // At reduced accuracy the same numbers give twice the margin: 0.999999 - 2.002202e-6.
+        let reduced = lower_bound(1.0, 0.999_999, 1e-9, 1e-10, (5e-5, 5e-5), true).unwrap();
+        assert!((reduced - 0.999_996_997_798).abs() < 1e-15, "{reduced}");
+        // Without the residuals, the whole tolerance: 0.999999 - (5e-5 + 5e-5 * 1).
+        let blind = lower_bound(1.0, 0.999_999, f64::NAN, 1e-10, (5e-5, 5e-5), true).unwrap();
+        assert!((blind - 0.999_899).abs() < 1e-15, "{blind}");
+        // Only the dual estimate: d = 2 with s = 2 gives 2 - (1e-9 + 1e-9 * 2).
+        let dual = lower_bound(f64::NAN, 2.0, 0.0, 0.0, (1e-9, 1e-9), false).unwrap();
+        assert!((dual - (2.0 - 3e-9)).abs() < 1e-15, "{dual}");
+        assert!(lower_bound(f64::NAN, f64::NAN, 0.0, 0.0, (1e-9, 1e-9), false).is_none());
     }
 
     #[test]

@@ -40,6 +40,10 @@ const NEAR: f64 = 0.05;
 /// Rounds of the local improvement (restriction, re-anchor, repeat).
 const ROUNDS: usize = 12;
 
+/// Below the incumbent's energy by this much (relative), a near-feasible relaxed point deep in
+/// the tree is worth a local improvement.
+const PROMISING: f64 = 1e-3;
+
 /// A decision found: every UAV's motion, the interval at its end positions, and the plan the
 /// model accepted there with its energy.
 #[derive(Debug, Clone)]
@@ -84,7 +88,8 @@ struct Violated {
     split: Split,
     /// Relative size of the violation.
     amount: f64,
-    /// Whether it involves a UAV with a link (and so the objective).
+    /// Whether splitting for it is likely to raise the bound (it involves the objective):
+    /// such violations are split first.
     active: bool,
 }
 
@@ -171,11 +176,18 @@ impl Search<'_> {
             tol: RELAX_TOL,
             time_limit_s: self.clock.remaining_s(),
         });
-        if matches!(
-            outcome,
-            Outcome::Solved { reduced: true, .. } | Outcome::Unknown
-        ) {
-            // Clarabel's reduced accuracy leaves a wide margin: a looser full accuracy often
+        let wide = match &outcome {
+            Outcome::Solved {
+                reduced: true,
+                value,
+                bound,
+                ..
+            } => value - bound > RETRY_TOL * value.abs().max(1.0),
+            Outcome::Unknown => true,
+            _ => false,
+        };
+        if wide {
+            // Clarabel's reduced accuracy can leave a wide margin: a looser full accuracy often
             // gives a closer bound.
             self.programs += 1;
             let retry = self.conic.solve(Accuracy {
@@ -191,15 +203,18 @@ impl Search<'_> {
                 outcome = retry;
             }
         }
-        let (x, bound) = match outcome {
+        let (x, bound, value) = match outcome {
             Outcome::Infeasible => return,
             Outcome::Unknown => {
                 self.unsolved_j = self.unsolved_j.min(node.bound_j);
                 return;
             }
-            Outcome::Solved { x, bound, .. } => (x, bound),
+            Outcome::Solved {
+                x, bound, value, ..
+            } => (x, bound, value),
         };
         let bound_j = self.set.energy(st, bound).max(node.bound_j);
+        let value_j = self.set.energy(st, value);
         if self.closes(bound_j) {
             self.pruned_j = self.pruned_j.min(bound_j);
             return;
@@ -210,7 +225,15 @@ impl Search<'_> {
         if worst <= MET {
             self.offer(node.structure, &ends);
         }
-        if self.best.is_none() || worst <= NEAR || node.depth == 0 {
+        // The local improvement only makes incumbents (pruning never relies on it): at the
+        // roots, without an incumbent, and from near-feasible points clearly below the
+        // incumbent. Deeper near-feasible points mostly lead back to the incumbent, and the
+        // restrictions would cost more than the relaxations themselves.
+        let promising = self
+            .best
+            .as_ref()
+            .is_some_and(|b| value_j < b.energy_j - PROMISING * b.energy_j.abs());
+        if self.best.is_none() || node.depth == 0 || (worst <= NEAR && promising) {
             self.improve(node.structure, &ends);
         }
         if self.closes(bound_j) {
@@ -301,10 +324,17 @@ impl Search<'_> {
                                 |s| s.mid(),
                             )
                         };
+                        // Splitting for r_safe raises the bound only when both UAVs have links and
+                        // no link joins them: a UAV without a link is not in the objective, and a
+                        // link i -> j already costs at least r_safe in the relaxation (its length
+                        // variable is at least r_safe), so a relaxed point with the two closer
+                        // costs what one r_safe apart would. The others are split last.
+                        let linked =
+                            usize::from(st.parent[i]) == j || usize::from(st.parent[j]) == i;
                         out.push(Violated {
                             split: Split::Pair(k, theta),
                             amount,
-                            active: st.active(i) || st.active(j),
+                            active: st.active(i) && st.active(j) && !linked,
                         });
                     }
                 }
