@@ -57,13 +57,27 @@ impl Sector {
     }
 }
 
-/// The four quarter sectors of the whole circle, the first starting at `theta` (rad).
-pub(crate) fn quarters(theta: f64) -> [Sector; 4] {
-    let w = 0.25 * TAU;
-    [0.0, 1.0, 2.0, 3.0].map(|k| Sector {
-        lo: theta + k * w,
-        width: w,
-    })
+/// Four sectors that cover the whole circle: one of width `width` (rad, in (0, pi)) centred on
+/// `theta` (rad), first, then the rest of the circle in three equal parts (each narrower than
+/// pi, so that every cone is convex).
+pub(crate) fn around(theta: f64, width: f64) -> [Sector; 4] {
+    let rest = (TAU - width) / 3.0;
+    let lo = theta - 0.5 * width;
+    [
+        Sector { lo, width },
+        Sector {
+            lo: lo + width,
+            width: rest,
+        },
+        Sector {
+            lo: lo + width + rest,
+            width: rest,
+        },
+        Sector {
+            lo: lo + width + 2.0 * rest,
+            width: rest,
+        },
+    ]
 }
 
 /// Least distance (m) from `c` to the annular sector {q + rho u(theta) : rho in [r, big_r],

@@ -40,6 +40,10 @@ const NEAR: f64 = 0.05;
 /// Rounds of the local improvement (restriction, re-anchor, repeat).
 const ROUNDS: usize = 12;
 
+/// The local improvement stops once a round lowers the energy by less than this (relative);
+/// Newton's method (`polish.rs`) settles the incumbent from there.
+const SETTLED: f64 = 1e-6;
+
 /// Below the incumbent's energy by this much (relative), a near-feasible relaxed point deep in
 /// the tree is worth a local improvement.
 const PROMISING: f64 = 1e-3;
@@ -419,7 +423,7 @@ impl Search<'_> {
             if self.best.as_ref().is_none_or(|b| energy < b.energy_j) {
                 self.offer(k, &anchor);
             }
-            if energy >= last - 1e-12 * last.abs() {
+            if energy >= last - SETTLED * last.abs() {
                 return;
             }
             last = energy;

@@ -4,8 +4,9 @@
 //! cover it together.
 
 use std::cmp::Ordering;
+use std::f64::consts::PI;
 
-use crate::motion::geometry::{quarters, Sector};
+use crate::motion::geometry::{around, Sector};
 use crate::motion::scene::MAX_N;
 
 /// Number of UAV pairs of the largest fleet.
@@ -13,6 +14,11 @@ pub(crate) const MAX_PAIRS: usize = MAX_N * (MAX_N - 1) / 2;
 
 /// Sectors narrower than this are not split, rad.
 const MIN_SECTOR_RAD: f64 = 1e-10;
+
+/// Width of the sector centred on the relaxed direction when a whole circle is split, rad: the
+/// optimum's direction is often near the relaxed one, and a narrow sector there has a close
+/// chord cut (r cos(pi / 8) = 0.92 r).
+const AROUND_RAD: f64 = 0.25 * PI;
 
 /// Distance intervals narrower than this, relative to their end, are not split.
 const MIN_INTERVAL: f64 = 1e-12;
@@ -51,8 +57,9 @@ impl Node {
 /// How a node is split.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Split {
-    /// UAV `.0`'s heading, at direction `.1` (rad): four quarters from it when the heading is
-    /// free, else two parts of its sector.
+    /// UAV `.0`'s heading, at direction `.1` (rad): a pi/4 sector centred on it and three
+    /// sectors for the rest of the circle when the heading is free, else two parts of its
+    /// sector.
     Heading(usize, f64),
     /// Pair `.0`'s direction at direction `.1` (rad), likewise.
     Pair(usize, f64),
@@ -61,11 +68,12 @@ pub(crate) enum Split {
 }
 
 /// The sectors that cover `sector` (the whole circle when `None`) split at direction `theta`:
-/// quarters from `theta` for the whole circle, else two parts at `theta` kept within the middle
+/// for the whole circle a pi/4 sector centred on `theta` and three equal sectors for the rest,
+/// else two parts at `theta` kept within the middle
 /// 80 % of the sector; `None` when the sector is too narrow to split.
 fn split_sector(sector: Option<Sector>, theta: f64) -> Option<Vec<Sector>> {
     match sector {
-        None => Some(quarters(theta).to_vec()),
+        None => Some(around(theta, AROUND_RAD).to_vec()),
         Some(s) if s.width < MIN_SECTOR_RAD => None,
         Some(s) => {
             let at = s.offset(theta).clamp(0.1 * s.width, 0.9 * s.width);
@@ -149,12 +157,23 @@ mod tests {
     #[test]
     fn splits_cover_the_parent() {
         let root = Node::root(0, 1.0);
-        // The free heading of UAV 1 splits into four quarters from 0.3 rad.
+        // The free heading of UAV 1 split at 0.3 rad: [0.3 - pi/8, 0.3 + pi/8] first, then the
+        // remaining 7 pi / 4 in three sectors of 7 pi / 12 each, end to end.
         let kids = children(&root, Split::Heading(1, 0.3)).unwrap();
         assert_eq!(kids.len(), 4);
         let total: f64 = kids.iter().map(|c| c.heading[1].unwrap().width).sum();
         assert!((total - TAU).abs() < 1e-12);
-        assert_eq!(kids[0].heading[1].unwrap().lo, 0.3);
+        let first = kids[0].heading[1].unwrap();
+        assert!((first.lo - (0.3 - PI / 8.0)).abs() < 1e-15);
+        assert!((first.width - PI / 4.0).abs() < 1e-15);
+        assert!(first.contains(0.3));
+        for pair in kids.windows(2) {
+            let (a, b) = (pair[0].heading[1].unwrap(), pair[1].heading[1].unwrap());
+            assert!((a.lo + a.width - b.lo).abs() < 1e-12);
+        }
+        assert!(kids[1..]
+            .iter()
+            .all(|c| (c.heading[1].unwrap().width - 7.0 * PI / 12.0).abs() < 1e-12));
         assert!(kids.iter().all(|c| c.depth == 1 && c.bound_j == 1.0));
         // A quarter from 0 split at 0.01 rad: at 10 % of its width instead, 0.157 rad.
         let q = kids[0].clone();

@@ -5,6 +5,7 @@
 
 use uavflow_model::REL_TOL;
 
+use crate::motion::bound::dist;
 use crate::motion::exact::conic::Conic;
 use crate::motion::exact::node::Node;
 use crate::motion::geometry::{unit, Region, Sector};
@@ -182,6 +183,22 @@ fn disk(c: &mut Conic, i: usize, centre: [f64; 2], radius: f64) {
     c.soc((&[], radius), &[(&x, -centre[0]), (&y, -centre[1])]);
 }
 
+/// Whether a distance of at most `span_m` is sure to keep a limit of `limit_m` (m) with room
+/// for rounding: a constraint the reach disks imply this way is left out of a program, which
+/// leaves its set of points as it is.
+fn implied(span_m: f64, limit_m: f64) -> bool {
+    span_m <= limit_m * (1.0 - 1e-9)
+}
+
+/// Adds |p_i - p_j| <= r_c (`comm`, m, scaled into the program) unless every pair of points the
+/// reach disks (radius `r_max`, m) allow keeps it.
+fn comm_disk(set: &Setting, c: &mut Conic, i: usize, j: usize, r_max: f64, comm: f64) {
+    let scene = &set.scene;
+    if !implied(dist(scene.q[i], scene.q[j]) + 2.0 * r_max, comm) {
+        pair_disk(c, i, j, comm / set.frame.unit);
+    }
+}
+
 /// Adds |y_i - y_j| <= radius (scaled).
 fn pair_disk(c: &mut Conic, i: usize, j: usize, radius: f64) {
     let (x, y) = (diff(i, Some(j), 0), diff(i, Some(j), 1));
@@ -332,7 +349,7 @@ pub(crate) fn relaxation(
     let mut sdist = [[0.0; 2]; MAX_N];
     for k in 0..n {
         if st.senses(k) {
-            let far = crate::motion::bound::dist(scene.q[k], scene.t()) + lim.r_max;
+            let far = dist(scene.q[k], scene.t()) + lim.r_max;
             let hi = node.sdist[k][1]
                 .min(rho[k].min(lim.sensing))
                 .min(far)
@@ -358,13 +375,16 @@ pub(crate) fn relaxation(
         if let Some(s) = &node.heading[i] {
             sector_cuts(c, i, From::Point(q), s, lim.r_min / u);
         }
-        if st.senses(i) {
+        // With two or more sensors and kappa > 0 the distance variable below keeps
+        // |p_i - t| <= s_i <= hi = rad already; else the reach disk may imply the disk.
+        let by_sdist = count >= 2 && scene.info.kappa > 0.0;
+        if st.senses(i) && !by_sdist && !implied(dist(scene.q[i], scene.t()) + lim.r_max, rad) {
             disk(c, i, t, rad / u);
         }
     }
     for i in 0..n {
         for j in i + 1..n {
-            pair_disk(c, i, j, lim.comm / u);
+            comm_disk(set, c, i, j, lim.r_max, lim.comm);
             if let Some(s) = &node.pair[scene.pair_index(i, j)] {
                 sector_cuts(c, j, From::Uav(i), s, lim.safety / u);
             }
@@ -505,12 +525,14 @@ pub(crate) fn restriction(
                 // One sensor: (infocon) is the disk ln max(d, 1) <= Lambda.
                 radius = radius.min(budget.exp() * (1.0 - 1e-12));
             }
-            disk(c, i, t, radius / u);
+            if !implied(dist(scene.q[i], scene.t()) + lim.r_max, radius) {
+                disk(c, i, t, radius / u);
+            }
         }
     }
     for i in 0..n {
         for j in i + 1..n {
-            pair_disk(c, i, j, lim.comm / u);
+            comm_disk(set, c, i, j, lim.r_max, lim.comm);
             if lim.safety > 0.0 {
                 let dir = direction(anchor, &scene.q, j, From::Uav(i));
                 half_plane(c, j, From::Uav(i), dir, lim.safety / u);
@@ -541,7 +563,7 @@ pub(crate) fn restriction(
             let (x, y) = (diff(k, None, 0), diff(k, None, 1));
             c.soc((&[(s, 1.0)], 0.0), &[(&x, -t[0]), (&y, -t[1])]);
             c.ge0((&[(s, 1.0)], -1.0 / u));
-            let a = crate::motion::bound::dist(at, scene.t()).max(1.0);
+            let a = dist(at, scene.t()).max(1.0);
             terms[len] = (s, u / a);
             len += 1;
             rhs -= a.ln() - 1.0;
@@ -588,4 +610,22 @@ fn direction(anchor: &[[f64; 2]], q: &[[f64; 2]], a: usize, from: From) -> [f64;
         }
     }
     [1.0, 0.0]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn implied_limits_leave_room_for_rounding() {
+        // Two UAVs 400 m apart that fly at most 30 m each end at most 460 m apart: within
+        // r_c = 500 m, so the pair's disk is left out.
+        assert!(implied(400.0 + 2.0 * 30.0, 500.0));
+        // 480 m apart they may end 540 m apart: the disk stays.
+        assert!(!implied(480.0 + 2.0 * 30.0, 500.0));
+        // Exactly at the limit, or within its 1e-9 (5e-7 m of 500 m), the disk stays too.
+        assert!(!implied(500.0, 500.0));
+        assert!(!implied(500.0 - 4e-7, 500.0));
+        assert!(implied(500.0 - 6e-7, 500.0));
+    }
 }
