@@ -55,12 +55,14 @@
 //!   structure and a part of the continuous decisions (a sector of headings per UAV, a sector
 //!   of directions per pair, an interval of distances to the target per sensor). Its
 //!   relaxation (`program.rs`, solved by Clarabel in `conic.rs` with a bound that allows for
-//!   Clarabel's tolerance) keeps the convex constraints (reach h v_max, r_c, r_s, batteries) and
-//!   replaces the nonconvex ones by valid cuts: within a heading sector of width at most pi the
+//!   the duality gap and residuals Clarabel reports) keeps the convex constraints (reach
+//!   h v_max, r_c, r_s, batteries; those the reach disks imply are left out) and replaces the nonconvex ones by valid cuts: within a heading sector of width at most pi the
 //!   chord through the ends of the inner arc for v_min, within a direction sector the half-plane
 //!   u . (p_i - p_j) >= r_safe cos(D / 2) for r_safe, and on a distance interval the secant of
 //!   the concave log for (infocon). A relaxed point that breaks a nonconvex constraint splits
-//!   the node on it; sectors and intervals shrink towards the true set. Violations that can
+//!   the node on it (a free heading or direction into a pi/4 sector centred on the relaxed
+//!   direction and three for the rest of the circle, a sector or interval into two parts);
+//!   sectors and intervals shrink towards the true set. Violations that can
 //!   raise the bound are split first: r_safe between two UAVs that both have links and no link
 //!   joining them (a link's length variable is already at least r_safe, and a UAV without a
 //!   link is not in the objective), v_min of a UAV with a link, and (infocon).
@@ -74,9 +76,13 @@
 //!   energy) and checked by the model.
 //! - `optimal` when the queue's least bound meets the best energy within the options' gaps
 //!   (the search is complete), otherwise `feasible` with that bound; a complete search without
-//!   any feasible decision proves the interval `infeasible`. On the paper's default
-//!   tracking mission (3 UAVs, B = 7 kbit/s) every interval is proven optimal, median 0.5 ms,
-//!   worst 1.0 ms per interval (release build, `uavflow simulate tracking`).
+//!   any feasible decision proves the interval `infeasible`. On the paper's tracking mission
+//!   (3 UAVs, 60 intervals, seed 0; release build, one thread) every interval is proven
+//!   optimal; median and worst time per interval: 0.5 ms and 4.6 ms at B = 7 kbit/s under ln
+//!   (the default mission, 0.05 s in all), 7 ms and 32 ms under log10; 3 ms and 11 ms at
+//!   B = 20 kbit/s under ln, 4 ms and 20 ms under log10, where relaying is possible. On seeded
+//!   intervals (`uavflow_testkit::seeded_motion_problem`, B = 7 and 20 kbit/s, both
+//!   readings) 3 UAVs take at most 6 ms and 5 UAVs at most 30 ms.
 //!
 //! The time limit and the stop flag of the options are looked at before every subproblem, and
 //! each subproblem gets the time left. `nodes` in the statistics counts the fixed-position
