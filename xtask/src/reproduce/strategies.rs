@@ -142,9 +142,15 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
             s.energy_j,
             d,
             share,
-            s.lifetime.first_depleted.map_or(String::new(), |k| k.to_string()),
-            s.lifetime.half_depleted.map_or(String::new(), |k| k.to_string()),
-            s.lifetime.last_depleted.map_or(String::new(), |k| k.to_string()),
+            s.lifetime
+                .first_depleted
+                .map_or(String::new(), |k| k.to_string()),
+            s.lifetime
+                .half_depleted
+                .map_or(String::new(), |k| k.to_string()),
+            s.lifetime
+                .last_depleted
+                .map_or(String::new(), |k| k.to_string()),
         ));
         let name = format!("strategies.{}.{}", case.mission(), case.strategy().name());
         match case {

@@ -10,7 +10,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use uavflow_sim::figures::{aggregator_timeline_svg, normalised_energy_svg};
+use uavflow_sim::figures::{aggregator_timeline_svg, normalised_energy_svg, ratio_per_cycle_svg};
 use uavflow_sim::record::{UavRow, RULE};
 use uavflow_sim::{Outcome, RunOptions, Runner, StopReason, TraceRow};
 use uavflow_solvers::Backend;
@@ -401,19 +401,24 @@ fn figures(out_dir: &Path, flown: &[Flown]) -> Result<()> {
             .iter()
             .filter(move |f| f.strategy == Strategy::Optimal && f.information == i)
     };
-    let mut csv =
-        String::from("information,bandwidth_bps,interval,energy_j,baseline_j,normalised\n");
+    let mut csv = String::from(
+        "information,bandwidth_bps,interval,energy_j,baseline_j,normalised,baseline_b_j\n",
+    );
     for f in flown.iter().filter(|f| f.strategy == Strategy::Optimal) {
         for r in f.rows() {
             let _ = writeln!(
                 csv,
-                "{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{}",
                 f.information.name(),
                 f.b_kbps * 1e3,
                 r.interval,
                 r.energy_j,
                 r.baseline_j,
-                r.normalised
+                r.normalised,
+                r.mission
+                    .get("baseline_b_j")
+                    .and_then(|v| v.as_f64())
+                    .unwrap_or(f64::NAN)
             );
         }
     }
@@ -431,6 +436,38 @@ fn figures(out_dir: &Path, flown: &[Flown]) -> Result<()> {
             .with_context(|| format!("drawing {}", path.display()))?;
         println!("wrote {} ({} reading)", path.display(), information.name());
     }
+    // The same figure against baseline (b), the plan's own sensors straight to the base: what
+    // relaying and aggregation save, without the part that comes from choosing fewer sensors.
+    let against_b: Vec<(String, Vec<(usize, f64)>)> = optimised(Information::Ln)
+        .map(|f| {
+            let points = f
+                .rows()
+                .iter()
+                .map(|r| {
+                    let b = r
+                        .mission
+                        .get("baseline_b_j")
+                        .and_then(|v| v.as_f64())
+                        .unwrap_or(f64::NAN);
+                    (r.interval, r.energy_j / b)
+                })
+                .collect();
+            (label(f), points)
+        })
+        .collect();
+    let series: Vec<(&str, Vec<(usize, f64)>)> = against_b
+        .iter()
+        .map(|(l, p)| (l.as_str(), p.clone()))
+        .collect();
+    let path = dir.join("tracking_engobj_b.svg");
+    ratio_per_cycle_svg(
+        &path,
+        "Total energy per decision cycle against baseline (b), the plan's sensors direct",
+        "energy / baseline (b)",
+        &series,
+    )
+    .with_context(|| format!("drawing {}", path.display()))?;
+    println!("wrote {} (ln reading, baseline (b))", path.display());
     let mut csv = String::from("information,bandwidth_bps,interval,uav,aggregator,relay,sensor\n");
     for (b_kbps, information, file) in AGGASSGN {
         let Some(agg) = optimised(information).find(|f| f.b_kbps == b_kbps) else {

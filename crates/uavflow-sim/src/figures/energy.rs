@@ -21,26 +21,47 @@ const COLOURS: [RGBColor; 6] = [
 
 /// Writes energy / baseline per decision cycle k for each `(label, rows)` run to `path` (SVG).
 pub fn normalised_energy_svg(path: &Path, runs: &[(&str, &[TraceRow])]) -> Result<(), SimError> {
+    let series: Vec<(&str, Vec<(usize, f64)>)> = runs
+        .iter()
+        .map(|(label, rows)| {
+            let points = rows.iter().map(|r| (r.interval, r.normalised)).collect();
+            (*label, points)
+        })
+        .collect();
+    ratio_per_cycle_svg(
+        path,
+        "Normalised total energy per decision cycle (1 = baseline)",
+        "energy / baseline",
+        &series,
+    )
+}
+
+/// Writes a ratio per decision cycle k (one `(label, [(k, ratio)])` line per run, a dashed line
+/// at 1) to `path` (SVG), with `caption` and the y axis named `y_desc`; non-finite ratios are
+/// left out.
+pub fn ratio_per_cycle_svg(
+    path: &Path,
+    caption: &str,
+    y_desc: &str,
+    runs: &[(&str, Vec<(usize, f64)>)],
+) -> Result<(), SimError> {
     let err = drawing(path);
     let cycles = runs
         .iter()
-        .map(|(_, rows)| rows.len())
+        .flat_map(|(_, points)| points.iter().map(|&(k, _)| k + 1))
         .max()
         .unwrap_or(0)
         .max(1);
     let top = runs
         .iter()
-        .flat_map(|(_, rows)| rows.iter().map(|r| r.normalised))
+        .flat_map(|(_, points)| points.iter().map(|&(_, v)| v))
         .filter(|v| v.is_finite())
         .fold(1.0f64, f64::max)
         * 1.05;
     let root = SVGBackend::new(path, (900, 480)).into_drawing_area();
     root.fill(&WHITE).map_err(&err)?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Normalised total energy per decision cycle (1 = baseline)",
-            ("sans-serif", 18),
-        )
+        .caption(caption, ("sans-serif", 18))
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(55)
@@ -49,7 +70,7 @@ pub fn normalised_energy_svg(path: &Path, runs: &[(&str, &[TraceRow])]) -> Resul
     chart
         .configure_mesh()
         .x_desc("decision cycle k (h each)")
-        .y_desc("energy / baseline")
+        .y_desc(y_desc)
         .draw()
         .map_err(&err)?;
     chart
@@ -60,13 +81,14 @@ pub fn normalised_energy_svg(path: &Path, runs: &[(&str, &[TraceRow])]) -> Resul
             BLACK.stroke_width(1),
         ))
         .map_err(&err)?;
-    for (k, (label, rows)) in runs.iter().enumerate() {
+    for (k, (label, points)) in runs.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
         chart
             .draw_series(LineSeries::new(
-                rows.iter()
-                    .filter(|r| r.normalised.is_finite())
-                    .map(|r| (r.interval as f64, r.normalised)),
+                points
+                    .iter()
+                    .filter(|(_, v)| v.is_finite())
+                    .map(|&(k, v)| (k as f64, v)),
                 colour.stroke_width(2),
             ))
             .map_err(&err)?

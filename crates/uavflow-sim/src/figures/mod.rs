@@ -7,7 +7,7 @@ mod timeline;
 
 use std::path::Path;
 
-pub use energy::normalised_energy_svg;
+pub use energy::{normalised_energy_svg, ratio_per_cycle_svg};
 pub use timeline::aggregator_timeline_svg;
 
 use crate::error::SimError;
