@@ -5,6 +5,7 @@
 mod exit;
 mod export;
 mod input;
+mod replay;
 mod simulate;
 mod solve;
 mod text;
@@ -36,6 +37,9 @@ enum Command {
     /// Fly a whole mission, one decision interval at a time, and write its trace (CSV, JSON
     /// Lines), summary and figures; Ctrl-C stops it after the interval in progress.
     Simulate(simulate::SimulateArgs),
+    /// Solve the recorded intervals of a run again (from the snapshot files its `--snapshots`
+    /// wrote) and report where the answers differ from the trace.
+    Replay(replay::ReplayArgs),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +48,7 @@ fn main() -> ExitCode {
         Command::Solve(args) => solve::run(&args),
         Command::Export(args) => export::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Replay(args) => replay::run(&args),
     };
     match result {
         Ok(code) => code.into(),

@@ -79,7 +79,7 @@ pub(crate) fn parse_backend(name: &str) -> Result<Backend, String> {
 }
 
 /// Parses `--time-limit`: a finite, positive number of seconds that a [`Duration`] can hold.
-fn parse_time_limit(text: &str) -> Result<f64, String> {
+pub(crate) fn parse_time_limit(text: &str) -> Result<f64, String> {
     let seconds: f64 = text.trim().parse().map_err(|_| {
         format!("`{text}` is not a number of seconds (write, for example, 0.5 or 10)")
     })?;
