@@ -4,9 +4,12 @@
 //! compiled backend, in `Backend::ALL` order, that proves an optimum or infeasibility.
 
 use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use proptest::test_runner::TestRunner;
 use uavflow::model::{evaluate, Problem};
+use uavflow::model::{BandwidthScope, Snapshot};
 use uavflow::solvers::{Backend, Solution, SolveError, SolveOptions, Status};
-use uavflow_testkit::{arb_problem, Size};
+use uavflow_testkit::{arb_problem, arb_shared_problem, Size};
 
 fn run(backend: Backend, problem: &Problem) -> Option<Solution> {
     match backend
@@ -78,4 +81,101 @@ proptest! {
     fn backends_agree_five_uavs_three_types(problem in arb_problem(Size { max_uavs: 5, max_types: 3 })) {
         compare(&problem)?;
     }
+
+    /// The shared channel, up to 5 UAVs with one type (fixed sensors or sensor choice).
+    #[test]
+    fn backends_agree_shared_one_type(
+        problem in arb_shared_problem(Size { max_uavs: 5, max_types: 1 })
+    ) {
+        compare(&problem)?;
+    }
+
+    /// The shared channel just below what the unlimited optimum sends, up to 5 UAVs with one
+    /// type: the channel binds (or makes the interval infeasible) on every draw.
+    #[test]
+    fn backends_agree_shared_binding_one_type(
+        problem in binding_shared(Size { max_uavs: 5, max_types: 1 })
+    ) {
+        compare(&problem)?;
+    }
+
+    /// The same with up to 4 UAVs and up to 3 types.
+    #[test]
+    fn backends_agree_shared_binding_several_types(
+        problem in binding_shared(Size { max_uavs: 4, max_types: 3 })
+    ) {
+        compare(&problem)?;
+    }
+
+    /// The shared channel, up to 4 UAVs with up to 3 types (the channel couples every type).
+    #[test]
+    fn backends_agree_shared_several_types(
+        problem in arb_shared_problem(Size { max_uavs: 4, max_types: 3 })
+    ) {
+        compare(&problem)?;
+    }
+}
+
+/// Random problems under the shared scope with B h between what the optimum without a
+/// bandwidth limit sends (found by `enumerate`) and halfway down to a lower bound on what any
+/// plan sends (`least_channel_bits`), so that the channel binds.
+fn binding_shared(size: Size) -> impl Strategy<Value = Problem> {
+    (arb_problem(size), 0.0..0.5f64).prop_map(|(p, factor)| {
+        let free = unlimited(&p);
+        let sent = run(Backend::Enumerate, &free)
+            .and_then(|s| s.plan().map(|plan| plan.evaluation().channel_bits))
+            .unwrap_or(p.radio().capacity_bits());
+        let least = uavflow::model::least_channel_bits(&p);
+        let mut s = Snapshot::from_problem(&p);
+        s.radio.bandwidth_scope = BandwidthScope::Shared;
+        let bits = sent - factor * (sent - least.min(sent));
+        s.radio.bandwidth_bps = bits.max(1.0) / s.radio.interval_s;
+        s.into_problem().unwrap()
+    })
+}
+
+/// The same problem without a bandwidth limit (the per-UAV scope with B h far above any load).
+fn unlimited(problem: &Problem) -> Problem {
+    let mut s = Snapshot::from_problem(problem);
+    s.radio.bandwidth_scope = BandwidthScope::PerUav;
+    s.radio.bandwidth_bps = 1e15;
+    s.into_problem().unwrap()
+}
+
+/// The binding generator makes the channel bind: on a good part of their draws the
+/// reference's answer differs from the answer without a bandwidth limit (infeasible, or on some
+/// draws a higher optimum), so the parity tests above cover binding channels.
+#[test]
+fn the_shared_generator_binds_the_channel() {
+    let mut runner = TestRunner::deterministic();
+    let size = Size {
+        max_uavs: 4,
+        max_types: 2,
+    };
+    let strategy = binding_shared(size);
+    let (mut binding, mut total, mut infeasible) = (0, 0, 0);
+    for _ in 0..60 {
+        let problem = strategy.new_tree(&mut runner).unwrap().current();
+        let (Some(shared), Some(loose)) = (
+            run(Backend::Enumerate, &problem),
+            run(Backend::Enumerate, &unlimited(&problem)),
+        ) else {
+            continue;
+        };
+        total += 1;
+        let changed = match (shared.energy_j(), loose.energy_j()) {
+            (Some(a), Some(b)) => a > b * (1.0 + 1e-9),
+            (None, Some(_)) => {
+                infeasible += 1;
+                true
+            }
+            _ => false,
+        };
+        binding += usize::from(changed);
+    }
+    assert!(total >= 50, "{total} draws solved");
+    assert!(
+        binding * 3 >= total && binding - infeasible >= 3,
+        "the channel binds on {binding} of {total} draws, {infeasible} of them infeasible"
+    );
 }

@@ -129,6 +129,39 @@ fn infeasible_snapshot_exits_1_with_a_reason_naming_the_uav() {
     assert!(text.contains("reason:") && text.contains("UAV 1"), "{text}");
 }
 
+/// `valid/shared_channel.json` is the hand-worked case of `tests/shared_channel_by_hand.rs`:
+/// two sensors 400 m out, a relay halfway to each, B h = 3000 bit on one shared channel. Both
+/// relayed would send 4000 bit, so one sensor is relayed (8.275 mJ) and one sends straight to
+/// the base (16.095 mJ): 24.370 mJ, 3000 bit on the channel.
+#[test]
+fn shared_channel_snapshot_solves_with_one_relay() {
+    let json = solve_json(&snapshots().join("valid/shared_channel.json"), 0);
+    assert_eq!(json["status"], "optimal", "{json}");
+    let energy = json["energy_j"].as_f64().expect("an energy");
+    assert!((energy - 24.370e-3).abs() < 1e-12, "{json}");
+    let sent: f64 = json["links"]
+        .as_array()
+        .expect("links")
+        .iter()
+        .map(|l| l["packets"].as_f64().unwrap() * 1000.0)
+        .sum();
+    assert!((sent - 3000.0).abs() < 1e-9, "{json}");
+}
+
+/// The same fleet with B h = 1500 bit: the two sensors alone must send 2000 bit.
+#[test]
+fn shared_channel_too_small_exits_1_naming_the_channel() {
+    let path = snapshots().join("infeasible/shared_channel_too_small.json");
+    let json = solve_json(&path, 1);
+    assert_eq!(json["status"], "infeasible", "{json}");
+    let reason = json["reason"].as_str().expect("a reason");
+    assert!(
+        reason.contains("the fleet's own data needs 2000 bit")
+            && reason.contains("the channel carries B h = 1500 bit"),
+        "{reason}"
+    );
+}
+
 /// Every contract field, and energies that add up, in one JSON answer with a plan.
 fn check_contract_shape(json: &Value, n: usize) {
     for field in [

@@ -5,7 +5,8 @@
 //! data), s_i sensor choice (tracking only), and the delivery variables. Row names start with
 //! the paper's label: `c1`, `c2`, `c3`, `c7` (link-flow coupling, including the structural
 //! "a link exists iff its UAV holds data" rows `c7own`, `c7fwd`, `c7hold`), `ai1`/`ai2`, `agg1`-`agg3`
-//! (the product w = a T), `eq3a` ((3a); LP names cannot start with a digit), `bw`, `eupdate`, `infocon`, and `deliv` (no cycles).
+//! (the product w = a T), `eq3a` ((3a); LP names cannot start with a digit), `bw` (or one row `bwshared` for the
+//! shared bandwidth scope), `eupdate`, `infocon`, and `deliv` (no cycles).
 
 use uavflow_model::{Node, Problem, Sensing};
 
@@ -376,7 +377,22 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
     }
 
     // (bw) per UAV: packets sent plus received from UAVs <= B h / L; (eupdate) E_i <= e_i.
+    // With the shared scope one row `bwshared` replaces the per-UAV rows: every packet sent
+    // over any link by any UAV counts once, and their sum <= B h / L (it implies each UAV's
+    // row, whose terms are some of its terms).
     let k_packets = radio.capacity_bits() / l;
+    let shared = radio.shared_channel();
+    if shared {
+        let mut sent = Vec::new();
+        for z in 0..m {
+            for i in 0..n {
+                for j in (0..=n).filter(|&j| j != i) {
+                    sent.push((lam(i, j, z), 1.0));
+                }
+            }
+        }
+        milp.add_le("bwshared".to_string(), sent, k_packets);
+    }
     for i in 0..n {
         let mut load = Vec::new();
         let mut energy = Vec::new();
@@ -397,7 +413,9 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
                 radio.sense_j_per_bit * l * problem.data_types()[z].sensing_rate,
             );
         }
-        milp.add_le(format!("bw_u{i}"), load, k_packets);
+        if !shared {
+            milp.add_le(format!("bw_u{i}"), load, k_packets);
+        }
         if let Some(battery) = problem.uavs()[i].battery_j {
             milp.add_le(format!("eupdate_u{i}"), energy, battery - constant);
         }

@@ -2,7 +2,7 @@
 //! mapping constants as per-field defaults.
 
 use serde::{Deserialize, Serialize};
-use uavflow_model::Radio;
+use uavflow_model::{BandwidthScope, Radio};
 
 /// The paper's mapping radio: L = 1280 x 720 bit, B = 10 Mbit/s, h = 5 s, eps_s = 50 nJ/bit,
 /// eps_p = 10 nJ/bit, eps_r = 135 nJ/bit, eps_t = 45 nJ/bit, eps_rf = 0.1 nJ/bit/m^2, beta = 2.
@@ -16,6 +16,7 @@ pub const PAPER_RADIO: Radio = Radio {
     transmit_j_per_bit: 45e-9,
     amplifier_j_per_bit_m_beta: 0.1e-9,
     path_loss_exponent: 2.0,
+    bandwidth_scope: BandwidthScope::PerUav,
 };
 
 /// The radio and energy constants as a configuration section: the fields of
@@ -42,6 +43,9 @@ pub struct RadioConfig {
     pub amplifier_j_per_bit_m_beta: f64,
     /// Path-loss exponent beta (paper 2).
     pub path_loss_exponent: f64,
+    /// What B h limits: `per_uav` (paper, each UAV's bits sent plus received) or `shared` (the
+    /// bits the whole fleet sends over one channel).
+    pub bandwidth_scope: BandwidthScope,
 }
 
 impl Default for RadioConfig {
@@ -62,6 +66,7 @@ impl From<Radio> for RadioConfig {
             transmit_j_per_bit: r.transmit_j_per_bit,
             amplifier_j_per_bit_m_beta: r.amplifier_j_per_bit_m_beta,
             path_loss_exponent: r.path_loss_exponent,
+            bandwidth_scope: r.bandwidth_scope,
         }
     }
 }
@@ -78,6 +83,7 @@ impl From<RadioConfig> for Radio {
             transmit_j_per_bit: r.transmit_j_per_bit,
             amplifier_j_per_bit_m_beta: r.amplifier_j_per_bit_m_beta,
             path_loss_exponent: r.path_loss_exponent,
+            bandwidth_scope: r.bandwidth_scope,
         }
     }
 }

@@ -43,6 +43,10 @@ transmit_j_per_bit = {et}
 amplifier_j_per_bit_m_beta = {erf}
 # Path-loss exponent beta [{paper_beta}].
 path_loss_exponent = {beta}
+# What B h limits in (bw), bit per interval: "per_uav" [the paper: each UAV's bits sent plus
+# bits received from UAVs] or "shared" [one channel for the fleet: every bit any UAV sends, to a
+# UAV or to the base, counts once].
+bandwidth_scope = "{scope}"
 "#,
         packet = packet_note.map_or_else(|| plain(paper.packet_bits), str::to_string),
         bandwidth = bandwidth_note.map_or_else(
@@ -65,6 +69,7 @@ path_loss_exponent = {beta}
         et = f(radio.transmit_j_per_bit),
         erf = f(radio.amplifier_j_per_bit_m_beta),
         beta = f(radio.path_loss_exponent),
+        scope = radio.bandwidth_scope,
     )
 }
 

@@ -48,6 +48,9 @@ pub enum Constraint {
     FlowConservation,
     /// Bits sent plus received per UAV at most B h (bw).
     Bandwidth,
+    /// Bits sent by the whole fleet over its one shared channel at most B h (the `shared`
+    /// bandwidth scope of (bw)).
+    SharedBandwidth,
     /// Remaining energy e_i - E_i at least zero (eupdate).
     Battery,
     /// Every sensed packet reaches the base station (the project's fix of defect 1; no cycles).
@@ -76,6 +79,7 @@ impl Constraint {
             Constraint::Ai => "(ai)",
             Constraint::FlowConservation => "(3a)",
             Constraint::Bandwidth => "(bw)",
+            Constraint::SharedBandwidth => "(bw-shared)",
             Constraint::Battery => "(eupdate)",
             Constraint::Delivery => "(delivery)",
             Constraint::Dynamics => "(uavdyn)",
@@ -140,6 +144,9 @@ pub struct Evaluation {
     pub uavs: Vec<UavEnergy>,
     /// Total energy sum_i E_i, J.
     pub energy_j: f64,
+    /// Bits sent over every link by every UAV, sum_i sum_z sum_j L lambda_ijz (bit): the left
+    /// side of (bw) with the shared bandwidth scope.
+    pub channel_bits: f64,
     /// Every violated constraint; empty for a feasible plan.
     pub violations: Vec<Violation>,
 }
@@ -163,7 +170,7 @@ fn list(types: &[usize]) -> String {
 
 /// Checks `plan` against `problem`: recomputes every flow from the links alone, compares it
 /// with the flows the plan claims, and verifies (sensorAss)/(srange)/(infocon), (c1)-(c4),
-/// (c7), (ai), (3a), (bw), the battery limit and (unless `options` says otherwise) delivery.
+/// (c7), (ai), (3a), (bw) (per UAV, or (bw-shared) for the fleet's channel), the battery limit and (unless `options` says otherwise) delivery.
 pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> Evaluation {
     let (n, m) = (problem.n(), problem.m());
     let mut violations = Vec::new();
@@ -229,6 +236,7 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
         return Evaluation {
             uavs: vec![UavEnergy::default(); n],
             energy_j: 0.0,
+            channel_bits: 0.0,
             violations,
         };
     }
@@ -336,6 +344,7 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
     let routing = plan.routing(n, m);
     let radio = problem.radio();
     let mut uavs = vec![UavEnergy::default(); n];
+    let mut channel_bits = 0.0;
     let mut sensed = vec![false; n];
     for z in 0..m {
         let dt = problem.data_types()[z];
@@ -431,6 +440,7 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
                             format!("sends {out:.6} packets, above |G_z| lambda_bar_z = {cap}"),
                         );
                     }
+                    channel_bits += radio.packet_bits * out;
                     uavs[i].add_type(
                         radio,
                         own,
@@ -500,8 +510,22 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
     }
 
     let capacity = radio.capacity_bits();
+    let shared = radio.shared_channel();
+    if shared && exceeds(channel_bits, capacity) {
+        v(
+            Constraint::SharedBandwidth,
+            None,
+            None,
+            channel_bits - capacity,
+            "bit",
+            format!(
+                "the fleet sends {channel_bits:.0} bit over its shared channel, B*h = \
+                 {capacity:.0} bit"
+            ),
+        );
+    }
     for (i, e) in uavs.iter().enumerate() {
-        if exceeds(e.load_bits, capacity) {
+        if !shared && exceeds(e.load_bits, capacity) {
             v(
                 Constraint::Bandwidth,
                 Some(i),
@@ -534,6 +558,7 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
     Evaluation {
         uavs,
         energy_j,
+        channel_bits,
         violations,
     }
 }

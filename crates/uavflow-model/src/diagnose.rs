@@ -18,6 +18,30 @@ fn least_own_outflow(problem: &Problem, i: usize, z: usize) -> f64 {
     }
 }
 
+/// The fewest bits the fleet sends per interval in every plan with fixed sensors (each sensor's
+/// least own outflow, see [`infeasibility_reason`]), bit; 0 in sensor choice. A lower bound on
+/// the left side of the shared (bw).
+pub fn least_channel_bits(problem: &Problem) -> f64 {
+    let l = problem.radio().packet_bits;
+    match problem.sensing() {
+        Sensing::Choice(_) => 0.0,
+        Sensing::Fixed(fixed) => fixed
+            .iter()
+            .enumerate()
+            .flat_map(|(i, types)| types.iter().map(move |&z| (i, z)))
+            .map(|(i, z)| least_own_outflow(problem, i, z) * l)
+            .sum(),
+    }
+}
+
+/// The reason of a fleet whose own data does not fit its shared channel.
+fn shared_reason(bits: f64, capacity: f64) -> String {
+    format!(
+        "(bw-shared): the fleet's own data needs {bits:.0} bit per interval, the channel \
+         carries B h = {capacity:.0} bit"
+    )
+}
+
 /// A reason why no plan can exist, if a sound necessary condition fails; `None` says nothing
 /// about feasibility. Limits are compared with the checker's tolerance, so a plan the checker
 /// accepts is never declared impossible here.
@@ -34,6 +58,16 @@ pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
                 .filter(|(g, &e)| e && **g > 0.0)
                 .map(|(g, _)| g)
                 .sum();
+            if radio.shared_channel() {
+                // Some eligible UAV senses and sends at least its least own outflow.
+                let bits = (0..problem.n())
+                    .filter(|&i| c.eligible[i])
+                    .map(|i| least_own_outflow(problem, i, 0) * l)
+                    .fold(f64::INFINITY, f64::min);
+                if bits.is_finite() && exceeds(bits, capacity) {
+                    return Some(shared_reason(bits, capacity));
+                }
+            }
             if exceeds(c.min_info, best) {
                 return Some(format!(
                     "(infocon): even with every eligible UAV sensing with positive gain, the \
@@ -44,6 +78,14 @@ pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
             None
         }
         Sensing::Fixed(fixed) => {
+            if radio.shared_channel() {
+                // Every sensor's own data leaves it on its own link of that type, so the
+                // fleet sends at least the sum of the sensors' least own outflows.
+                let bits = least_channel_bits(problem);
+                if exceeds(bits, capacity) {
+                    return Some(shared_reason(bits, capacity));
+                }
+            }
             for (i, types) in fixed.iter().enumerate() {
                 let mut bits = 0.0;
                 let mut energy = 0.0;
@@ -60,7 +102,7 @@ pub fn infeasibility_reason(problem: &Problem) -> Option<String> {
                     energy += radio.sense_j_per_bit * l * problem.data_types()[z].sensing_rate
                         + cheapest_tx * l * out;
                 }
-                if exceeds(bits, capacity) {
+                if !radio.shared_channel() && exceeds(bits, capacity) {
                     return Some(format!(
                         "(bw): UAV {i} cannot fit its own data into the bandwidth: it must send at \
                          least {bits:.0} bit per interval, B*h = {capacity:.0} bit"

@@ -4,7 +4,7 @@
 //! A [`Problem`] is one validated interval (usually parsed from a [`Snapshot`] file). A [`Plan`]
 //! is a solver's answer; [`evaluate`] recomputes every flow from the plan's links alone, the
 //! energy of every UAV (sensing, processing (o3), receiving (o4), transmitting (o5)), and checks
-//! (sensorAss) or (srange)/(infocon), (c1)-(c4), (c7), (ai), (3a), (bw), the battery (eupdate)
+//! (sensorAss) or (srange)/(infocon), (c1)-(c4), (c7), (ai), (3a), (bw) (per UAV, or for the fleet's shared channel), the battery (eupdate)
 //! and delivery: every sensed packet must reach the base station (no cycles). See
 //! `docs/model.md` for the formulation equation by equation.
 //!
@@ -52,7 +52,7 @@ pub use check::{
     evaluate, evaluate_with, CheckOptions, Constraint, DeliveryRule, Evaluation, Violation, REL_TOL,
 };
 pub use decision::evaluate_decision;
-pub use diagnose::infeasibility_reason;
+pub use diagnose::{infeasibility_reason, least_channel_bits};
 pub use energy::{PacketEnergy, UavEnergy};
 pub use error::SnapshotError;
 pub use flow::TypeFlows;
@@ -60,6 +60,6 @@ pub use motion::{
     Decision, InfoBase, Interval, Motion, MotionLimits, MotionProblem, Target, INFO_CLIP_M,
 };
 pub use plan::{Link, Plan, Roles, Routing};
-pub use radio::Radio;
+pub use radio::{BandwidthScope, Radio};
 pub use scenario::{DataType, Node, Problem, Sensing, SensorChoice, Uav};
 pub use snapshot::{DataTypeSpec, MotionSpec, SensorChoiceSpec, Snapshot, TargetSpec, UavSpec};

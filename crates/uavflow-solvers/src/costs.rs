@@ -37,6 +37,9 @@ pub(crate) struct Costs {
     pub capacity_limit: f64,
     /// B*h, bit (for messages).
     pub capacity_bits: f64,
+    /// True when B*h limits the bits the whole fleet sends (the shared bandwidth scope) rather
+    /// than each UAV's load.
+    pub shared_channel: bool,
     /// Battery e_i plus half the checker's tolerance, J (infinite when the UAV has no limit).
     pub battery_limit: Vec<f64>,
 }
@@ -68,6 +71,7 @@ impl Costs {
             cheapest_tx_pp,
             capacity_limit: search_limit(radio.capacity_bits()),
             capacity_bits: radio.capacity_bits(),
+            shared_channel: radio.shared_channel(),
             battery_limit: problem
                 .uavs()
                 .iter()

@@ -3,6 +3,8 @@
 
 use uavflow_model::{infeasibility_reason, Problem, SensorChoice};
 
+use crate::costs::Costs;
+
 /// Why no plan exists in sensor choice before any routing is searched, if that is known: no
 /// UAV is eligible to sense (c1), the model's necessary condition fails
 /// ([`infeasibility_reason`]), or, when `admissible` is false, no non-empty set of eligible UAVs
@@ -30,13 +32,22 @@ pub(crate) fn choice_precondition(
     })
 }
 
-/// What a search proved: "`what` keeps every UAV within its bandwidth (B*h = `capacity_bits`
-/// bit, shown to the bit) and its battery at once".
-pub(crate) fn beyond_limits(what: &str, capacity_bits: f64) -> String {
-    format!(
-        "{what} keeps every UAV within its bandwidth (B*h = {capacity_bits:.0} bit) and its \
-         battery at once"
-    )
+/// What a search proved: "`what` keeps every UAV within its bandwidth (B*h, shown to the bit)
+/// and its battery at once", or with the shared scope "`what` keeps the fleet within its shared
+/// channel (B*h) and every UAV within its battery at once".
+pub(crate) fn beyond_limits(what: &str, costs: &Costs) -> String {
+    let capacity_bits = costs.capacity_bits;
+    if costs.shared_channel {
+        format!(
+            "{what} keeps the fleet within its shared channel (B*h = {capacity_bits:.0} bit) \
+             and every UAV within its battery at once"
+        )
+    } else {
+        format!(
+            "{what} keeps every UAV within its bandwidth (B*h = {capacity_bits:.0} bit) and its \
+             battery at once"
+        )
+    }
 }
 
 #[cfg(test)]
@@ -96,10 +107,19 @@ mod tests {
 
     #[test]
     fn limits_wording() {
+        let p = choice_problem(vec![true, true], 1.0);
+        let mut costs = Costs::new(&p);
+        costs.capacity_bits = 7000.4;
         assert_eq!(
-            beyond_limits("no routing", 7000.4),
+            beyond_limits("no routing", &costs),
             "no routing keeps every UAV within its bandwidth (B*h = 7000 bit) and its battery at \
              once"
+        );
+        costs.shared_channel = true;
+        assert_eq!(
+            beyond_limits("no routing", &costs),
+            "no routing keeps the fleet within its shared channel (B*h = 7000 bit) and every UAV \
+             within its battery at once"
         );
     }
 }

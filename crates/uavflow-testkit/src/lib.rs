@@ -10,7 +10,10 @@ mod seeded;
 pub use seeded::{seeded_problem, BandwidthRegime, Family, SplitMix64};
 
 use proptest::prelude::*;
-use uavflow_model::{DataType, Node, Plan, Problem, Radio, Routing, Sensing, SensorChoice, Uav};
+use uavflow_model::{
+    BandwidthScope, DataType, Node, Plan, Problem, Radio, Routing, Sensing, SensorChoice, Snapshot,
+    Uav,
+};
 
 /// Shape of the random problems: fleet size and number of data types.
 #[derive(Debug, Clone, Copy)]
@@ -100,6 +103,27 @@ pub fn arb_problem(size: Size) -> impl Strategy<Value = Problem> {
                     .expect("generated problems are valid")
                 },
             )
+    })
+}
+
+/// Random problems of at most `size` under the shared bandwidth scope, with B*h between 0.3 and
+/// 1.3 times the bits the fleet senses per interval (every sensor's own packets, every eligible
+/// UAV's in sensor choice): below 1 the channel forbids sending everything straight to the
+/// base, so it binds on most draws and makes some infeasible.
+pub fn arb_shared_problem(size: Size) -> impl Strategy<Value = Problem> {
+    (arb_problem(size), 0.3..1.3f64).prop_map(|(p, factor)| {
+        let l = p.radio().packet_bits;
+        let sensed: f64 = (0..p.n())
+            .flat_map(|i| (0..p.m()).map(move |z| (i, z)))
+            .filter(|&(i, z)| p.may_sense(i, z))
+            .map(|(_, z)| p.data_types()[z].sensing_rate * l)
+            .sum();
+        let mut snapshot = Snapshot::from_problem(&p);
+        snapshot.radio.bandwidth_scope = BandwidthScope::Shared;
+        snapshot.radio.bandwidth_bps = (factor * sensed).max(0.5 * l) / snapshot.radio.interval_s;
+        snapshot
+            .into_problem()
+            .expect("a valid problem with another bandwidth is valid")
     })
 }
 

@@ -168,6 +168,7 @@ struct RadioTable {
     transmit_j_per_bit: Option<f64>,
     amplifier_j_per_bit_m_beta: Option<f64>,
     path_loss_exponent: Option<f64>,
+    bandwidth_scope: Option<uavflow_model::BandwidthScope>,
 }
 
 /// The paper's tracking radio ([`Radio::PAPER_TRACKING`]) with the fields the table gives.
@@ -186,6 +187,7 @@ fn paper_radio_with<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Radio, D::
             .amplifier_j_per_bit_m_beta
             .unwrap_or(p.amplifier_j_per_bit_m_beta),
         path_loss_exponent: t.path_loss_exponent.unwrap_or(p.path_loss_exponent),
+        bandwidth_scope: t.bandwidth_scope.unwrap_or(p.bandwidth_scope),
     })
 }
 

@@ -112,6 +112,8 @@ pub(super) struct ForestCost {
     pub load_bits: Vec<f64>,
     /// Energy per UAV, J.
     pub energy_j: Vec<f64>,
+    /// Bits sent per UAV (its outflow times L).
+    pub sent_bits: Vec<f64>,
     /// Total energy, J.
     pub total_j: f64,
     inflow: Vec<f64>,
@@ -126,6 +128,7 @@ impl ForestCost {
         ForestCost {
             load_bits: vec![0.0; n],
             energy_j: vec![0.0; n],
+            sent_bits: vec![0.0; n],
             total_j: 0.0,
             inflow: vec![0.0; n],
             children: vec![0; n],
@@ -148,6 +151,7 @@ impl ForestCost {
         self.inflow.iter_mut().for_each(|v| *v = 0.0);
         self.load_bits.iter_mut().for_each(|v| *v = 0.0);
         self.energy_j.iter_mut().for_each(|v| *v = 0.0);
+        self.sent_bits.iter_mut().for_each(|v| *v = 0.0);
         self.pending.copy_from_slice(&self.children);
         for (i, &p) in parent.iter().enumerate() {
             let holds = t.own[i] > 0.0 || self.children[i] > 0;
@@ -170,6 +174,7 @@ impl ForestCost {
             let e = costs.uav_energy(i, to, own, inflow, out, aggregates);
             self.energy_j[i] = e.energy_j;
             self.load_bits[i] = e.load_bits;
+            self.sent_bits[i] = costs.per_packet.packet_bits * out;
             if to < n {
                 self.inflow[to] += out;
                 self.pending[to] -= 1;

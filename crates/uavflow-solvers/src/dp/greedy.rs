@@ -30,6 +30,10 @@ fn score(
         if l > 0.0 {
             over += l / costs.capacity_bits;
         }
+        let sent = eval.sent_bits[i] - caps.sent_bits[i];
+        if sent > 0.0 {
+            over += sent / costs.capacity_bits;
+        }
         // Relative to the cap, so that every step towards it counts.
         let e = eval.energy_j[i] - caps.energy_j[i];
         if e > 0.0 {
@@ -129,13 +133,17 @@ pub(super) fn plan(costs: &Costs, t: &TypeData, caps: &Caps<'_>) -> Option<TypeS
     if !eval.evaluate(costs, t, &parent) {
         return None;
     }
-    let fits = (0..n)
-        .all(|i| eval.load_bits[i] <= caps.load_bits[i] && eval.energy_j[i] <= caps.energy_j[i]);
+    let fits = (0..n).all(|i| {
+        eval.load_bits[i] <= caps.load_bits[i]
+            && eval.energy_j[i] <= caps.energy_j[i]
+            && eval.sent_bits[i] <= caps.sent_bits[i]
+    });
     fits.then(|| TypeSolution {
         energy_j: eval.total_j,
         value: eval.total_j,
         parent,
         load_bits: eval.load_bits.clone(),
         uav_energy_j: eval.energy_j.clone(),
+        sent_bits: eval.sent_bits.clone(),
     })
 }

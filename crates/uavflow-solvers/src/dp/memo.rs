@@ -157,6 +157,7 @@ mod tests {
             parent: vec![0],
             load_bits: vec![load],
             uav_energy_j: vec![energy_j],
+            sent_bits: vec![0.0; 1],
         }
     }
 

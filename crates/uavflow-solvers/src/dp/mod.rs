@@ -19,6 +19,7 @@
 //! and the measured range.
 
 mod bound;
+mod channel;
 mod choice;
 mod couple;
 mod forest;
@@ -155,7 +156,11 @@ fn fixed(
         })
         .collect();
     let mut nodes = 0;
-    let outcome = couple::solve(costs, &mut solvers, budget, &mut nodes);
+    let outcome = if costs.shared_channel {
+        shared_fixed(costs, &mut solvers, budget, &mut nodes)
+    } else {
+        couple::solve(costs, &mut solvers, budget, &mut nodes)
+    };
     let stats = SolveStats {
         seconds: budget.seconds(),
         nodes: nodes + solvers.iter().map(TypeSolver::entries).sum::<u64>(),
@@ -180,6 +185,68 @@ fn fixed(
     }
 }
 
+/// Bits type `t` sends at each UAV in every forest (`t.own` a sensor's packets): a leaf sends
+/// its own packets, an aggregating sensor gamma (own + at least the least outflow of a child).
+fn reserve_sent_bits(costs: &Costs, t: &TypeData, out: &mut Vec<f64>) {
+    let floor = t.least_outflow();
+    out.extend(t.own.iter().map(|&o| {
+        if o > 0.0 {
+            o.min(t.gamma * (o + floor)) * costs.per_packet.packet_bits
+        } else {
+            0.0
+        }
+    }));
+}
+
+/// Fixed sensors under the shared channel: its branch and bound around the coupled search.
+fn shared_fixed(
+    costs: &Costs,
+    solvers: &mut [TypeSolver],
+    budget: &mut Budget<'_>,
+    nodes: &mut u64,
+) -> couple::Coupled {
+    let (n, m) = (costs.n, solvers.len());
+    let mut reserve = Vec::with_capacity(n * m);
+    for s in solvers.iter() {
+        reserve_sent_bits(costs, &s.data, &mut reserve);
+    }
+    let channel = channel::Channel {
+        n,
+        m,
+        limit_bits: costs.capacity_limit,
+        reserve_bits: &reserve,
+    };
+    let with_sent = |sols: Vec<TypeSolution>| {
+        let energy: f64 = sols.iter().map(|s| s.energy_j).sum();
+        let sent: Vec<f64> = sols
+            .iter()
+            .flat_map(|s| s.sent_bits.iter().copied())
+            .collect();
+        (energy, sent, sols)
+    };
+    let searched = channel::search(&channel, budget, |caps, budget| {
+        for (z, s) in solvers.iter_mut().enumerate() {
+            s.sent_cap.copy_from_slice(&caps[z * n..(z + 1) * n]);
+        }
+        *nodes += 1;
+        match couple::solve(costs, solvers, budget, nodes) {
+            couple::Coupled::Optimal(sols) => {
+                let (e, sent, sols) = with_sent(sols);
+                channel::Relaxed::Optimal(e, sent, sols)
+            }
+            couple::Coupled::Stopped { best, bound_j } => {
+                channel::Relaxed::Stopped(best.map(with_sent), bound_j)
+            }
+            couple::Coupled::Infeasible => channel::Relaxed::Infeasible,
+        }
+    });
+    match searched {
+        channel::Searched::Optimal(sols) => couple::Coupled::Optimal(sols),
+        channel::Searched::Stopped(best, bound_j) => couple::Coupled::Stopped { best, bound_j },
+        channel::Searched::Infeasible => couple::Coupled::Infeasible,
+    }
+}
+
 /// Sensor choice: the search over sensor sets.
 fn chosen(
     problem: &Problem,
@@ -192,24 +259,79 @@ fn chosen(
     let load = vec![costs.capacity_limit; n];
     let (weight, price) = (vec![1.0; n], vec![0.0; n]);
     let floor = vec![f64::NEG_INFINITY; n];
+    let sent = vec![f64::INFINITY; n];
     let caps = Caps {
         load_bits: &load,
         load_floor_bits: &floor,
         energy_j: &costs.battery_limit,
         energy_weight: &weight,
         load_price: &price,
+        sent_bits: &sent,
     };
     let (mut nodes, mut entries) = (0, 0);
-    let outcome = choice::solve(
-        costs,
-        choice,
-        t.sensing_rate,
-        t.gamma,
-        caps,
-        budget,
-        &mut nodes,
-        &mut entries,
-    );
+    let outcome = if costs.shared_channel {
+        // Which UAVs sense is open, so no pair has a reserve.
+        let reserve = vec![0.0; n];
+        let channel = channel::Channel {
+            n,
+            m: 1,
+            limit_bits: costs.capacity_limit,
+            reserve_bits: &reserve,
+        };
+        let with_sent =
+            |(mask, sol): (u32, TypeSolution)| (sol.energy_j, sol.sent_bits.clone(), (mask, sol));
+        let searched = channel::search(&channel, budget, |sent, budget| {
+            let caps = Caps {
+                sent_bits: sent,
+                ..caps
+            };
+            let chosen = choice::solve(
+                costs,
+                choice,
+                t.sensing_rate,
+                t.gamma,
+                caps,
+                budget,
+                &mut nodes,
+                &mut entries,
+            );
+            match chosen {
+                choice::Chosen::Optimal(mask, sol) => {
+                    let (e, sent, found) = with_sent((mask, sol));
+                    channel::Relaxed::Optimal(e, sent, found)
+                }
+                choice::Chosen::Stopped(best, bound_j) => {
+                    channel::Relaxed::Stopped(best.map(with_sent), bound_j)
+                }
+                choice::Chosen::Infeasible | choice::Chosen::NoAdmissibleSet => {
+                    channel::Relaxed::Infeasible
+                }
+            }
+        });
+        match searched {
+            channel::Searched::Optimal((mask, sol)) => choice::Chosen::Optimal(mask, sol),
+            channel::Searched::Stopped(best, bound_j) => choice::Chosen::Stopped(best, bound_j),
+            // Distinguish "no admissible set" from "no plan fits" as the plain search does.
+            channel::Searched::Infeasible => {
+                if crate::sensor_sets::admissible_sets(choice).next().is_some() {
+                    choice::Chosen::Infeasible
+                } else {
+                    choice::Chosen::NoAdmissibleSet
+                }
+            }
+        }
+    } else {
+        choice::solve(
+            costs,
+            choice,
+            t.sensing_rate,
+            t.gamma,
+            caps,
+            budget,
+            &mut nodes,
+            &mut entries,
+        )
+    };
     let stats = SolveStats {
         seconds: budget.seconds(),
         nodes: nodes + entries,

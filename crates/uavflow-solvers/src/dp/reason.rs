@@ -19,7 +19,7 @@ pub(super) fn fixed(problem: &Problem, costs: &Costs) -> String {
         };
         format!(
             "{} (proven by exhaustive dynamic programming)",
-            beyond_limits(&what, costs.capacity_bits)
+            beyond_limits(&what, costs)
         )
     })
 }
@@ -34,7 +34,7 @@ pub(super) fn chosen(problem: &Problem, costs: &Costs, admissible: bool) -> Stri
         let what = "no admissible choice of sensors has a routing that";
         format!(
             "{} (proven by exhaustive dynamic programming over the sensor sets)",
-            beyond_limits(what, costs.capacity_bits)
+            beyond_limits(what, costs)
         )
     })
 }

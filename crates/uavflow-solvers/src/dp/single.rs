@@ -26,6 +26,8 @@ pub(super) struct TypeSolution {
     pub load_bits: Vec<f64>,
     /// Energy per UAV, J.
     pub uav_energy_j: Vec<f64>,
+    /// Bits sent per UAV (its part of the shared channel).
+    pub sent_bits: Vec<f64>,
 }
 
 /// What the exact solve of one type found.
@@ -46,6 +48,9 @@ pub(super) enum TypeOutcome {
 pub(super) struct TypeSolver {
     /// The type.
     pub data: TypeData,
+    /// Most bits each UAV may send in this type (infinite: no limit), applied in every solve;
+    /// set by the shared channel's search.
+    pub sent_cap: Vec<f64>,
     dp: SubsetDp,
     eval: ForestCost,
     parent: Vec<u8>,
@@ -58,6 +63,7 @@ impl TypeSolver {
         dp.compute_bounds(costs, &data);
         TypeSolver {
             data,
+            sent_cap: vec![f64::INFINITY; costs.n],
             dp,
             eval: ForestCost::new(costs.n),
             parent: vec![0; costs.n],
@@ -120,6 +126,7 @@ impl TypeSolver {
                         parent: self.parent.clone(),
                         load_bits: self.eval.load_bits.clone(),
                         uav_energy_j: self.eval.energy_j.clone(),
+                        sent_bits: self.eval.sent_bits.clone(),
                     });
                 }
             }

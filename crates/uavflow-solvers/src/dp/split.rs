@@ -197,6 +197,7 @@ mod tests {
             parent: vec![0],
             load_bits: vec![load0],
             uav_energy_j: vec![0.0],
+            sent_bits: vec![0.0; 1],
         }
     }
 
@@ -306,6 +307,7 @@ mod tests {
             parent: vec![0, 0],
             load_bits: vec![l0, l1],
             uav_energy_j: vec![0.0, 0.0],
+            sent_bits: vec![0.0; 2],
         };
         // UAV 0 carries 14 bit of 10 (excess 0.4), UAV 1 12 of 10 (0.2).
         let (a, b) = (two(7.0, 6.0), two(7.0, 6.0));

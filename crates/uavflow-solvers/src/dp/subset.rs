@@ -142,6 +142,9 @@ pub(super) struct Caps<'a> {
     pub energy_weight: &'a [f64],
     /// Price of one bit of UAV i's load in the objective, J/bit (at least 0).
     pub load_price: &'a [f64],
+    /// Most bits UAV i may send in this type (infinite: no limit); the shared channel's
+    /// search splits the fleet's B*h into these.
+    pub sent_bits: &'a [f64],
 }
 
 /// What a run found.
@@ -473,6 +476,7 @@ impl SubsetDp {
             let cost = caps.energy_weight[s] * local + caps.load_price[s] * load;
             if o > 0.0
                 && load <= caps.load_bits[s]
+                && o * costs.per_packet.packet_bits <= caps.sent_bits[s]
                 && load > caps.load_floor_bits[s]
                 && local <= caps.energy_j[s]
                 && cost + o * self.bounds.reach[s] + self.rest(set) <= run.thr
@@ -516,6 +520,7 @@ impl SubsetDp {
         let o = t.own[v];
         let sensor = o > 0.0;
         let (lcap, ecap) = (caps.load_bits[v], caps.energy_j[v]);
+        let (scap, bits) = (caps.sent_bits[v], costs.per_packet.packet_bits);
         let lfloor = if self.uav_bit[v] == NO_BIT {
             f64::NEG_INFINITY
         } else {
@@ -540,7 +545,11 @@ impl SubsetDp {
             let local = costs.per_packet.local_j(o, x, agg);
             let load = costs.per_packet.load_bits(x, out);
             let cost = he.cost + weight * local + price * load;
-            if load > lcap || load <= lfloor || local > ecap || cost + out * reach + rest > run.thr
+            if load > lcap
+                || out * bits > scap
+                || load <= lfloor
+                || local > ecap
+                || cost + out * reach + rest > run.thr
             {
                 continue;
             }

@@ -263,6 +263,7 @@ fn a_floor_forces_the_sensor_to_receive() {
             energy_j: &energy,
             energy_weight: &weight,
             load_price: &price,
+            sent_bits: &[f64::INFINITY; 2],
         };
         match solver.solve(&costs, caps, f64::INFINITY, &mut budget) {
             single::TypeOutcome::Solved(sol) => sol,

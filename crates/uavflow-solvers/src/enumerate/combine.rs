@@ -4,7 +4,8 @@
 //! Each type's forests are sorted by energy, so within a level the search stops at the first
 //! forest whose bound (energy so far + this forest + the cheapest forest of every later type)
 //! reaches the incumbent minus the gap. A forest is skipped when some UAV's load (or energy) so
-//! far, plus this forest's, plus the least that UAV needs in every later type, exceeds its limit.
+//! far, plus this forest's, plus the least that UAV needs in every later type, exceeds its limit;
+//! likewise when the bits sent over the fleet's shared channel (with that bandwidth scope) would.
 
 use super::forest::Forest;
 use crate::budget::Budget;
@@ -20,6 +21,8 @@ pub(super) struct TypeTable {
     load_bits: Vec<f64>,
     uav_energy_j: Vec<f64>,
     parents: Vec<u8>,
+    channel_bits: Vec<f64>,
+    min_channel_bits: f64,
     min_load_bits: Vec<f64>,
     min_uav_energy_j: Vec<f64>,
 }
@@ -34,6 +37,8 @@ impl TypeTable {
             load_bits: Vec::new(),
             uav_energy_j: Vec::new(),
             parents: Vec::new(),
+            channel_bits: Vec::new(),
+            min_channel_bits: f64::INFINITY,
             min_load_bits: vec![f64::INFINITY; n],
             min_uav_energy_j: vec![f64::INFINITY; n],
         }
@@ -60,6 +65,8 @@ impl TypeTable {
         self.load_bits.extend_from_slice(f.load_bits);
         self.uav_energy_j.extend_from_slice(f.energy_j);
         self.parents.extend_from_slice(f.parent);
+        self.channel_bits.push(f.channel_bits);
+        self.min_channel_bits = self.min_channel_bits.min(f.channel_bits);
         for i in 0..self.n {
             self.min_load_bits[i] = self.min_load_bits[i].min(f.load_bits[i]);
             self.min_uav_energy_j[i] = self.min_uav_energy_j[i].min(f.energy_j[i]);
@@ -84,6 +91,7 @@ impl TypeTable {
             .flat_map(|&k| self.parents[k * n..(k + 1) * n].iter().copied())
             .collect();
         self.energy_j = order.iter().map(|&k| self.energy_j[k]).collect();
+        self.channel_bits = order.iter().map(|&k| self.channel_bits[k]).collect();
         self.load_bits = load_bits;
         self.uav_energy_j = uav_energy_j;
         self.parents = parents;
@@ -130,10 +138,12 @@ pub(super) fn combine(
     }
     // Suffix sums over levels d..m: least energy, least load and energy per UAV.
     let mut rest_energy = vec![0.0; m + 1];
+    let mut rest_channel = vec![0.0; m + 1];
     let mut rest_load = vec![0.0; (m + 1) * n];
     let mut rest_uav_energy = vec![0.0; (m + 1) * n];
     for d in (0..m).rev() {
         rest_energy[d] = rest_energy[d + 1] + tables[d].min_energy_j();
+        rest_channel[d] = rest_channel[d + 1] + tables[d].min_channel_bits;
         for i in 0..n {
             rest_load[d * n + i] = rest_load[(d + 1) * n + i] + tables[d].min_load_bits[i];
             rest_uav_energy[d * n + i] =
@@ -143,6 +153,7 @@ pub(super) fn combine(
     // Search state per level d: the forest index tried, and the sums of levels before d.
     let mut index = vec![0usize; m];
     let mut energy_before = vec![0.0; m + 1];
+    let mut channel_before = vec![0.0; m + 1];
     let mut load_before = vec![0.0; (m + 1) * n];
     let mut uav_energy_before = vec![0.0; (m + 1) * n];
     let mut best: Option<f64> = None;
@@ -184,15 +195,17 @@ pub(super) fn combine(
             };
         }
         let row = k * n;
-        let fits = (0..n).all(|i| {
-            let load = load_before[d * n + i] + t.load_bits[row + i];
-            let energy = uav_energy_before[d * n + i] + t.uav_energy_j[row + i];
-            costs.fits(
-                i,
-                load + rest_load[(d + 1) * n + i],
-                energy + rest_uav_energy[(d + 1) * n + i],
-            )
-        });
+        let channel = channel_before[d] + t.channel_bits[k];
+        let fits = costs.channel_fits(channel + rest_channel[d + 1])
+            && (0..n).all(|i| {
+                let load = load_before[d * n + i] + t.load_bits[row + i];
+                let energy = uav_energy_before[d * n + i] + t.uav_energy_j[row + i];
+                costs.fits(
+                    i,
+                    load + rest_load[(d + 1) * n + i],
+                    energy + rest_uav_energy[(d + 1) * n + i],
+                )
+            });
         if !fits {
             index[d] += 1;
             continue;
@@ -208,6 +221,7 @@ pub(super) fn combine(
             continue;
         }
         energy_before[d + 1] = energy;
+        channel_before[d + 1] = channel;
         for i in 0..n {
             load_before[(d + 1) * n + i] = load_before[d * n + i] + t.load_bits[row + i];
             uav_energy_before[(d + 1) * n + i] =
@@ -270,6 +284,7 @@ mod tests {
                         load_bits: &load,
                         energy_j: &energy,
                         total_j: energy[0] + energy[1],
+                        channel_bits: 0.0,
                         fits: true,
                     });
                 }

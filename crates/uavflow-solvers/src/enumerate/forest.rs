@@ -33,6 +33,13 @@ impl Costs {
         }
     }
 
+    /// Whether the bits a plan (or part of one) sends over the fleet's channel respect the
+    /// shared (bw) limit (always true with the per-UAV scope).
+    #[inline]
+    pub fn channel_fits(&self, channel_bits: f64) -> bool {
+        !self.shared_channel || channel_bits <= self.capacity_limit
+    }
+
     /// Whether a per-UAV load (bit) and energy (J) respect UAV `i`'s (bw) and battery limits.
     #[inline]
     pub fn fits(&self, i: usize, load_bits: f64, energy_j: f64) -> bool {
@@ -51,7 +58,10 @@ pub(super) struct Forest<'a> {
     pub energy_j: &'a [f64],
     /// Total energy of this type, J.
     pub total_j: f64,
-    /// Whether every UAV's load and energy alone respect its (bw) and battery limits.
+    /// Bits this type sends over all links, bit (the type's part of the shared (bw)).
+    pub channel_bits: f64,
+    /// Whether every UAV's load and energy alone respect its (bw) and battery limits, and the
+    /// type's channel bits alone the shared (bw).
     pub fits: bool,
 }
 
@@ -209,6 +219,7 @@ impl<'c> ForestEnumerator<'c> {
         self.evaluated += 1;
         let c = self.costs;
         let mut fits = true;
+        let mut channel_bits = 0.0;
         while top > 0 {
             top -= 1;
             let i = self.ready[top];
@@ -223,6 +234,7 @@ impl<'c> ForestEnumerator<'c> {
             self.energy_j[i] = e.energy_j;
             self.load_bits[i] = e.load_bits;
             fits &= c.fits(i, e.load_bits, e.energy_j);
+            channel_bits += c.per_packet.packet_bits * out;
             if to < n {
                 self.inflow[to] += out;
                 self.pending[to] -= 1;
@@ -238,7 +250,8 @@ impl<'c> ForestEnumerator<'c> {
             load_bits: &self.load_bits,
             energy_j: &self.energy_j,
             total_j,
-            fits,
+            channel_bits,
+            fits: fits && c.channel_fits(channel_bits),
         })
     }
 }

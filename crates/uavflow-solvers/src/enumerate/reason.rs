@@ -69,7 +69,7 @@ pub(super) fn explain(
         return reason;
     }
     for (i, &bits) in least.load_bits.iter().enumerate() {
-        if bits > costs.capacity_limit {
+        if !costs.shared_channel && bits > costs.capacity_limit {
             return format!(
                 "(bw): UAV {i} must send and receive at least {bits:.0} bit per interval in every \
                  routing{scope}, B*h = {:.0} bit",

@@ -126,7 +126,7 @@ impl<'a> Search<'a> {
                 Some(best.energy_j.map_or(lb, |e| lb.min(e)))
             }
         };
-        let fallback = beyond_limits("no routing", costs.capacity_bits);
+        let fallback = beyond_limits("no routing", costs);
         let reason = || explain(self.problem, costs, &least, "", fallback);
         self.one_type_answer(&forests, &best, types.to_vec(), bound_j, reason)
     }
@@ -170,10 +170,8 @@ impl<'a> Search<'a> {
             if let Some(reason) = choice_precondition(self.problem, choice, !sets.is_empty()) {
                 return reason;
             }
-            let fallback = beyond_limits(
-                "no admissible choice of sensors has a routing that",
-                costs.capacity_bits,
-            );
+            let fallback =
+                beyond_limits("no admissible choice of sensors has a routing that", costs);
             explain(
                 self.problem,
                 costs,
@@ -228,8 +226,7 @@ impl<'a> Search<'a> {
                 ));
             }
             if table.is_empty() {
-                let fallback =
-                    beyond_limits(&format!("no routing of data type {z}"), costs.capacity_bits);
+                let fallback = beyond_limits(&format!("no routing of data type {z}"), costs);
                 let scope = format!(" of data type {z}");
                 let reason = explain(self.problem, costs, &least, &scope, fallback);
                 return Ok(Solution::infeasible(NAME, reason, self.stats(&forests)));
@@ -256,7 +253,7 @@ impl<'a> Search<'a> {
                     let what = format!("no combination of routings of the {m} data types");
                     let fallback = format!(
                         "{}, although each type alone can be routed",
-                        beyond_limits(&what, costs.capacity_bits)
+                        beyond_limits(&what, costs)
                     );
                     let reason = explain(self.problem, costs, &least_sum, "", fallback);
                     Solution::infeasible(NAME, reason, stats)

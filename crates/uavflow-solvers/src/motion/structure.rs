@@ -296,7 +296,8 @@ fn flows(
     f
 }
 
-/// The constants of one structure, or `None` when a load breaks (bw) (`limit`, bit), a link
+/// The constants of one structure, or `None` when a load breaks (bw) (`limit`, bit: each UAV's
+/// load, or with the shared scope the bits the fleet sends), a link
 /// cannot be short enough for (colcons), or a battery cannot pay for it.
 #[allow(clippy::too_many_arguments)]
 fn constants(
@@ -334,12 +335,16 @@ fn constants(
     let regions: Vec<Region> = (0..n)
         .map(|i| base_region(scene, i, (sensors >> i & 1 == 1).then_some(rho[i])))
         .collect();
+    // With the shared scope (bw) limits the bits the whole fleet sends, not each UAV's load.
+    let shared = radio.shared_channel();
+    let mut channel_bits = 0.0;
     for i in 0..n {
         if parent[i] == NO_LINK {
             continue;
         }
         let (own, inflow, out, aggregates) = f[i];
-        if l * (inflow + out) > limit {
+        channel_bits += l * out;
+        if (shared && channel_bits > limit) || (!shared && l * (inflow + out) > limit) {
             return None;
         }
         let fixed =

@@ -24,6 +24,10 @@ pub(super) struct Scratch {
     pub(super) floor: Vec<f64>,
     pub(super) weight: Vec<f64>,
     pub(super) price: Vec<f64>,
+    /// Per type, most bits each UAV may send (the solvers' `sent_cap`, fixed for the search).
+    sent: Vec<Vec<f64>>,
+    /// The type whose caps were set last.
+    current: usize,
 }
 
 impl Scratch {
@@ -64,6 +68,8 @@ impl Scratch {
             floor: vec![f64::NEG_INFINITY; n],
             weight: vec![1.0; n],
             price: vec![0.0; n],
+            sent: solvers.iter().map(|s| s.sent_cap.clone()).collect(),
+            current: 0,
         }
     }
 
@@ -74,6 +80,7 @@ impl Scratch {
             energy_j: &self.energy,
             energy_weight: &self.weight,
             load_price: &self.price,
+            sent_bits: &self.sent[self.current],
         }
     }
 
@@ -87,6 +94,7 @@ impl Scratch {
         z: usize,
         prices: Option<&Prices>,
     ) {
+        self.current = z;
         self.floor.iter_mut().for_each(|f| *f = f64::NEG_INFINITY);
         let sensors = self.sensors[z];
         for f in floors

@@ -123,6 +123,7 @@ impl SubsetDp {
                     let cost = sent + weight * local + price * load;
                     if e.local + send > caps.energy_j[r]
                         || load > lcap
+                        || x * costs.per_packet.packet_bits > caps.sent_bits[w]
                         || local > ecap
                         || cost + x * reach + rest > run.thr
                     {

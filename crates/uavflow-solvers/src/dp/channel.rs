@@ -1,0 +1,281 @@
+//! The shared channel (bandwidth scope `shared`): the bits every UAV sends over every link, in
+//! every type, sum to at most B*h. One resource couples every UAV and every type, so it is
+//! searched by a branch and bound of its own around the per-UAV search.
+//!
+//! A node is a list of *sum limits* "the pairs (type, UAV) in P together send at most c bits";
+//! the root has one, every pair and c = B*h. Its relaxation keeps only what the DP imposes
+//! exactly: a cap on every pair's sent bits, the least of c minus the other pairs' reserves
+//! (the bits they send in every forest) over the sums that hold the pair, and it is solved
+//! exactly by the per-UAV search (`couple`, or the sensor-set search) with those caps. Its
+//! optimum is a lower bound of the node (every plan of the node respects the caps). When it
+//! also respects every sum it is the node's optimum. Otherwise the most violated sum (P, c) is
+//! split at its largest sender p, which sends s_p while the rest of P sends r > c - s_p, at
+//! t = (c - r) + 0.7 (s_p - (c - r)) (at least 0): "p sends at most t" or "P without p sends at
+//! most c - t". Every plan of the node lies in one child (if p sends more than t the rest sends
+//! less than c - t), and the relaxation's optimum lies in neither, so the plans of a node
+//! shrink strictly along every path and the search ends (there are finitely many forests). A
+//! child whose caps are those of its parent inherits the parent's optimum instead of solving.
+//! Best bound first; until there is an incumbent the search dives into the child that caps p.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use super::Budget;
+
+/// What the relaxation of a node (per-pair caps only) gave.
+pub(super) enum Relaxed<S> {
+    /// Its optimum: energy (J), bits sent per pair (`z * n + i`), the solution.
+    Optimal(f64, Vec<f64>, S),
+    /// A limit stopped it: the best plan found within the caps (energy, sent bits, solution)
+    /// and a lower bound on the relaxation, J.
+    Stopped(Option<(f64, Vec<f64>, S)>, f64),
+    /// No plan respects the caps.
+    Infeasible,
+}
+
+/// What the channel's search found.
+pub(super) enum Searched<S> {
+    /// The optimum.
+    Optimal(S),
+    /// A limit stopped the search: the incumbent if any and a proven lower bound, J.
+    Stopped(Option<S>, f64),
+    /// No plan fits the channel (and the other limits).
+    Infeasible,
+}
+
+/// "The pairs of `pairs` (per type, a mask of UAVs) together send at most `cap` bits."
+#[derive(Debug, Clone)]
+struct SumLimit {
+    pairs: Vec<u32>,
+    cap: f64,
+}
+
+/// A node: its sum limits, the bound inherited from its parent, and the parent's optimum
+/// when the node's caps are the parent's.
+struct Node<S> {
+    bound_j: f64,
+    id: u64,
+    sums: Vec<SumLimit>,
+    inherited: Option<(Vec<f64>, f64, Vec<f64>, S)>,
+}
+
+impl<S> PartialEq for Node<S> {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl<S> Eq for Node<S> {}
+impl<S> PartialOrd for Node<S> {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl<S> Ord for Node<S> {
+    /// The heap pops the least bound first, the oldest node among equal bounds.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .bound_j
+            .total_cmp(&self.bound_j)
+            .then(other.id.cmp(&self.id))
+    }
+}
+
+/// Fraction of the way from the least split point to the sender's use (as in `split.rs`).
+const SPLIT_AT: f64 = 0.7;
+
+/// The shared channel's constants: `n` UAVs, `m` types, the limit (B*h with the search's
+/// slack, bit) and per pair the bits it sends in every plan (`z * n + i`).
+pub(super) struct Channel<'a> {
+    pub n: usize,
+    pub m: usize,
+    pub limit_bits: f64,
+    pub reserve_bits: &'a [f64],
+}
+
+impl Channel<'_> {
+    fn holds(&self, sum: &SumLimit, z: usize, i: usize) -> bool {
+        sum.pairs[z] >> i & 1 == 1
+    }
+
+    /// Per-pair caps of a node: for each sum holding the pair, its limit less the other
+    /// pairs' reserves; the least of those.
+    fn caps(&self, sums: &[SumLimit], caps: &mut Vec<f64>) {
+        let (n, m) = (self.n, self.m);
+        caps.clear();
+        caps.resize(n * m, f64::INFINITY);
+        for sum in sums {
+            let mut reserved = 0.0;
+            for z in 0..m {
+                for i in 0..n {
+                    if self.holds(sum, z, i) {
+                        reserved += self.reserve_bits[z * n + i];
+                    }
+                }
+            }
+            for z in 0..m {
+                for i in 0..n {
+                    if self.holds(sum, z, i) {
+                        let k = z * n + i;
+                        caps[k] = caps[k].min(sum.cap - (reserved - self.reserve_bits[k]));
+                    }
+                }
+            }
+        }
+    }
+
+    /// The violated sum of a node under `sent` (bits per pair) with the fewest pairs, the most
+    /// violated among those, with its use and size, if any. The fewest pairs, so that a child
+    /// that inherits its parent's optimum refines the sum its parent's split created.
+    fn violated(&self, sums: &[SumLimit], sent: &[f64]) -> Option<(usize, f64, u32)> {
+        let n = self.n;
+        let mut worst: Option<(usize, f64, f64, u32)> = None;
+        for (k, sum) in sums.iter().enumerate() {
+            let used: f64 = (0..self.m)
+                .flat_map(|z| (0..n).map(move |i| (z, i)))
+                .filter(|&(z, i)| self.holds(sum, z, i))
+                .map(|(z, i)| sent[z * n + i])
+                .sum();
+            let excess = used - sum.cap;
+            let size: u32 = sum.pairs.iter().map(|p| p.count_ones()).sum();
+            let better = |w: &(usize, f64, f64, u32)| size < w.3 || (size == w.3 && excess > w.2);
+            if excess > 0.0 && worst.as_ref().is_none_or(better) {
+                worst = Some((k, used, excess, size));
+            }
+        }
+        worst.map(|(k, used, _, size)| (k, used, size))
+    }
+
+    /// The children of a node whose relaxation sends `sent` and breaks sum `k` (using `used`).
+    fn split(&self, sums: &[SumLimit], k: usize, used: f64, sent: &[f64]) -> [Vec<SumLimit>; 2] {
+        let n = self.n;
+        let sum = &sums[k];
+        let mut p = (0, 0);
+        let mut s_p = f64::NEG_INFINITY;
+        for z in 0..self.m {
+            for i in 0..n {
+                if self.holds(sum, z, i) && sent[z * n + i] > s_p {
+                    (p, s_p) = ((z, i), sent[z * n + i]);
+                }
+            }
+        }
+        let least = sum.cap - (used - s_p);
+        let t = (least + SPLIT_AT * (s_p - least)).max(0.0);
+        let mut alone = vec![0u32; self.m];
+        alone[p.0] = 1 << p.1;
+        let mut rest = sum.pairs.clone();
+        rest[p.0] &= !(1 << p.1);
+        let mut capped = sums.to_vec();
+        capped.push(SumLimit {
+            pairs: alone,
+            cap: t,
+        });
+        let mut others = sums.to_vec();
+        others.push(SumLimit {
+            pairs: rest,
+            cap: sum.cap - t,
+        });
+        [capped, others]
+    }
+}
+
+/// Searches the plans within the shared channel; `relax` solves a node's relaxation exactly
+/// under per-pair caps (bits, `z * n + i`).
+pub(super) fn search<S: Clone>(
+    channel: &Channel<'_>,
+    budget: &mut Budget<'_>,
+    mut relax: impl FnMut(&[f64], &mut Budget<'_>) -> Relaxed<S>,
+) -> Searched<S> {
+    let (n, m) = (channel.n, channel.m);
+    let all = ((1u64 << n) - 1) as u32;
+    let mut heap = BinaryHeap::new();
+    let mut dive = Some(Node {
+        bound_j: 0.0,
+        id: 0,
+        sums: vec![SumLimit {
+            pairs: vec![all; m],
+            cap: channel.limit_bits,
+        }],
+        inherited: None,
+    });
+    let mut next_id = 1u64;
+    let mut best: Option<(f64, S)> = None;
+    let mut unresolved = f64::INFINITY;
+    let mut caps = Vec::new();
+    let target = |best: &Option<(f64, S)>, budget: &Budget<'_>| {
+        best.as_ref()
+            .map_or(f64::INFINITY, |(e, _)| budget.prune_at(*e))
+    };
+    while let Some(node) = dive.take().or_else(|| heap.pop()) {
+        if node.bound_j >= target(&best, budget) {
+            continue;
+        }
+        channel.caps(&node.sums, &mut caps);
+        let relaxed = match node.inherited {
+            Some((parent_caps, e, sent, sol)) if parent_caps == caps => {
+                Relaxed::Optimal(e, sent, sol)
+            }
+            _ => relax(&caps, budget),
+        };
+        let (energy, sent, sol) = match relaxed {
+            Relaxed::Infeasible => continue,
+            Relaxed::Stopped(found, bound_j) => {
+                if let Some((e, sent, sol)) = found {
+                    let fits = channel.violated(&node.sums, &sent).is_none();
+                    if fits && best.as_ref().is_none_or(|(b, _)| e < *b) {
+                        best = Some((e, sol));
+                    }
+                }
+                let bound_j = bound_j.max(node.bound_j);
+                if budget.exhausted() {
+                    let open = heap.iter().map(|x| x.bound_j).fold(bound_j, f64::min);
+                    let bound = open.min(unresolved);
+                    let bound = best.as_ref().map_or(bound, |(e, _)| bound.min(*e));
+                    return Searched::Stopped(best.map(|(_, s)| s), bound);
+                }
+                // Beyond the DP's tracking limit: the node stays open with its bound.
+                unresolved = unresolved.min(bound_j);
+                continue;
+            }
+            Relaxed::Optimal(e, sent, sol) => (e, sent, sol),
+        };
+        if energy >= target(&best, budget) {
+            continue;
+        }
+        let Some((k, used, size)) = channel.violated(&node.sums, &sent) else {
+            best = Some((energy, sol));
+            continue;
+        };
+        if size < 2 {
+            // The relaxation imposes every one-pair limit; one broken would be rounding at the
+            // cap. The node stays open with its bound rather than being split without progress.
+            unresolved = unresolved.min(energy);
+            continue;
+        }
+        let [capped, others] = channel.split(&node.sums, k, used, &sent);
+        let child = |sums, id, inherited| Node {
+            bound_j: energy,
+            id,
+            sums,
+            inherited,
+        };
+        let first = child(capped, next_id, None);
+        let second = child(others, next_id + 1, Some((caps.clone(), energy, sent, sol)));
+        next_id += 2;
+        heap.push(second);
+        if best.is_none() {
+            dive = Some(first);
+        } else {
+            heap.push(first);
+        }
+    }
+    if unresolved < target(&best, budget) {
+        let bound = best
+            .as_ref()
+            .map_or(unresolved, |(e, _)| unresolved.min(*e));
+        return Searched::Stopped(best.map(|(_, s)| s), bound);
+    }
+    match best {
+        Some((_, s)) => Searched::Optimal(s),
+        None => Searched::Infeasible,
+    }
+}
