@@ -37,6 +37,7 @@ fn print_config_shows_the_papers_setting_as_a_file_to_edit() {
         "overlap_factor = 0.5",
         "bandwidth_bps = 10000000.0",
         "packet_bits = 921600.0",
+        "bandwidth_scope = \"per_uav\"",
     ] {
         assert!(printed.contains(needle), "{needle} missing");
     }
@@ -56,6 +57,34 @@ fn print_config_reflects_the_given_file() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let run = from_toml::<MappingRun>(&text(&out.stdout)).unwrap();
     assert_eq!(run.mapping.overlap_factor, 0.9);
+}
+
+#[test]
+fn the_shared_bandwidth_scope_round_trips_through_print_config() {
+    let dir = fresh("simulate", "print_shared");
+    let file = write(
+        &dir,
+        "m.toml",
+        "[mapping.radio]\nbandwidth_scope = \"shared\"\n",
+    );
+    let out = uavflow([
+        "simulate",
+        "mapping",
+        "--print-config",
+        "--config",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let printed = text(&out.stdout);
+    assert!(
+        printed.contains("bandwidth_scope = \"shared\""),
+        "{printed}"
+    );
+    let run = from_toml::<MappingRun>(&printed).unwrap();
+    assert_eq!(
+        run.mapping.radio.bandwidth_scope,
+        uavflow_model::BandwidthScope::Shared
+    );
 }
 
 #[test]
@@ -159,6 +188,11 @@ fn bad_configuration_values_name_the_field_and_exit_2() {
             "limit.toml",
             "[run]\nsolve_time_limit_s = 0.0\n",
             "run.solve_time_limit_s",
+        ),
+        (
+            "scope.toml",
+            "[mapping.radio]\nbandwidth_scope = \"fleet\"\n",
+            "mapping.radio.bandwidth_scope",
         ),
     ];
     for (name, content, field) in cases {

@@ -125,6 +125,10 @@ fn bad_values_exit_2_naming_the_field() {
             "[tracking]\nsensing_range_m = -1.0\n",
             "tracking.sensing_range_m",
         ),
+        (
+            "[tracking.radio]\nbandwidth_scope = \"bogus\"\n",
+            "tracking.radio.bandwidth_scope",
+        ),
     ] {
         let dir = fresh("simulate_tracking", "bad");
         let out = fly(&dir, toml);

@@ -5,7 +5,7 @@
 use proptest::prelude::*;
 use uavflow_formulation::{build, decode, encode, Delivery, FormulationOptions};
 use uavflow_model::{evaluate, Plan, Problem, Snapshot};
-use uavflow_testkit::{arb_problem, plan_from_choices, Size};
+use uavflow_testkit::{arb_problem, arb_shared_problem, plan_from_choices, Size};
 
 /// Absolute feasibility tolerance on MILP rows, in packets or J.
 const TOL: f64 = 1e-7;
@@ -55,6 +55,48 @@ proptest! {
         let base = uavflow_model::baseline_plan(&problem);
         agree(&problem, &base, Delivery::Potentials)?;
     }
+
+    /// The same under the shared bandwidth scope (row `bwshared`), whose channel often binds.
+    #[test]
+    fn shared_channel_plans_are_feasible_iff_the_checker_accepts_them(
+        problem in arb_shared_problem(Size { max_uavs: 5, max_types: 3 }),
+        draws in prop::collection::vec(prop::collection::vec(any::<u32>(), 40), 30),
+    ) {
+        for d in &draws {
+            let plan = plan_from_choices(&problem, d);
+            agree(&problem, &plan, Delivery::Potentials)?;
+        }
+    }
+}
+
+/// The shared scope replaces the per-UAV rows `bw_u*` by one row `bwshared` over every flow
+/// (UAV 0 to UAV 1 or the base, and UAV 1 to UAV 0 or the base: 4 flows of one type for two
+/// UAVs) with B h / L = 3000 / 1000 = 3 packets, in the MPS and LP exports too.
+#[test]
+fn the_shared_scope_is_one_row_named_bwshared() {
+    let text = include_str!("../../../tests/snapshots/valid/shared_channel.json");
+    let mut s = Snapshot::from_json(text).unwrap();
+    s.uavs.truncate(2);
+    s.sensors = Some(vec![vec![0], vec![0]]);
+    let problem = s.into_problem().unwrap();
+    let f = build(&problem, &FormulationOptions::default());
+    let shared: Vec<_> = f
+        .milp
+        .rows()
+        .iter()
+        .filter(|r| r.name.starts_with("bw"))
+        .collect();
+    assert_eq!(shared.len(), 1);
+    assert_eq!(shared[0].name, "bwshared");
+    assert_eq!(shared[0].terms.len(), 4);
+    assert!(shared[0].terms.iter().all(|&(_, c)| c == 1.0));
+    assert_eq!(shared[0].upper, 3.0);
+    let mut mps = Vec::new();
+    uavflow_formulation::export::write_mps(&f.milp, "t", &mut mps).unwrap();
+    assert!(String::from_utf8(mps).unwrap().contains(" bwshared\n"));
+    let mut lp = Vec::new();
+    uavflow_formulation::export::write_lp(&f.milp, "t", &mut lp).unwrap();
+    assert!(String::from_utf8(lp).unwrap().contains(" bwshared:"));
 }
 
 #[test]

@@ -42,6 +42,10 @@ pub enum BandwidthRegime {
     /// [`BandwidthRegime::Binding`] with one type and in sensor choice, and the same draws
     /// (positions, sensors, batteries) as every regime for a given seed.
     Tight,
+    /// One channel for the fleet (the shared bandwidth scope) with B h halfway between the
+    /// least the fleet sends in every plan ([`uavflow_model::least_channel_bits`]; one stream
+    /// in sensor choice) and everything it senses: the channel binds and relaying is scarce.
+    Shared,
 }
 
 /// One family of seeded problems.
@@ -116,7 +120,7 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
     let radio = Radio {
         bandwidth_bps: match family.bandwidth {
             BandwidthRegime::Loose => 40.0 * stream,
-            BandwidthRegime::Binding => 2.5 * stream,
+            BandwidthRegime::Binding | BandwidthRegime::Shared => 2.5 * stream,
             BandwidthRegime::Tight => {
                 let most = match &sensing {
                     Sensing::Fixed(s) => s.iter().map(Vec::len).max().unwrap_or(1),
@@ -141,7 +145,26 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
             }
         })
         .collect();
-    Problem::new(uavs, [0.0, 0.0], data_types, sensing, radio).expect("seeded problems are valid")
+    let problem = Problem::new(uavs, [0.0, 0.0], data_types, sensing, radio)
+        .expect("seeded problems are valid");
+    if family.bandwidth != BandwidthRegime::Shared {
+        return problem;
+    }
+    let least = match problem.sensing() {
+        Sensing::Fixed(_) => uavflow_model::least_channel_bits(&problem),
+        Sensing::Choice(_) => stream,
+    };
+    let sensed: f64 = (0..n)
+        .flat_map(|i| (0..problem.m()).map(move |z| (i, z)))
+        .filter(|&(i, z)| problem.may_sense(i, z))
+        .count() as f64
+        * stream;
+    let mut snapshot = uavflow_model::Snapshot::from_problem(&problem);
+    snapshot.radio.bandwidth_scope = uavflow_model::BandwidthScope::Shared;
+    snapshot.radio.bandwidth_bps = 0.5 * (least + sensed.max(least)) / snapshot.radio.interval_s;
+    snapshot
+        .into_problem()
+        .expect("a seeded problem with another bandwidth is valid")
 }
 
 #[cfg(test)]

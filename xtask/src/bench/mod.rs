@@ -74,6 +74,8 @@ struct Options {
     out: Option<PathBuf>,
     repeats: Option<u32>,
     time_limit_s: Option<f64>,
+    /// Only the groups whose id starts with this (no snapshots written, like `--quick`).
+    group: Option<String>,
 }
 
 fn parse(args: &[String]) -> Result<Options> {
@@ -82,12 +84,14 @@ fn parse(args: &[String]) -> Result<Options> {
         out: None,
         repeats: None,
         time_limit_s: None,
+        group: None,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || it.next().with_context(|| format!("{a} needs a value"));
         match a.as_str() {
             "--quick" => o.quick = true,
+            "--group" => o.group = Some(value()?.clone()),
             "--out" => o.out = Some(PathBuf::from(value()?)),
             "--repeats" => {
                 let v = value()?;
@@ -110,7 +114,7 @@ fn parse(args: &[String]) -> Result<Options> {
             }
             other => bail!(
                 "unknown option `{other}` (bench takes --quick, --out DIR, --repeats N, \
-                 --time-limit S)"
+                 --time-limit S, --group ID)"
             ),
         }
     }
@@ -230,14 +234,16 @@ impl Progress {
 }
 
 /// Usage of `cargo xtask bench`.
-const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S]
+const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S] [--group ID]
        cargo run -p xtask --release --features highs -- bench [...]   (with ratios to HiGHS)
 
-  --quick         3-8 UAVs, one seed per regime, 2 s limit, one run: checks that the compiled
-                  backends agree; writes only DIR/quick.csv and DIR/quick.md
+  --quick         3-8 UAVs, one seed per regime (and the shared channel at 5 UAVs), 2 s limit,
+                  one run: checks that the compiled backends agree; writes only DIR/quick.csv and DIR/quick.md
   --out DIR       where the CSV and the report go (default target/bench)
   --repeats N     most runs per instance (default 5, 1 with --quick)
   --time-limit S  per-solve limit for every size (default 5 s up to 10 UAVs, 10 s beyond)
+  --group ID      only the groups whose id starts with ID (such as n10-t2shared for 10 UAVs,
+                  2 types, shared channel); writes only DIR/group.csv and DIR/group.md
 
 A full run also writes docs/benchmarks.md (between its markers), docs/benchmarks.csv and
 benches/snapshots/. See docs/benchmarks.md for what is measured and how.";
@@ -258,7 +264,13 @@ pub fn run(args: &[String]) -> Result<()> {
     let repeats = opts
         .repeats
         .unwrap_or(if opts.quick { 1 } else { DEFAULT_REPEATS });
-    let groups = suite(opts.quick);
+    let mut groups = suite(opts.quick);
+    if let Some(prefix) = &opts.group {
+        groups.retain(|g| g.id.starts_with(prefix.as_str()));
+        if groups.is_empty() {
+            bail!("no group of the suite has an id starting with `{prefix}` (ids such as n10-t2)");
+        }
+    }
     let backends = Backend::compiled();
     let scip = if opts.quick {
         Err("not run in --quick (it checks the compiled backends only)".to_string())
@@ -300,13 +312,17 @@ pub fn run(args: &[String]) -> Result<()> {
             "HiGHS is not compiled in: no ratios (cargo run -p xtask --release --features highs -- bench)"
         );
     }
-    if !opts.quick {
+    if !opts.quick && opts.group.is_none() {
         let dir = write_snapshots(&root, &groups)?;
         eprintln!("suite snapshots in {}", dir.display());
     }
 
     std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
-    let stem = if opts.quick { "quick" } else { "bench" };
+    let stem = match (&opts.group, opts.quick) {
+        (Some(_), _) => "group",
+        (None, true) => "quick",
+        (None, false) => "bench",
+    };
     let csv_path = out_dir.join(format!("{stem}.csv"));
     let mut csv = std::io::BufWriter::new(
         std::fs::File::create(&csv_path)
@@ -480,7 +496,7 @@ pub fn run(args: &[String]) -> Result<()> {
     std::fs::write(&md_path, report::merge(None, &section))
         .with_context(|| format!("writing {}", md_path.display()))?;
     let mut written = vec![csv_path.clone(), md_path];
-    if !opts.quick && !interrupted {
+    if !opts.quick && opts.group.is_none() && !interrupted {
         let doc = root.join("docs/benchmarks.md");
         let existing = std::fs::read_to_string(&doc).ok();
         std::fs::write(&doc, report::merge(existing.as_deref(), &section))

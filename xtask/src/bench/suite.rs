@@ -17,6 +17,9 @@ pub enum Kind {
     Types(usize),
     /// Sensor choice with information gains (tracking), one data type.
     Choice,
+    /// Fixed sensors with this many data types on one channel shared by the fleet
+    /// ([`BandwidthRegime::Shared`]).
+    Shared(usize),
 }
 
 impl Kind {
@@ -28,6 +31,7 @@ impl Kind {
         match self {
             Kind::Types(m) => format!("t{m}"),
             Kind::Choice => "choice".into(),
+            Kind::Shared(m) => format!("t{m}shared"),
         }
     }
 
@@ -37,13 +41,15 @@ impl Kind {
             Kind::Types(1) => "1 type".into(),
             Kind::Types(m) => format!("{m} types"),
             Kind::Choice => "sensor choice".into(),
+            Kind::Shared(1) => "1 type, shared channel".into(),
+            Kind::Shared(m) => format!("{m} types, shared channel"),
         }
     }
 
     /// Data types of the problems of this kind.
     pub fn types(self) -> usize {
         match self {
-            Kind::Types(m) => m,
+            Kind::Types(m) | Kind::Shared(m) => m,
             Kind::Choice => 1,
         }
     }
@@ -66,6 +72,7 @@ impl Instance {
             BandwidthRegime::Loose => "loosebw",
             BandwidthRegime::Binding => "bindingbw",
             BandwidthRegime::Tight => "tightbw",
+            BandwidthRegime::Shared => "sharedbw",
         };
         let bat = if family.binding_batteries {
             "lowbat"
@@ -84,12 +91,13 @@ impl Instance {
         seeded_problem(self.family, self.seed)
     }
 
-    /// `loose`, `binding` or `tight` (the [`BandwidthRegime`]).
+    /// `loose`, `binding`, `tight` or `shared` (the [`BandwidthRegime`]).
     pub fn bandwidth_word(&self) -> &'static str {
         match self.family.bandwidth {
             BandwidthRegime::Loose => "loose",
             BandwidthRegime::Binding => "binding",
             BandwidthRegime::Tight => "tight",
+            BandwidthRegime::Shared => "shared",
         }
     }
 }
@@ -170,8 +178,44 @@ pub fn suite(quick: bool) -> Vec<Group> {
                 instances,
             });
         }
+        if SHARED_SIZES.contains(&uavs) || (quick && uavs == QUICK_SIZES[1]) {
+            groups.extend(shared_groups(uavs, quick));
+        }
     }
     groups
+}
+
+/// Fleet sizes of the shared-channel groups of the full suite (`--quick` has them at 5 UAVs).
+pub const SHARED_SIZES: [usize; 2] = [5, 10];
+
+/// The shared-channel groups of one fleet size, 1-3 types: free and low batteries, seeds 1 and
+/// 2 (`--quick`: seed 1).
+fn shared_groups(uavs: usize, quick: bool) -> Vec<Group> {
+    let seeds: &[u64] = if quick { &[1] } else { &[1, 2] };
+    (1..=3)
+        .map(|m| {
+            let kind = Kind::Shared(m);
+            let instances = [false, true]
+                .iter()
+                .flat_map(|&binding_batteries| {
+                    let family = Family {
+                        uavs,
+                        types: m,
+                        sensor_choice: false,
+                        bandwidth: BandwidthRegime::Shared,
+                        binding_batteries,
+                    };
+                    seeds.iter().map(move |&s| Instance::new(family, kind, s))
+                })
+                .collect();
+            Group {
+                id: format!("n{uavs:02}-{}", kind.tag()),
+                uavs,
+                kind,
+                instances,
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -11,7 +11,9 @@
 //!    independent optima fit together they are optimal; otherwise a best-first branch and bound
 //!    splits the violated UAV's resource between the types and re-solves the affected types
 //!    exactly within their new caps.
-//! 3. Sensor choice (`choice.rs`): admissible sensor sets in increasing order of a bound valid
+//! 3. The shared channel (`channel.rs`): a branch and bound over limits on what sets of
+//!    (type, UAV) pairs send, each node solved by (2) with a cap on every pair's sent bits.
+//! 4. Sensor choice (`choice.rs`): admissible sensor sets in increasing order of a bound valid
 //!    for all of them, each solved exactly, until the bound reaches the incumbent.
 //!
 //! Limits are applied with half the checker's tolerance, so every plan passes the checker.
