@@ -1,13 +1,16 @@
 //! The `dp` backend agrees with the `enumerate` reference (and with HiGHS when the `highs`
 //! feature is on) on feasibility and on the optimal energy, to 1e-6 relative, on the seeded
-//! instance families of the benchmark up to 8 UAVs (every family the reference accepts) and on
+//! instance families of the benchmark up to 8 UAVs (every family the reference accepts, the
+//! shared channel's included) and on
 //! random instances (against the reference only: `backend_parity.rs` covers HiGHS there); every
 //! plan it returns passes the model's checker.
 
 use proptest::prelude::*;
 use uavflow::model::{evaluate, Problem};
 use uavflow::solvers::{Backend, Solution, SolveError, SolveOptions, Status};
-use uavflow_testkit::{arb_problem, seeded_problem, BandwidthRegime, Family, Size};
+use uavflow_testkit::{
+    arb_problem, arb_shared_problem, seeded_problem, BandwidthRegime, Family, Size,
+};
 
 /// `Ok(None)` when the reference refuses the instance as too large.
 fn reference(problem: &Problem) -> Option<Solution> {
@@ -80,6 +83,7 @@ fn families(uavs: usize, types: usize, sensor_choice: bool) -> Vec<Family> {
         BandwidthRegime::Loose,
         BandwidthRegime::Binding,
         BandwidthRegime::Tight,
+        BandwidthRegime::Shared,
     ] {
         for binding_batteries in [false, true] {
             out.push(Family {
@@ -148,6 +152,20 @@ proptest! {
     /// Random instances of up to 4 UAVs with up to 3 types, coupled by bandwidth and battery.
     #[test]
     fn dp_agrees_several_types(problem in arb_problem(Size { max_uavs: 4, max_types: 3 })) {
+        compare(&problem, false).map_err(TestCaseError::fail)?;
+    }
+
+    /// The shared channel: up to 6 UAVs with one type (fixed sensors or sensor choice).
+    #[test]
+    fn dp_agrees_shared_one_type(problem in arb_shared_problem(Size { max_uavs: 6, max_types: 1 })) {
+        compare(&problem, false).map_err(TestCaseError::fail)?;
+    }
+
+    /// The shared channel: up to 4 UAVs with up to 3 types, every type on the one channel.
+    #[test]
+    fn dp_agrees_shared_several_types(
+        problem in arb_shared_problem(Size { max_uavs: 4, max_types: 3 })
+    ) {
         compare(&problem, false).map_err(TestCaseError::fail)?;
     }
 }

@@ -221,7 +221,7 @@ fn render_with(
     let _ = writeln!(
         out,
         "instance:    {} UAV{}, {} data type{}, {sensing}; L = {} bit, B*h = {} bit \
-         (B = {} bit/s, h = {} s)",
+         (B = {} bit/s, h = {} s){}",
         problem.n(),
         plural(problem.n()),
         problem.m(),
@@ -229,7 +229,12 @@ fn render_with(
         radio.packet_bits,
         capacity_bits,
         radio.bandwidth_bps,
-        radio.interval_s
+        radio.interval_s,
+        if radio.shared_channel() {
+            ", one channel shared by the fleet"
+        } else {
+            ""
+        }
     );
     if let Some(t) = tracking {
         let target = t.target;
@@ -374,6 +379,16 @@ fn render_with(
     }
     if let Some(total) = energy_j {
         let _ = writeln!(out, "total energy:     {}", show(total));
+    }
+    if let (true, Some(checked)) = (radio.shared_channel(), solution.plan()) {
+        let sent = checked.evaluation().channel_bits;
+        let _ = writeln!(
+            out,
+            "shared channel:   {} kbit sent of B*h = {} kbit ({:.1} %)",
+            sig4(sent / 1e3),
+            sig4(capacity_bits / 1e3),
+            100.0 * sent / capacity_bits
+        );
     }
     if let (Some(t), Sensing::Choice(choice), Some(checked)) =
         (tracking, problem.sensing(), solution.plan())

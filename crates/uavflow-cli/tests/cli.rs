@@ -146,6 +146,13 @@ fn shared_channel_snapshot_solves_with_one_relay() {
         .map(|l| l["packets"].as_f64().unwrap() * 1000.0)
         .sum();
     assert!((sent - 3000.0).abs() < 1e-9, "{json}");
+    let out = solve(&snapshots().join("valid/shared_channel.json"), &[]);
+    let text = stdout(&out);
+    assert!(text.contains("one channel shared by the fleet"), "{text}");
+    assert!(
+        text.contains("shared channel:   3.000 kbit sent of B*h = 3.000 kbit (100.0 %)"),
+        "{text}"
+    );
 }
 
 /// The same fleet with B h = 1500 bit: the two sensors alone must send 2000 bit.
