@@ -82,38 +82,23 @@ proptest! {
         compare(&problem)?;
     }
 
-    /// The shared channel, up to 5 UAVs with one type (fixed sensors or sensor choice).
+    /// The shared channel, up to 5 UAVs with one type (fixed sensors or sensor choice): B h
+    /// relative to what the fleet senses, or just below what the unlimited optimum sends.
     #[test]
-    fn backends_agree_shared_one_type(
-        problem in arb_shared_problem(Size { max_uavs: 5, max_types: 1 })
-    ) {
+    fn backends_agree_shared_one_type(problem in shared(Size { max_uavs: 5, max_types: 1 })) {
         compare(&problem)?;
     }
 
-    /// The shared channel just below what the unlimited optimum sends, up to 5 UAVs with one
-    /// type: the channel binds (or makes the interval infeasible) on every draw.
+    /// The same with up to 4 UAVs and up to 3 types (the channel couples every type).
     #[test]
-    fn backends_agree_shared_binding_one_type(
-        problem in binding_shared(Size { max_uavs: 5, max_types: 1 })
-    ) {
+    fn backends_agree_shared_several_types(problem in shared(Size { max_uavs: 4, max_types: 3 })) {
         compare(&problem)?;
     }
+}
 
-    /// The same with up to 4 UAVs and up to 3 types.
-    #[test]
-    fn backends_agree_shared_binding_several_types(
-        problem in binding_shared(Size { max_uavs: 4, max_types: 3 })
-    ) {
-        compare(&problem)?;
-    }
-
-    /// The shared channel, up to 4 UAVs with up to 3 types (the channel couples every type).
-    #[test]
-    fn backends_agree_shared_several_types(
-        problem in arb_shared_problem(Size { max_uavs: 4, max_types: 3 })
-    ) {
-        compare(&problem)?;
-    }
+/// Both shared-channel generators, equally often.
+fn shared(size: Size) -> impl Strategy<Value = Problem> {
+    prop_oneof![arb_shared_problem(size), binding_shared(size)]
 }
 
 /// Random problems under the shared scope with B h between what the optimum without a

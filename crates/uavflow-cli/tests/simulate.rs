@@ -43,10 +43,10 @@ fn print_config_shows_the_papers_setting_as_a_file_to_edit() {
     }
 }
 
-#[test]
-fn print_config_reflects_the_given_file() {
-    let dir = fresh("simulate", "print_given");
-    let file = write(&dir, "m.toml", "[mapping]\noverlap_factor = 0.9\n");
+/// What `--print-config` prints for a mission file holding `content`, in folder `name`.
+fn print_config_of(name: &str, content: &str) -> String {
+    let dir = fresh("simulate", name);
+    let file = write(&dir, "m.toml", content);
     let out = uavflow([
         "simulate",
         "mapping",
@@ -55,27 +55,22 @@ fn print_config_reflects_the_given_file() {
         file.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let run = from_toml::<MappingRun>(&text(&out.stdout)).unwrap();
+    text(&out.stdout)
+}
+
+#[test]
+fn print_config_reflects_the_given_file() {
+    let printed = print_config_of("print_given", "[mapping]\noverlap_factor = 0.9\n");
+    let run = from_toml::<MappingRun>(&printed).unwrap();
     assert_eq!(run.mapping.overlap_factor, 0.9);
 }
 
 #[test]
 fn the_shared_bandwidth_scope_round_trips_through_print_config() {
-    let dir = fresh("simulate", "print_shared");
-    let file = write(
-        &dir,
-        "m.toml",
+    let printed = print_config_of(
+        "print_shared",
         "[mapping.radio]\nbandwidth_scope = \"shared\"\n",
     );
-    let out = uavflow([
-        "simulate",
-        "mapping",
-        "--print-config",
-        "--config",
-        file.to_str().unwrap(),
-    ]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let printed = text(&out.stdout);
     assert!(
         printed.contains("bandwidth_scope = \"shared\""),
         "{printed}"

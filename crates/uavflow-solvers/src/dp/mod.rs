@@ -271,6 +271,18 @@ fn chosen(
         sent_bits: &sent,
     };
     let (mut nodes, mut entries) = (0, 0);
+    let mut search = |caps: Caps<'_>, budget: &mut Budget<'_>| {
+        choice::solve(
+            costs,
+            choice,
+            t.sensing_rate,
+            t.gamma,
+            caps,
+            budget,
+            &mut nodes,
+            &mut entries,
+        )
+    };
     let outcome = if costs.shared_channel {
         // Which UAVs sense is open, so no pair has a reserve.
         let reserve = vec![0.0; n];
@@ -283,21 +295,13 @@ fn chosen(
         let with_sent =
             |(mask, sol): (u32, TypeSolution)| (sol.energy_j, sol.sent_bits.clone(), (mask, sol));
         let searched = channel::search(&channel, budget, |sent, budget| {
-            let caps = Caps {
-                sent_bits: sent,
-                ..caps
-            };
-            let chosen = choice::solve(
-                costs,
-                choice,
-                t.sensing_rate,
-                t.gamma,
-                caps,
+            match search(
+                Caps {
+                    sent_bits: sent,
+                    ..caps
+                },
                 budget,
-                &mut nodes,
-                &mut entries,
-            );
-            match chosen {
+            ) {
                 choice::Chosen::Optimal(mask, sol) => {
                     let (e, sent, found) = with_sent((mask, sol));
                     channel::Relaxed::Optimal(e, sent, found)
@@ -323,16 +327,7 @@ fn chosen(
             }
         }
     } else {
-        choice::solve(
-            costs,
-            choice,
-            t.sensing_rate,
-            t.gamma,
-            caps,
-            budget,
-            &mut nodes,
-            &mut entries,
-        )
+        search(caps, budget)
     };
     let stats = SolveStats {
         seconds: budget.seconds(),
