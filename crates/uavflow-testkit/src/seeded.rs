@@ -42,9 +42,9 @@ pub enum BandwidthRegime {
     /// [`BandwidthRegime::Binding`] with one type and in sensor choice, and the same draws
     /// (positions, sensors, batteries) as every regime for a given seed.
     Tight,
-    /// One channel for the fleet (the shared bandwidth scope) with B h halfway between the
-    /// least the fleet sends in every plan ([`uavflow_model::least_channel_bits`]; one stream
-    /// in sensor choice) and everything it senses: the channel binds and relaying is scarce.
+    /// One channel for the fleet (the shared bandwidth scope) with B h = everything the fleet
+    /// senses: the single-hop plan just fits, and every relay must be paid for by aggregation
+    /// elsewhere, so the channel binds where relaying pays.
     Shared,
 }
 
@@ -150,10 +150,6 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
     if family.bandwidth != BandwidthRegime::Shared {
         return problem;
     }
-    let least = match problem.sensing() {
-        Sensing::Fixed(_) => uavflow_model::least_channel_bits(&problem),
-        Sensing::Choice(_) => stream,
-    };
     let sensed: f64 = (0..n)
         .flat_map(|i| (0..problem.m()).map(move |z| (i, z)))
         .filter(|&(i, z)| problem.may_sense(i, z))
@@ -161,7 +157,7 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
         * stream;
     let mut snapshot = uavflow_model::Snapshot::from_problem(&problem);
     snapshot.radio.bandwidth_scope = uavflow_model::BandwidthScope::Shared;
-    snapshot.radio.bandwidth_bps = 0.5 * (least + sensed.max(least)) / snapshot.radio.interval_s;
+    snapshot.radio.bandwidth_bps = sensed / snapshot.radio.interval_s;
     snapshot
         .into_problem()
         .expect("a seeded problem with another bandwidth is valid")
