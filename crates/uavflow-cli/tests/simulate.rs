@@ -37,15 +37,16 @@ fn print_config_shows_the_papers_setting_as_a_file_to_edit() {
         "overlap_factor = 0.5",
         "bandwidth_bps = 10000000.0",
         "packet_bits = 921600.0",
+        "bandwidth_scope = \"per_uav\"",
     ] {
         assert!(printed.contains(needle), "{needle} missing");
     }
 }
 
-#[test]
-fn print_config_reflects_the_given_file() {
-    let dir = fresh("simulate", "print_given");
-    let file = write(&dir, "m.toml", "[mapping]\noverlap_factor = 0.9\n");
+/// What `--print-config` prints for a mission file holding `content`, in folder `name`.
+fn print_config_of(name: &str, content: &str) -> String {
+    let dir = fresh("simulate", name);
+    let file = write(&dir, "m.toml", content);
     let out = uavflow([
         "simulate",
         "mapping",
@@ -54,8 +55,31 @@ fn print_config_reflects_the_given_file() {
         file.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let run = from_toml::<MappingRun>(&text(&out.stdout)).unwrap();
+    text(&out.stdout)
+}
+
+#[test]
+fn print_config_reflects_the_given_file() {
+    let printed = print_config_of("print_given", "[mapping]\noverlap_factor = 0.9\n");
+    let run = from_toml::<MappingRun>(&printed).unwrap();
     assert_eq!(run.mapping.overlap_factor, 0.9);
+}
+
+#[test]
+fn the_shared_bandwidth_scope_round_trips_through_print_config() {
+    let printed = print_config_of(
+        "print_shared",
+        "[mapping.radio]\nbandwidth_scope = \"shared\"\n",
+    );
+    assert!(
+        printed.contains("bandwidth_scope = \"shared\""),
+        "{printed}"
+    );
+    let run = from_toml::<MappingRun>(&printed).unwrap();
+    assert_eq!(
+        run.mapping.radio.bandwidth_scope,
+        uavflow_model::BandwidthScope::Shared
+    );
 }
 
 #[test]
@@ -159,6 +183,11 @@ fn bad_configuration_values_name_the_field_and_exit_2() {
             "limit.toml",
             "[run]\nsolve_time_limit_s = 0.0\n",
             "run.solve_time_limit_s",
+        ),
+        (
+            "scope.toml",
+            "[mapping.radio]\nbandwidth_scope = \"fleet\"\n",
+            "mapping.radio.bandwidth_scope",
         ),
     ];
     for (name, content, field) in cases {

@@ -42,6 +42,10 @@ pub enum BandwidthRegime {
     /// [`BandwidthRegime::Binding`] with one type and in sensor choice, and the same draws
     /// (positions, sensors, batteries) as every regime for a given seed.
     Tight,
+    /// One channel for the fleet (the shared bandwidth scope) with B h = everything the fleet
+    /// senses: the single-hop plan just fits, and every relay must be paid for by aggregation
+    /// elsewhere, so the channel binds where relaying pays.
+    Shared,
 }
 
 /// One family of seeded problems.
@@ -116,7 +120,7 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
     let radio = Radio {
         bandwidth_bps: match family.bandwidth {
             BandwidthRegime::Loose => 40.0 * stream,
-            BandwidthRegime::Binding => 2.5 * stream,
+            BandwidthRegime::Binding | BandwidthRegime::Shared => 2.5 * stream,
             BandwidthRegime::Tight => {
                 let most = match &sensing {
                     Sensing::Fixed(s) => s.iter().map(Vec::len).max().unwrap_or(1),
@@ -141,7 +145,22 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
             }
         })
         .collect();
-    Problem::new(uavs, [0.0, 0.0], data_types, sensing, radio).expect("seeded problems are valid")
+    let problem = Problem::new(uavs, [0.0, 0.0], data_types, sensing, radio)
+        .expect("seeded problems are valid");
+    if family.bandwidth != BandwidthRegime::Shared {
+        return problem;
+    }
+    let sensed: f64 = (0..n)
+        .flat_map(|i| (0..problem.m()).map(move |z| (i, z)))
+        .filter(|&(i, z)| problem.may_sense(i, z))
+        .count() as f64
+        * stream;
+    let mut snapshot = uavflow_model::Snapshot::from_problem(&problem);
+    snapshot.radio.bandwidth_scope = uavflow_model::BandwidthScope::Shared;
+    snapshot.radio.bandwidth_bps = sensed / snapshot.radio.interval_s;
+    snapshot
+        .into_problem()
+        .expect("a seeded problem with another bandwidth is valid")
 }
 
 #[cfg(test)]

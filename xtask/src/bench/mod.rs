@@ -74,7 +74,7 @@ struct Options {
     out: Option<PathBuf>,
     repeats: Option<u32>,
     time_limit_s: Option<f64>,
-    /// Only the groups whose identifiers are listed (`--groups n03-motion,n05-motion`).
+    /// Only the groups whose identifiers start with one of these (`--groups n03-motion,n10-t2`).
     groups: Option<Vec<String>>,
 }
 
@@ -111,12 +111,12 @@ fn parse(args: &[String]) -> Result<Options> {
                     })?;
                 o.time_limit_s = Some(s);
             }
-            "--groups" => {
+            "--groups" | "--group" => {
                 o.groups = Some(value()?.split(',').map(|g| g.trim().to_string()).collect());
             }
             other => bail!(
                 "unknown option `{other}` (bench takes --quick, --out DIR, --repeats N, \
-                 --time-limit S, --groups ID,...)"
+                 --time-limit S, --groups IDS)"
             ),
         }
     }
@@ -239,16 +239,17 @@ impl Progress {
 }
 
 /// Usage of `cargo xtask bench`.
-const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S]
+const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S] [--group ID]
        cargo run -p xtask --release --features highs -- bench [...]   (with ratios to HiGHS)
 
-  --quick         3-8 UAVs, one seed per regime, 2 s limit, one run: checks that the compiled
-                  backends agree; writes only DIR/quick.csv and DIR/quick.md
+  --quick         3-8 UAVs, one seed per regime (and the shared channel at 5 UAVs), 2 s limit,
+                  one run: checks that the compiled backends agree; writes only DIR/quick.csv and DIR/quick.md
   --out DIR       where the CSV and the report go (default target/bench)
   --repeats N     most runs per instance (default 5, 1 with --quick)
   --time-limit S  per-solve limit for every size (default 5 s up to 10 UAVs, 10 s beyond)
-  --groups IDS    only these groups, comma-separated (such as n03-motion,n05-motion); the
-                  report then goes to DIR only, never to docs/
+  --groups IDS    only the groups whose identifiers start with one of IDS, comma-separated
+                  (such as n03-motion,n05-motion,n03-mission or n10-t2shared; --group is the
+                  same); the report then goes to DIR/partial.csv and DIR/partial.md only
 
 With UAVFLOW_BENCH_KEEP=1 in the environment, the folder of SCIP's model files (MPS, and the
 motion intervals' MINLP as JSON) is kept and its path printed.
@@ -275,13 +276,16 @@ pub fn run(args: &[String]) -> Result<()> {
     let mut groups = suite(opts.quick);
     if let Some(wanted) = &opts.groups {
         let known: Vec<String> = groups.iter().map(|g| g.id.clone()).collect();
-        if let Some(bad) = wanted.iter().find(|w| !known.contains(w)) {
+        if let Some(bad) = wanted
+            .iter()
+            .find(|w| !known.iter().any(|k| k.starts_with(w.as_str())))
+        {
             bail!(
-                "--groups: no group `{bad}` in the suite (groups: {})",
+                "--groups: no group of the suite has an id starting with `{bad}` (groups: {})",
                 known.join(", ")
             );
         }
-        groups.retain(|g| wanted.contains(&g.id));
+        groups.retain(|g| wanted.iter().any(|w| g.id.starts_with(w.as_str())));
     }
     let backends = Backend::compiled();
     let scip = if opts.quick {

@@ -34,6 +34,9 @@ pub enum Kind {
     Motion,
     /// Intervals of the paper's tracking missions with motion, from files.
     Mission,
+    /// Fixed sensors with this many data types on one channel shared by the fleet
+    /// ([`BandwidthRegime::Shared`]).
+    Shared(usize),
 }
 
 impl Kind {
@@ -47,6 +50,7 @@ impl Kind {
             Kind::Choice => "choice".into(),
             Kind::Motion => "motion".into(),
             Kind::Mission => "mission".into(),
+            Kind::Shared(m) => format!("t{m}shared"),
         }
     }
 
@@ -58,13 +62,15 @@ impl Kind {
             Kind::Choice => "sensor choice".into(),
             Kind::Motion => "tracking with motion".into(),
             Kind::Mission => "the paper's tracking missions".into(),
+            Kind::Shared(1) => "1 type, shared channel".into(),
+            Kind::Shared(m) => format!("{m} types, shared channel"),
         }
     }
 
     /// Data types of the problems of this kind.
     pub fn types(self) -> usize {
         match self {
-            Kind::Types(m) => m,
+            Kind::Types(m) | Kind::Shared(m) => m,
             Kind::Choice | Kind::Motion | Kind::Mission => 1,
         }
     }
@@ -155,6 +161,7 @@ impl Instance {
             BandwidthRegime::Loose => "loosebw",
             BandwidthRegime::Binding => "bindingbw",
             BandwidthRegime::Tight => "tightbw",
+            BandwidthRegime::Shared => "sharedbw",
         };
         let bat = if family.binding_batteries {
             "lowbat"
@@ -183,14 +190,15 @@ impl Instance {
         })
     }
 
-    /// `loose`, `binding` or `tight` (the [`BandwidthRegime`]); for motion the bandwidth and
-    /// the information reading, such as `7000 bit/s ln`.
+    /// `loose`, `binding`, `tight` or `shared` (the [`BandwidthRegime`]); for motion the
+    /// bandwidth and the information reading, such as `7000 bit/s ln`.
     pub fn bandwidth_word(&self) -> String {
         match self.source {
             Source::Fixed(f) => match f.bandwidth {
                 BandwidthRegime::Loose => "loose",
                 BandwidthRegime::Binding => "binding",
                 BandwidthRegime::Tight => "tight",
+                BandwidthRegime::Shared => "shared",
             }
             .into(),
             Source::Motion(f) => format!("{} bit/s {}", f.bandwidth_bps, f.information.name()),
@@ -283,6 +291,9 @@ pub fn suite(quick: bool) -> Vec<Group> {
                 instances,
             });
         }
+        if SHARED_SIZES.contains(&uavs) || (quick && uavs == QUICK_SIZES[1]) {
+            groups.extend(shared_groups(uavs, quick));
+        }
     }
     for uavs in MOTION_SIZES {
         groups.push(motion_group(uavs, quick));
@@ -333,6 +344,39 @@ fn motion_group(uavs: usize, quick: bool) -> Group {
         kind: Kind::Motion,
         instances,
     }
+}
+
+/// Fleet sizes of the shared-channel groups of the full suite (`--quick` has them at 5 UAVs).
+pub const SHARED_SIZES: [usize; 2] = [5, 10];
+
+/// The shared-channel groups of one fleet size, 1-3 types: free and low batteries, seeds 1 and
+/// 2 (`--quick`: seed 1).
+fn shared_groups(uavs: usize, quick: bool) -> Vec<Group> {
+    let seeds: &[u64] = if quick { &[1] } else { &[1, 2] };
+    (1..=3)
+        .map(|m| {
+            let kind = Kind::Shared(m);
+            let instances = [false, true]
+                .iter()
+                .flat_map(|&binding_batteries| {
+                    let family = Family {
+                        uavs,
+                        types: m,
+                        sensor_choice: false,
+                        bandwidth: BandwidthRegime::Shared,
+                        binding_batteries,
+                    };
+                    seeds.iter().map(move |&s| Instance::new(family, kind, s))
+                })
+                .collect();
+            Group {
+                id: format!("n{uavs:02}-{}", kind.tag()),
+                uavs,
+                kind,
+                instances,
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]
