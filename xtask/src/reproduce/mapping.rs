@@ -1,7 +1,8 @@
 //! The paper's mapping experiments, whole missions with the default backend: bandwidth at
 //! zeta = 0.5 (3 UAVs), overlap at B = 10 Mbit/s (3 UAVs) and at B = 20 Mbit/s (5 UAVs) under
-//! both readings of gamma and both data-type rules; the normalised energy beside what the paper
-//! states, and every mapping figure of the paper with the CSV it is drawn from.
+//! both readings of gamma and both data-type rules, and the bandwidth sweep on one channel shared
+//! by the fleet; the normalised energy beside what the paper states, and every mapping figure of
+//! the paper with the CSV it is drawn from.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -10,6 +11,7 @@ use anyhow::{Context, Result};
 use uavflow_mapping::figures::{scene_svg, vector_field_svg, PAPER_FIELD_LINE};
 use uavflow_mapping::guidance::{Line, VectorField};
 use uavflow_mapping::{GammaRule, GuidanceConfig, MappingConfig, Survey, TypeRule};
+use uavflow_model::BandwidthScope;
 use uavflow_sim::figures::{aggregator_timeline_svg, normalised_energy_svg};
 use uavflow_sim::{Outcome, Runner, StopReason, TraceRow};
 use uavflow_solvers::Backend;
@@ -26,6 +28,9 @@ struct Case {
     zeta: f64,
     gamma: GammaRule,
     types: TypeRule,
+    /// One channel shared by the fleet (`bandwidth_scope = "shared"`) instead of the paper's
+    /// per-UAV (bw).
+    shared: bool,
 }
 
 impl Case {
@@ -36,6 +41,7 @@ impl Case {
             zeta,
             gamma,
             types: TypeRule::PaperStipulated,
+            shared: false,
         }
     }
 
@@ -46,11 +52,12 @@ impl Case {
             TypeRule::OverlapCliques => ".cliques",
         };
         format!(
-            "mapping.n{}.b{}.z{}.{}{types}",
+            "mapping.n{}.b{}.z{}.{}{types}{}",
             self.uavs,
             self.bandwidth_mbps,
             self.zeta,
-            self.gamma.name()
+            self.gamma.name(),
+            if self.shared { ".shared" } else { "" }
         )
     }
 
@@ -78,7 +85,19 @@ impl Case {
             ..MappingConfig::default()
         };
         config.radio.bandwidth_bps = self.bandwidth_mbps * 1e6;
+        if self.shared {
+            config.radio.bandwidth_scope = BandwidthScope::Shared;
+        }
         config
+    }
+
+    /// The bandwidth accounting in words: `per_uav` or `shared`.
+    fn scope(&self) -> &'static str {
+        if self.shared {
+            "shared"
+        } else {
+            "per_uav"
+        }
     }
 }
 
@@ -91,6 +110,8 @@ const BANDWIDTHS_MBPS: [f64; 7] = [1.8, 2.0, 3.0, 5.0, 6.0, 10.0, 13.0];
 const BW_FIGURE_MBPS: [f64; 3] = [6.0, 10.0, 13.0];
 /// The bandwidths of "mappingaggagents", Mbit/s.
 const AGG_FIGURE_MBPS: [f64; 2] = [6.0, 10.0];
+/// The bandwidths of the sweep on one channel shared by the fleet, Mbit/s.
+const SHARED_BANDWIDTHS_MBPS: [f64; 7] = [2.0, 3.0, 4.0, 5.0, 6.0, 10.0, 13.0];
 /// The overlap factors of "zetaEffect" and "a5-nf".
 const ZETAS: [f64; 4] = [0.3, 0.5, 0.7, 0.9];
 
@@ -117,6 +138,12 @@ fn cases() -> Vec<Case> {
                 ..Case::new(3, 10.0, z, gamma)
             });
         }
+    }
+    for b in SHARED_BANDWIDTHS_MBPS {
+        cases.push(Case {
+            shared: true,
+            ..Case::new(3, b, 0.5, EqualsZeta)
+        });
     }
     cases
 }
@@ -157,11 +184,20 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
     let cases = cases();
     let flown = sweep::map("mapping", &cases, ctx.jobs, |c| fly(backend, c))?;
     println!(
-        "{:>2} {:>9} {:>5} {:<20} {:<16} {:>9} {:>16} {:>8} {:>8}  paper",
-        "n", "B (Mb/s)", "zeta", "gamma", "types", "intervals", "energy/baseline", "saving", "best"
+        "{:>2} {:>9} {:<7} {:>5} {:<20} {:<16} {:>9} {:>16} {:>8} {:>8}  paper",
+        "n",
+        "B (Mb/s)",
+        "(bw)",
+        "zeta",
+        "gamma",
+        "types",
+        "intervals",
+        "energy/baseline",
+        "saving",
+        "best"
     );
     let mut csv = String::from(
-        "revision,solver,uavs,bandwidth_bps,zeta,gamma_rule,gamma,data_types,intervals,stop,energy_j,baseline_j,normalised,best_interval_normalised,paper\n",
+        "revision,solver,uavs,bandwidth_bps,bandwidth_scope,zeta,gamma_rule,gamma,data_types,intervals,stop,energy_j,baseline_j,normalised,best_interval_normalised,paper\n",
     );
     for f in &flown {
         let case = &f.case;
@@ -180,9 +216,10 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         };
         let flew = s.intervals > 0;
         println!(
-            "{:>2} {:>9} {:>5} {:<20} {:<16} {:>9} {:>16} {:>7} {:>8}  {}{}",
+            "{:>2} {:>9} {:<7} {:>5} {:<20} {:<16} {:>9} {:>16} {:>7} {:>8}  {}{}",
             case.uavs,
             case.bandwidth_mbps,
+            case.scope(),
             case.zeta,
             format!("{} ({gamma:.1})", case.gamma.name()),
             case.types.name(),
@@ -211,9 +248,10 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         );
         let _ = writeln!(
             csv,
-            "{rev},{backend},{},{},{},{},{gamma},{},{},\"{}\",{},{},{},{},{}",
+            "{rev},{backend},{},{},{},{},{},{gamma},{},{},\"{}\",{},{},{},{},{}",
             case.uavs,
             case.bandwidth_mbps * 1e6,
+            case.scope(),
             case.zeta,
             case.gamma.name(),
             case.types.name(),
@@ -258,11 +296,12 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
     figures(ctx.out_dir, &flown)
 }
 
-/// The flown case that matches `pick`.
+/// The flown case with the paper's per-UAV (bw) that matches `pick` (the figures are drawn
+/// under the paper's reading).
 fn find(flown: &[Flown], pick: impl Fn(&Case) -> bool) -> Result<&Flown> {
     flown
         .iter()
-        .find(|f| pick(&f.case))
+        .find(|f| !f.case.shared && pick(&f.case))
         .context("a figure's mission is not among the cases")
 }
 
