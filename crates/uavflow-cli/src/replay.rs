@@ -13,11 +13,11 @@ use uavflow_model::Node;
 use uavflow_sim::record::{LinkTarget, RULE};
 use uavflow_sim::trace::{read_jsonl, JSONL_FILE};
 use uavflow_sim::TraceRow;
-use uavflow_solvers::{solve_interval, Backend, SolveOptions};
+use uavflow_solvers::{solve_interval, Backend};
 
 use crate::exit::{Code, Failure};
 use crate::input::load_interval;
-use crate::solve::{parse_backend, parse_time_limit, solver_help};
+use crate::solve::{parse_backend, parse_time_limit, solver_and_options, solver_help};
 
 /// Exit statuses of `uavflow replay`.
 const REPLAY_EXIT_HELP: &str = "\
@@ -115,16 +115,7 @@ pub fn run(args: &ReplayArgs) -> Result<Code, Failure> {
         .snapshots
         .clone()
         .unwrap_or_else(|| args.out.join("snapshots"));
-    let mut options = SolveOptions::default();
-    if let Some(s) = args.time_limit {
-        options = options
-            .with_time_limit_s(s)
-            .map_err(|e| Failure::new(Code::InvalidInput, e))?;
-    }
-    let solver = args
-        .solver
-        .solver()
-        .map_err(|e| Failure::new(Code::InvalidInput, e))?;
+    let (solver, options) = solver_and_options(args.solver, args.time_limit)?;
     let chosen: Vec<&TraceRow> = rows
         .iter()
         .filter(|r| {

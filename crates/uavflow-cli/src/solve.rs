@@ -10,7 +10,7 @@ use std::time::Duration;
 use anyhow::anyhow;
 use clap::{Args, ValueEnum};
 use uavflow_solvers::report::SolutionReport;
-use uavflow_solvers::{solve_interval, Backend, SolveError, SolveOptions, Status};
+use uavflow_solvers::{solve_interval, Backend, SolveError, SolveOptions, Solver, Status};
 
 use crate::exit::{Code, Failure, EXIT_CODES_HELP};
 use crate::input::load_interval;
@@ -94,6 +94,24 @@ pub(crate) fn parse_time_limit(text: &str) -> Result<f64, String> {
     Ok(seconds)
 }
 
+/// The solver of `backend` and the options of a solve with `time_limit` (s; none when
+/// absent), or an invalid-input failure.
+pub(crate) fn solver_and_options(
+    backend: Backend,
+    time_limit: Option<f64>,
+) -> Result<(Box<dyn Solver>, SolveOptions), Failure> {
+    let mut options = SolveOptions::default();
+    if let Some(seconds) = time_limit {
+        options = options
+            .with_time_limit_s(seconds)
+            .map_err(|e| Failure::new(Code::InvalidInput, e))?;
+    }
+    let solver = backend
+        .solver()
+        .map_err(|e| Failure::new(Code::InvalidInput, e))?;
+    Ok((solver, options))
+}
+
 /// The exit status that a solution's status calls for.
 fn code_of(status: Status) -> Code {
     match status {
@@ -107,16 +125,7 @@ fn code_of(status: Status) -> Code {
 /// stdout, and returns the exit status. Nothing is printed on stdout when it fails.
 pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
     let interval = load_interval(&args.file)?;
-    let mut options = SolveOptions::default();
-    if let Some(seconds) = args.time_limit {
-        options = options
-            .with_time_limit_s(seconds)
-            .map_err(|e| Failure::new(Code::InvalidInput, e))?;
-    }
-    let solver = args
-        .solver
-        .solver()
-        .map_err(|e| Failure::new(Code::InvalidInput, e))?;
+    let (solver, options) = solver_and_options(args.solver, args.time_limit)?;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         solve_interval(solver.as_ref(), &interval, &options)
     }));

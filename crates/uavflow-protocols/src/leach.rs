@@ -166,20 +166,20 @@ impl LeachC {
             }
             best.map(|(_, h)| h).unwrap_or_default()
         } else {
-            let mut heads = Vec::with_capacity(k);
+            let mut heads: Vec<usize> = Vec::with_capacity(k);
+            let mut trial: Vec<usize> = Vec::with_capacity(k);
             for _ in 0..k {
-                let add = candidates
-                    .iter()
-                    .copied()
-                    .filter(|c| !heads.contains(c))
-                    .min_by(|&a, &b| {
-                        let mut ha = heads.clone();
-                        ha.push(a);
-                        let mut hb = heads.clone();
-                        hb.push(b);
-                        cost(&ha).total_cmp(&cost(&hb))
-                    });
-                heads.extend(add);
+                let mut best: Option<(f64, usize)> = None;
+                for &c in candidates.iter().filter(|c| !heads.contains(c)) {
+                    trial.clear();
+                    trial.extend_from_slice(&heads);
+                    trial.push(c);
+                    let t = cost(&trial);
+                    if best.is_none_or(|(b, _)| t < b) {
+                        best = Some((t, c));
+                    }
+                }
+                heads.extend(best.map(|(_, c)| c));
             }
             heads.sort_unstable();
             heads

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde::{Deserialize, Serialize};
 use uavflow_mapping::figures::{vector_field_svg, VECTOR_FIELD_FILE};
-use uavflow_mapping::{MappingConfig, MappingError, Strategy, Survey};
+use uavflow_mapping::{MappingConfig, MappingError, Survey};
 use uavflow_sim::figures::{
     aggregator_timeline_svg, normalised_energy_svg, AGGREGATORS_FILE, ENERGY_FILE,
 };
@@ -14,10 +14,10 @@ use uavflow_sim::trace::{CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{config, ConfigError, Outcome, RunOptions, RunSettings, Summary};
 use uavflow_solvers::Backend;
 
+use super::RunFlags;
 use super::{
     exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, KJ,
 };
-use super::{parse_strategy, parse_until};
 use crate::exit::{Code, Failure};
 
 /// Arguments of `uavflow simulate mapping`.
@@ -44,21 +44,9 @@ pub struct MappingArgs {
     #[arg(long, value_name = "DIR", default_value = "mapping-run")]
     pub out: PathBuf,
 
-    /// Who routes (overrides the mission file's `strategy`): `optimal` (the optimiser), or a
-    /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
-    #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
-    pub strategy: Option<Strategy>,
-
-    /// With finite batteries, when the run stops as UAVs run out of energy (overrides
-    /// `run.until`): `first` (FND), `half` (HND) or `last` (LND, the default). A UAV that is
-    /// out no longer senses or relays, and the others fly on.
-    #[arg(long, value_name = "WHEN", value_parser = parse_until)]
-    pub until: Option<uavflow_sim::Until>,
-
-    /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
-    /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
-    #[arg(long, value_name = "DIR")]
-    pub snapshots: Option<PathBuf>,
+    /// The flags every mission takes (strategy, until, snapshots).
+    #[command(flatten)]
+    pub run_flags: RunFlags,
 
     /// Print the mission file (the paper's setting, or the one --config reads, with every
     /// field and its unit) on stdout and exit without flying.
@@ -128,12 +116,8 @@ pub fn run(args: &MappingArgs) -> Result<Code, Failure> {
         Some(path) => MappingRun::from_path(path).map_err(|e| invalid(e, file))?,
         None => MappingRun::default(),
     };
-    if let Some(s) = args.strategy {
-        config.mapping.strategy = s;
-    }
-    if let Some(u) = args.until {
-        config.run.until = u;
-    }
+    args.run_flags
+        .apply(&mut config.run, &mut config.mapping.strategy);
     if args.print_config {
         print!("{}", config.to_documented_toml());
         return Ok(Code::Plan);
@@ -152,7 +136,7 @@ pub fn run(args: &MappingArgs) -> Result<Code, Failure> {
         solver.as_ref(),
         options,
         &args.out,
-        args.snapshots.as_deref(),
+        args.run_flags.snapshots.as_deref(),
         &config.to_documented_toml(),
     )?;
     write_figures(&args.out, &config, &outcome)?;
@@ -208,6 +192,7 @@ fn summary_table(config: &MappingRun, s: &Summary, out: &Path) -> String {
 mod tests {
     use super::*;
     use uavflow_mapping::{GammaRule, TypeRule};
+    use uavflow_protocols::Strategy;
     use uavflow_sim::config::{from_json, from_toml};
 
     #[test]

@@ -7,7 +7,7 @@
 mod mapping;
 mod tracking;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
@@ -15,6 +15,7 @@ use anyhow::anyhow;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use uavflow_mission::Mission;
+use uavflow_protocols::Strategy;
 use uavflow_sim::{
     Observer, Outcome, RunInfo, RunOptions, Runner, SimError, SnapshotWriter, StopReason, Summary,
     TraceRow, TraceWriter,
@@ -71,8 +72,40 @@ pub fn run(args: &SimulateArgs) -> Result<Code, Failure> {
     }
 }
 
+/// The flags every mission takes beside its own.
+#[derive(Debug, Args)]
+pub struct RunFlags {
+    /// Who routes (overrides the mission file's `strategy`): `optimal` (the optimiser), or a
+    /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
+    #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
+    pub strategy: Option<Strategy>,
+
+    /// With finite batteries, when the run stops as UAVs run out of energy (overrides
+    /// `run.until`): `first` (FND), `half` (HND) or `last` (LND, the default). A UAV that is
+    /// out no longer senses or relays, and the others fly on.
+    #[arg(long, value_name = "WHEN", value_parser = parse_until)]
+    pub until: Option<uavflow_sim::Until>,
+
+    /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
+    /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
+    #[arg(long, value_name = "DIR")]
+    pub snapshots: Option<PathBuf>,
+}
+
+impl RunFlags {
+    /// Applies `--strategy` and `--until` over the mission file's `strategy` and `run.until`.
+    fn apply(&self, run: &mut uavflow_sim::RunSettings, strategy: &mut Strategy) {
+        if let Some(s) = self.strategy {
+            *strategy = s;
+        }
+        if let Some(u) = self.until {
+            run.until = u;
+        }
+    }
+}
+
 /// Parses `--strategy NAME` (clap reports the error and exits 2).
-fn parse_strategy(s: &str) -> Result<uavflow_protocols::Strategy, String> {
+fn parse_strategy(s: &str) -> Result<Strategy, String> {
     s.parse()
         .map_err(|e: uavflow_protocols::ProtocolError| e.to_string())
 }

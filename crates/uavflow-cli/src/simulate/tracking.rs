@@ -15,12 +15,12 @@ use uavflow_tracking::figures::{
     batteries_svg, position_error_svg, trajectories_svg, BATTERIES_FILE, POSITION_ERROR_FILE,
     TRAJECTORIES_FILE,
 };
-use uavflow_tracking::{Strategy, Tracker, TrackingConfig, TrackingError};
+use uavflow_tracking::{Tracker, TrackingConfig, TrackingError};
 
+use super::RunFlags;
 use super::{
     exit_code, failed, files_line, fleet_table, fly, invalid, stopped_line, CONFIG_FILE, J,
 };
-use super::{parse_strategy, parse_until};
 use crate::exit::{Code, Failure};
 
 /// Arguments of `uavflow simulate tracking`.
@@ -51,21 +51,9 @@ pub struct TrackingArgs {
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
 
-    /// Who routes (overrides the mission file's `strategy`): `optimal` (the optimiser), or a
-    /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
-    #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
-    pub strategy: Option<Strategy>,
-
-    /// With finite batteries, when the run stops as UAVs run out of energy (overrides
-    /// `run.until`): `first` (FND), `half` (HND) or `last` (LND, the default). A UAV that is
-    /// out no longer senses or relays, and the others fly on.
-    #[arg(long, value_name = "WHEN", value_parser = parse_until)]
-    pub until: Option<uavflow_sim::Until>,
-
-    /// Also write every interval's problem as a snapshot file `DIR/k.json` (k = 0, 1, ...),
-    /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
-    #[arg(long, value_name = "DIR")]
-    pub snapshots: Option<PathBuf>,
+    /// The flags every mission takes (strategy, until, snapshots).
+    #[command(flatten)]
+    pub run_flags: RunFlags,
 
     /// Print the mission file (the paper's setting, or the one --config reads, with every
     /// field and its unit) on stdout and exit without flying.
@@ -133,12 +121,8 @@ pub fn run(args: &TrackingArgs) -> Result<Code, Failure> {
     if let Some(seed) = args.seed {
         config.run.seed = seed;
     }
-    if let Some(s) = args.strategy {
-        config.tracking.strategy = s;
-    }
-    if let Some(u) = args.until {
-        config.run.until = u;
-    }
+    args.run_flags
+        .apply(&mut config.run, &mut config.tracking.strategy);
     if args.print_config {
         print!("{}", config.to_documented_toml());
         return Ok(Code::Plan);
@@ -152,7 +136,7 @@ pub fn run(args: &TrackingArgs) -> Result<Code, Failure> {
         solver.as_ref(),
         options,
         &args.out,
-        args.snapshots.as_deref(),
+        args.run_flags.snapshots.as_deref(),
         &config.to_documented_toml(),
     )?;
     write_figures(&args.out, &config, &outcome, &tracker)?;
@@ -252,6 +236,7 @@ fn summary_table(config: &TrackingRun, s: &Summary, out: &Path) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use uavflow_protocols::Strategy;
     use uavflow_sim::config::from_toml;
 
     #[test]
