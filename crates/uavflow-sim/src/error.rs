@@ -87,6 +87,38 @@ pub enum SimError {
         /// What is wrong.
         message: String,
     },
+    /// A resumed run's interval, flown again from its recorded decision, does not give the
+    /// recorded row: the run is not the one that wrote the trace (other code, other settings).
+    #[error(
+        "interval {interval}: flown again from the trace, `{field}` is {got}, the trace records \
+         {recorded}; the trace was not written by this run (start it again without --resume)"
+    )]
+    ResumeMismatch {
+        /// The decision interval k (0-based).
+        interval: usize,
+        /// The first field that differs, as a JSON path such as `uavs[1].energy_j`.
+        field: String,
+        /// Its recorded value (JSON).
+        recorded: String,
+        /// Its value flown again (JSON).
+        got: String,
+    },
+    /// A resumed run's settings differ from those of the run that wrote the trace.
+    #[error(
+        "{}: the recorded run has {field} = {recorded}, this run {got}; resume with the \
+         recorded settings, or start again without --resume",
+        .path.display()
+    )]
+    ResumeSettings {
+        /// The file holding the recorded settings.
+        path: PathBuf,
+        /// The setting that differs, such as `solver`.
+        field: String,
+        /// Its recorded value (JSON).
+        recorded: String,
+        /// This run's value (JSON).
+        got: String,
+    },
     /// A figure could not be drawn.
     #[error("{}: cannot draw the figure: {message}", .path.display())]
     Figure {

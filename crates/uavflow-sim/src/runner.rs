@@ -20,8 +20,8 @@ use std::sync::Arc;
 
 use uavflow_mission::{Mission, Step};
 use uavflow_model::{
-    baseline_plan, evaluate, evaluate_decision, Decision, Evaluation, Interval, MotionProblem,
-    Problem, Uav, Violation,
+    baseline_plan, evaluate, evaluate_decision, Decision, Evaluation, Interval, Link, Motion,
+    MotionProblem, Node, Plan, Problem, Uav, Violation,
 };
 use uavflow_solvers::{solve_interval, IntervalSolution, SolveOptions, Solver, Status};
 
@@ -29,7 +29,8 @@ use crate::record::{Depletion, Lifetime, Until};
 
 use crate::error::SimError;
 use crate::observer::Observer;
-use crate::record::{IntervalRecord, RunInfo, StopReason, Summary, TraceRow};
+use crate::record::{IntervalRecord, LinkTarget, RunInfo, StopReason, Summary, TraceRow};
+use crate::trace::first_difference;
 
 /// Settings of a run.
 #[derive(Debug, Clone, Default)]
@@ -61,11 +62,86 @@ pub struct Runner<'a> {
     options: RunOptions,
     stop: Option<Arc<AtomicBool>>,
     observers: Vec<&'a mut dyn Observer>,
+    /// The rows of a stopped run to fly again before solving ([`Runner::resume`]).
+    replay: Vec<TraceRow>,
 }
 
-/// An interval's decision and the solver's answer it came from (`None`: the mission's own), or
-/// why the interval cannot be flown.
-type Decided = Result<(Decision, Option<IntervalSolution>), StopReason>;
+/// Where an interval's decision came from.
+enum Chosen {
+    /// The mission's own (a rule or a protocol).
+    Own(Decision),
+    /// The solver's answer.
+    Solved(Decision, IntervalSolution),
+    /// The trace of the run being resumed.
+    Recorded(Decision),
+}
+
+/// An interval's decision, or why the interval cannot be flown.
+type Decided = Result<Chosen, StopReason>;
+
+/// The decision a trace row records: sensors, links with their flows and aggregators, and the
+/// motion to the recorded end positions.
+fn recorded_decision(row: &TraceRow) -> Decision {
+    let plan = Plan {
+        sensors: row.uavs.iter().map(|u| u.sensor.clone()).collect(),
+        links: row
+            .links
+            .iter()
+            .map(|l| Link {
+                from: l.from,
+                to: match l.to {
+                    LinkTarget::Uav(j) => Node::Uav(j),
+                    LinkTarget::Base => Node::Base,
+                },
+                data_type: l.data_type,
+                packets: l.packets,
+            })
+            .collect(),
+        aggregators: row.uavs.iter().map(|u| u.aggregator.clone()).collect(),
+    };
+    let motion = row
+        .uavs
+        .iter()
+        .map(|u| {
+            u.motion.map(|m| Motion {
+                speed_mps: m.speed_mps,
+                heading_rad: m.heading_rad,
+                end_position: [m.end_x_m, m.end_y_m],
+            })
+        })
+        .collect::<Option<Vec<Motion>>>()
+        .filter(|m| !m.is_empty());
+    Decision { plan, motion }
+}
+
+/// Checks that `row`, flown again, is the `recorded` one. Its solve time (and, when the decision
+/// came from the record, its status, solver, bound and nodes) are taken from the record first.
+fn same_row(row: &mut TraceRow, recorded: &TraceRow, from_record: bool) -> Result<(), SimError> {
+    row.solve_s = recorded.solve_s;
+    if from_record {
+        row.status.clone_from(&recorded.status);
+        row.solver.clone_from(&recorded.solver);
+        row.bound_j = recorded.bound_j;
+        row.nodes = recorded.nodes;
+    }
+    if row == recorded {
+        return Ok(());
+    }
+    let json = |r: &TraceRow| serde_json::to_value(r).unwrap_or(serde_json::Value::Null);
+    let (field, was, now) = first_difference(&json(recorded), &json(row)).unwrap_or_else(|| {
+        (
+            "row".into(),
+            serde_json::Value::Null,
+            serde_json::Value::Null,
+        )
+    });
+    Err(SimError::ResumeMismatch {
+        interval: row.interval,
+        field,
+        recorded: was.to_string(),
+        got: now.to_string(),
+    })
+}
 
 /// The model's re-check of a decision ([`evaluate_decision`]): the problem it was checked
 /// against (end positions for a motion interval) and the evaluation, or the violations.
@@ -160,7 +236,22 @@ impl<'a> Runner<'a> {
             options: RunOptions::default(),
             stop: None,
             observers: Vec::new(),
+            replay: Vec::new(),
         }
+    }
+
+    /// Resumes a run that stopped after writing `rows` (its trace, [`crate::TraceWriter::resume`]):
+    /// the run starts from the beginning, but each recorded interval takes its recorded decision
+    /// (plan, motion, and the UAVs found out of energy) instead of a solve; the mission's own
+    /// decisions are made again. Every interval flown again must give its recorded row (solve
+    /// time, status, bound and nodes of a solved interval are taken from the record), else the
+    /// run fails with [`SimError::ResumeMismatch`]; after the last recorded row the run solves
+    /// on as usual. So the mission's whole state (positions, filters, generators, protocol
+    /// rounds, batteries) is rebuilt from the decisions, and the finished trace is the one an
+    /// uninterrupted run writes.
+    pub fn resume(mut self, rows: Vec<TraceRow>) -> Self {
+        self.replay = rows;
+        self
     }
 
     /// Sets the run's options.
@@ -253,8 +344,15 @@ impl<'a> Runner<'a> {
                 o.question(k, &interval)?;
             }
             packet_bits = interval.start().radio().packet_bits;
-            let (decision, answer) = match self.decide(k, &interval)? {
-                Ok(decided) => decided,
+            let decided = if k < self.replay.len() {
+                self.recorded(k, &interval, &depletions)?
+            } else {
+                self.decide(k, &interval)?
+            };
+            let (decision, answer, from_record) = match decided {
+                Ok(Chosen::Own(d)) => (d, None, false),
+                Ok(Chosen::Solved(d, a)) => (d, Some(a), false),
+                Ok(Chosen::Recorded(d)) => (d, None, true),
                 Err(stop) => match self.deplete(stop, &mut batteries, &mut depletions) {
                     Some(stop) => break stop,
                     None => continue,
@@ -263,6 +361,18 @@ impl<'a> Runner<'a> {
             let solution = answer.as_ref().map(|a| a.solution());
             let (problem, evaluation) = match check(&interval, &decision) {
                 Ok(checked) => checked,
+                Err(violations) if from_record => {
+                    return Err(SimError::ResumeMismatch {
+                        interval: k,
+                        field: "decision".into(),
+                        recorded: "a decision the checker accepted".into(),
+                        got: violations
+                            .iter()
+                            .map(|v| v.to_string())
+                            .collect::<Vec<_>>()
+                            .join("; "),
+                    })
+                }
                 // A mission's own rule that breaks a constraint ends the run with the reason;
                 // a solver's plan that does is a bug of the solver.
                 Err(violations) if solution.is_none() => {
@@ -311,7 +421,7 @@ impl<'a> Runner<'a> {
                     got: record.names().collect::<Vec<_>>().join(", "),
                 });
             }
-            let row = TraceRow::new(IntervalRecord {
+            let mut row = TraceRow::new(IntervalRecord {
                 interval: k,
                 time_s,
                 start: &start,
@@ -324,12 +434,28 @@ impl<'a> Runner<'a> {
                 solution,
                 batteries_after_j: &batteries,
             });
+            row.depleted = depletions
+                .iter()
+                .filter(|d| d.interval == k)
+                .cloned()
+                .collect();
+            if let Some(recorded) = self.replay.get(k) {
+                same_row(&mut row, recorded, from_record)?;
+            }
             time_s += interval_s;
             for o in &mut self.observers {
                 o.interval(&row)?;
             }
             rows.push(row);
         };
+        if rows.len() < self.replay.len() {
+            return Err(SimError::ResumeMismatch {
+                interval: rows.len(),
+                field: "interval".into(),
+                recorded: format!("a row (the trace has {} intervals)", self.replay.len()),
+                got: format!("the end of the run ({})", stop.describe()),
+            });
+        }
         let lifetime = Lifetime::new(n, &rows, packet_bits, depletions);
         let summary = Summary::new(
             info,
@@ -356,7 +482,7 @@ impl<'a> Runner<'a> {
                 source,
             })?;
         if let Some(d) = own {
-            return Ok(Ok((d, None)));
+            return Ok(Ok(Chosen::Own(d)));
         }
         let answer =
             solve_interval(self.solver, interval, &self.options.solve).map_err(|source| {
@@ -372,11 +498,45 @@ impl<'a> Runner<'a> {
         };
         Ok(match solution.status() {
             Status::Optimal | Status::Feasible => match answer.decision() {
-                Some(d) => Ok((d, Some(answer))),
+                Some(d) => Ok(Chosen::Solved(d, answer)),
                 None => Err(limit()),
             },
             Status::Infeasible => Err(self.diagnose(k, interval, solution.reason())?),
             Status::LimitReached => Err(limit()),
+        })
+    }
+
+    /// The decision of recorded interval `k` (`k` < the rows given to [`Runner::resume`]) of a
+    /// resumed run: the mission's own, made again
+    /// (a protocol's state moves on as in the recorded run), or else the next UAV the record
+    /// found out of energy (as a stop, applied like the solver's diagnosis was), or the
+    /// recorded decision.
+    fn recorded(
+        &mut self,
+        k: usize,
+        interval: &Interval,
+        depletions: &[Depletion],
+    ) -> Result<Decided, SimError> {
+        let own = self
+            .mission
+            .decide(interval)
+            .map_err(|source| SimError::Mission {
+                interval: k,
+                source,
+            })?;
+        if let Some(d) = own {
+            return Ok(Ok(Chosen::Own(d)));
+        }
+        let recorded = &self.replay[k];
+        let applied = depletions.iter().filter(|d| d.interval == k).count();
+        Ok(match recorded.depleted.get(applied) {
+            Some(d) => Err(StopReason::BatteryDepleted {
+                interval: k,
+                uav: d.uav,
+                needed_j: d.needed_j,
+                left_j: d.left_j,
+            }),
+            None => Ok(Chosen::Recorded(recorded_decision(recorded))),
         })
     }
 

@@ -40,11 +40,12 @@ pub struct MappingArgs {
 
     /// Output folder: trace.csv, trace.jsonl, summary.json, config.toml and the figures
     /// (normalised_energy.svg, aggregators.svg, vector_field.svg). Created if needed; files
-    /// of an earlier run there are replaced.
+    /// of an earlier run there are replaced (a note on stderr says so), unless --resume
+    /// continues that run.
     #[arg(long, value_name = "DIR", default_value = "mapping-run")]
     pub out: PathBuf,
 
-    /// The flags every mission takes (strategy, until, snapshots).
+    /// The flags every mission takes (strategy, until, snapshots, resume).
     #[command(flatten)]
     pub run_flags: RunFlags,
 
@@ -136,7 +137,7 @@ pub fn run(args: &MappingArgs) -> Result<Code, Failure> {
         solver.as_ref(),
         options,
         &args.out,
-        args.run_flags.snapshots.as_deref(),
+        &args.run_flags,
         &config.to_documented_toml(),
     )?;
     write_figures(&args.out, &config, &outcome)?;

@@ -5,6 +5,7 @@
 //! live in its submodule.
 
 mod mapping;
+mod resume;
 mod tracking;
 
 use std::path::{Path, PathBuf};
@@ -90,6 +91,16 @@ pub struct RunFlags {
     /// before it is decided, so that `uavflow solve DIR/k.json` solves interval k again.
     #[arg(long, value_name = "DIR")]
     pub snapshots: Option<PathBuf>,
+
+    /// Continue the run in --out that stopped (Ctrl-C, kill, crash) from its last complete
+    /// interval in trace.jsonl (a partly written last line is dropped): the recorded intervals
+    /// are flown again from their recorded decisions, without solving, which rebuilds the
+    /// mission's state, and must give the recorded rows; then the run solves on. The finished
+    /// trace, summary and figures are those of an uninterrupted run. The settings (mission
+    /// file, options, --solver) must be the recorded run's (config.toml, run.json in --out);
+    /// a difference is an error naming it.
+    #[arg(long)]
+    pub resume: bool,
 }
 
 impl RunFlags {
@@ -127,14 +138,14 @@ fn failed(e: impl Into<anyhow::Error>) -> Failure {
 }
 
 /// Flies `mission` with `solver`: Ctrl-C handling, the trace files and `config.toml` (the text
-/// `config_toml`) in `out`, every interval's snapshot in `snapshots` when given, and a
-/// progress bar.
+/// `config_toml`) in `out`, every interval's snapshot in `flags.snapshots` when given, and a
+/// progress bar; with `flags.resume`, continues the run recorded in `out`.
 fn fly(
     mission: &mut dyn Mission,
     solver: &dyn Solver,
     options: RunOptions,
     out: &Path,
-    snapshots: Option<&Path>,
+    flags: &RunFlags,
     config_toml: &str,
 ) -> Result<Outcome, Failure> {
     let stop = Arc::new(AtomicBool::new(false));
@@ -148,24 +159,39 @@ fn fly(
         eprintln!("\nCtrl-C: stopping after the interval in progress (Ctrl-C again: quit now)");
     });
 
-    let mut writer = TraceWriter::create(out).map_err(failed)?;
-    let config_path = out.join(CONFIG_FILE);
-    std::fs::write(&config_path, config_toml)
-        .map_err(|e| failed(anyhow!("{}: {e}", config_path.display())))?;
+    let (mut writer, replay) = if flags.resume {
+        resume::open(out, config_toml)?
+    } else {
+        resume::warn_if_replacing(out);
+        let writer = TraceWriter::create(out).map_err(failed)?;
+        let config_path = out.join(CONFIG_FILE);
+        std::fs::write(&config_path, config_toml)
+            .map_err(|e| failed(anyhow!("{}: {e}", config_path.display())))?;
+        (writer, Vec::new())
+    };
     let mut progress = Progress::default();
-    let mut questions = snapshots
+    let mut questions = flags
+        .snapshots
+        .as_deref()
         .map(SnapshotWriter::create)
         .transpose()
         .map_err(failed)?;
     let mut runner = Runner::new(mission, solver)
         .options(options)
         .stop_flag(stop)
+        .resume(replay)
         .observer(&mut writer)
         .observer(&mut progress);
     if let Some(q) = questions.as_mut() {
         runner = runner.observer(q);
     }
-    runner.run().map_err(failed)
+    runner.run().map_err(|e| {
+        if flags.resume {
+            resume::failure(e)
+        } else {
+            failed(e)
+        }
+    })
 }
 
 /// The exit status of a run that ended normally.

@@ -43,7 +43,8 @@ pub struct TrackingArgs {
 
     /// Output folder: trace.csv, trace.jsonl, summary.json, config.toml and the figures
     /// (normalised_energy.svg, aggregators.svg, trajectories.svg, position_error.svg,
-    /// batteries.svg). Created if needed; files of an earlier run there are replaced.
+    /// batteries.svg). Created if needed; files of an earlier run there are replaced (a note
+    /// on stderr says so), unless --resume continues that run.
     #[arg(long, value_name = "DIR", default_value = "tracking-run")]
     pub out: PathBuf,
 
@@ -51,7 +52,7 @@ pub struct TrackingArgs {
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
 
-    /// The flags every mission takes (strategy, until, snapshots).
+    /// The flags every mission takes (strategy, until, snapshots, resume).
     #[command(flatten)]
     pub run_flags: RunFlags,
 
@@ -136,7 +137,7 @@ pub fn run(args: &TrackingArgs) -> Result<Code, Failure> {
         solver.as_ref(),
         options,
         &args.out,
-        args.run_flags.snapshots.as_deref(),
+        &args.run_flags,
         &config.to_documented_toml(),
     )?;
     write_figures(&args.out, &config, &outcome, &tracker)?;

@@ -5,6 +5,8 @@ use uavflow_mission::Record;
 use uavflow_model::{Evaluation, Motion, Node, Plan, Problem};
 use uavflow_solvers::Solution;
 
+use super::lifetime::Depletion;
+
 /// Where a link goes: another UAV or the base station.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -124,6 +126,10 @@ pub struct TraceRow {
     /// The mission's own columns of this interval, in the order it declared them.
     #[serde(default, skip_serializing_if = "Record::is_empty")]
     pub mission: Record,
+    /// The UAVs found out of energy while this interval was decided, in order (each then set to
+    /// 0 J and the interval decided again without it).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub depleted: Vec<Depletion>,
 }
 
 /// What the runner hands to [`TraceRow::new`] for one interval.
@@ -210,6 +216,7 @@ impl TraceRow {
             uavs,
             links,
             mission: r.mission,
+            depleted: Vec::new(),
         }
     }
 
