@@ -10,9 +10,10 @@ mod reproduce;
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: cargo xtask reproduce [--out DIR] [--only snapshots|mapping|tracking] [--jobs N]
-                                 [--check | --refresh]
-       cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S]
+    "usage: cargo xtask reproduce [--out DIR] [--only snapshots|mapping|tracking|strategies]
+                                 [--jobs N] [--check | --refresh] [--resume]
+       cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S] [--groups IDS]
+                         [--resume]
        cargo run -p xtask --release --features highs -- bench [...]   (with HiGHS ratios)
        cargo run -p xtask --release --features highs -- delivery
 
@@ -26,11 +27,15 @@ tasks:
               three parts; --jobs N flies the missions on N threads (default: all cores; the
               results do not depend on N); --check fails naming each value quoted in
               docs/reproduction.md, docs/mapping.md, docs/tracking.md or README.md that differs
-              from the code beyond 0.5 % or one unit of its last digit; --refresh rewrites them
+              from the code beyond 0.5 % or one unit of its last digit; --refresh rewrites them;
+              --resume takes every part that an earlier run of the same tree finished (after
+              a kill, say) from DIR/parts/ instead of running it again
   bench       time every compiled backend (and SCIP when python3 imports pyscipopt) on the
               seeded suite, one thread, check that they agree, write docs/benchmarks.md,
               docs/benchmarks.csv and DIR/bench.csv (default DIR: target/bench); --quick runs
-              a subset in under a minute, checks agreement and writes only DIR/quick.{csv,md}
+              a subset in under a minute, checks agreement and writes only DIR/quick.{csv,md};
+              --resume keeps the rows of an earlier, stopped run with the same options and
+              tree in DIR and measures only the rest
   delivery    compare the delivery formulations (potentials, single-commodity flow) by
               root relaxation gap and HiGHS solve time on seeded problems";
 

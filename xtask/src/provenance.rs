@@ -43,6 +43,32 @@ pub fn revision(root: &Path) -> String {
     }
 }
 
+/// What a result of `root` depends on, to tell whether a result kept from an earlier run may be
+/// reused: the [`revision`], and for a modified tree also a hash of its changes (`git diff HEAD`
+/// and the untracked files' names and contents), so that an edit between two runs of a dirty
+/// tree gives another key.
+pub fn tree_key(root: &Path) -> String {
+    use std::hash::{Hash, Hasher};
+    let rev = revision(root);
+    if !rev.ends_with("-dirty") {
+        return rev;
+    }
+    // DefaultHasher::new() has fixed keys: the same changes give the same hash in every run.
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    command_output(Command::new("git").args(["diff", "HEAD"]).current_dir(root)).hash(&mut h);
+    let untracked = command_output(
+        Command::new("git")
+            .args(["ls-files", "--others", "--exclude-standard"])
+            .current_dir(root),
+    )
+    .unwrap_or_default();
+    for file in untracked.lines() {
+        file.hash(&mut h);
+        std::fs::read(root.join(file)).ok().hash(&mut h);
+    }
+    format!("{rev}-{:016x}", h.finish())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -82,8 +108,15 @@ mod tests {
         }
         let clean = revision(&dir);
         assert!(!clean.is_empty() && clean != "unknown" && !clean.ends_with("-dirty"));
+        assert_eq!(tree_key(&dir), clean);
         std::fs::write(dir.join("new.txt"), "x").unwrap();
         assert_eq!(revision(&dir), format!("{clean}-dirty"));
+        // The key of a dirty tree follows its content.
+        let first = tree_key(&dir);
+        assert!(first.starts_with(&format!("{clean}-dirty-")), "{first}");
+        assert_eq!(tree_key(&dir), first);
+        std::fs::write(dir.join("new.txt"), "y").unwrap();
+        assert_ne!(tree_key(&dir), first);
         let _ = std::fs::remove_dir_all(&dir);
         assert_eq!(revision(&dir), "unknown");
     }

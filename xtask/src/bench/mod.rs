@@ -9,6 +9,7 @@ mod child;
 mod machine;
 mod record;
 mod report;
+mod resume;
 mod scip;
 mod suite;
 mod worker;
@@ -76,6 +77,8 @@ struct Options {
     time_limit_s: Option<f64>,
     /// Only the groups whose identifiers start with one of these (`--groups n03-motion,n10-t2`).
     groups: Option<Vec<String>>,
+    /// Keep the rows of an earlier, stopped run in the CSV and measure only the rest.
+    resume: bool,
 }
 
 fn parse(args: &[String]) -> Result<Options> {
@@ -85,12 +88,14 @@ fn parse(args: &[String]) -> Result<Options> {
         repeats: None,
         time_limit_s: None,
         groups: None,
+        resume: false,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || it.next().with_context(|| format!("{a} needs a value"));
         match a.as_str() {
             "--quick" => o.quick = true,
+            "--resume" => o.resume = true,
             "--out" => o.out = Some(PathBuf::from(value()?)),
             "--repeats" => {
                 let v = value()?;
@@ -116,7 +121,7 @@ fn parse(args: &[String]) -> Result<Options> {
             }
             other => bail!(
                 "unknown option `{other}` (bench takes --quick, --out DIR, --repeats N, \
-                 --time-limit S, --groups IDS)"
+                 --time-limit S, --groups IDS, --resume)"
             ),
         }
     }
@@ -238,8 +243,21 @@ impl Progress {
     }
 }
 
+/// How many of `g`'s first instances already have a measurement of `backend` (kept by
+/// `--resume`; a worker measures a group's instances in order).
+fn kept_prefix(g: &Group, backend: &str, results: &Results) -> usize {
+    g.instances
+        .iter()
+        .take_while(|i| {
+            results
+                .cells
+                .contains_key(&(i.name.clone(), backend.to_string()))
+        })
+        .count()
+}
+
 /// Usage of `cargo xtask bench`.
-const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S] [--group ID]
+const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N] [--time-limit S] [--groups IDS] [--resume]
        cargo run -p xtask --release --features highs -- bench [...]   (with ratios to HiGHS)
 
   --quick         3-8 UAVs, one seed per regime (and the shared channel at 5 UAVs), 2 s limit,
@@ -250,6 +268,8 @@ const USAGE: &str = "usage: cargo xtask bench [--quick] [--out DIR] [--repeats N
   --groups IDS    only the groups whose identifiers start with one of IDS, comma-separated
                   (such as n03-motion,n05-motion,n03-mission or n10-t2shared; --group is the
                   same); the report then goes to DIR/partial.csv and DIR/partial.md only
+  --resume        keep the rows that an earlier run with the same options, tree and host left
+                  in the CSV (stopped by Ctrl-C or a kill) and measure only the other cells
 
 With UAVFLOW_BENCH_KEEP=1 in the environment, the folder of SCIP's model files (MPS, and the
 motion intervals' MINLP as JSON) is kept and its path printed.
@@ -266,6 +286,8 @@ pub fn run(args: &[String]) -> Result<()> {
     }
     let opts = parse(args)?;
     let root = root();
+    // Before the run writes anything into the tree (the suite's snapshots).
+    let key = crate::provenance::tree_key(&root);
     let out_dir = opts
         .out
         .clone()
@@ -341,12 +363,37 @@ pub fn run(args: &[String]) -> Result<()> {
         (false, None) => "bench",
     };
     let csv_path = out_dir.join(format!("{stem}.csv"));
+    let settings = resume::settings(&info, &key);
+    let kept = if opts.resume {
+        resume::read(&csv_path, &settings)?
+    } else {
+        resume::Kept::default()
+    };
+    let selected: std::collections::HashSet<&str> = groups
+        .iter()
+        .flat_map(|g| g.instances.iter().map(|i| i.name.as_str()))
+        .collect();
     let mut csv = std::io::BufWriter::new(
         std::fs::File::create(&csv_path)
             .with_context(|| format!("creating {}", csv_path.display()))?,
     );
     writeln!(csv, "{}", report::CSV_HEADER)?;
+    let mut kept_cells: HashMap<(String, String), Measurement> = HashMap::new();
+    for (line, m) in kept.rows {
+        if selected.contains(m.instance.as_str()) {
+            writeln!(csv, "{line}")?;
+            kept_cells.insert((m.instance.clone(), m.backend.clone()), m);
+        }
+    }
     csv.flush()?;
+    resume::write_settings(&csv_path, &settings)?;
+    if opts.resume {
+        eprintln!(
+            "--resume: {} measurements kept from {}",
+            kept_cells.len(),
+            csv_path.display()
+        );
+    }
 
     let stop = Arc::new(AtomicBool::new(false));
     {
@@ -365,6 +412,7 @@ pub fn run(args: &[String]) -> Result<()> {
     let mut results = Results {
         groups: Vec::new(),
         backends: names.clone(),
+        cells: kept_cells,
         ..Results::default()
     };
     let mut progress = Progress {
@@ -384,6 +432,11 @@ pub fn run(args: &[String]) -> Result<()> {
         let silence = Duration::from_secs_f64(3.0 * time_limit_s + 60.0);
         let inst_names: Vec<String> = g.instances.iter().map(|i| i.name.clone()).collect();
         results.groups.push(g.clone());
+        // The kept measurements of this group count as done.
+        progress.done += names
+            .iter()
+            .map(|b| kept_prefix(g, b, &results))
+            .sum::<usize>();
         let mut record = |m: &Measurement, results: &mut Results| -> Result<()> {
             let inst = g
                 .instances
@@ -424,8 +477,13 @@ pub fn run(args: &[String]) -> Result<()> {
                 }
             };
         for backend in &backends {
+            let done = kept_prefix(g, backend.name(), &results);
+            if done == g.instances.len() {
+                mark_hopeless(backend.name(), &results, &mut hopeless);
+                continue;
+            }
             if let Some(note) = skip(backend.name(), &hopeless) {
-                for inst in &g.instances {
+                for inst in &g.instances[done..] {
                     let m = Measurement::failed(
                         &inst.name,
                         backend.name(),
@@ -437,7 +495,7 @@ pub fn run(args: &[String]) -> Result<()> {
                 continue;
             }
             let run = child::run_children(
-                &inst_names,
+                &inst_names[done..],
                 backend.name(),
                 silence,
                 &stop,
@@ -448,7 +506,7 @@ pub fn run(args: &[String]) -> Result<()> {
                         quick: opts.quick,
                         time_limit_s,
                         repeats,
-                        from,
+                        from: done + from,
                     };
                     let mut cmd = Command::new(&exe.0);
                     cmd.arg("bench-worker").args(w.to_args());
@@ -469,18 +527,21 @@ pub fn run(args: &[String]) -> Result<()> {
             }
             mark_hopeless(backend.name(), &results, &mut hopeless);
         }
-        if let Some(note) = skip("scip", &hopeless).filter(|_| scip_dir.is_some()) {
-            for inst in &g.instances {
+        let done = kept_prefix(g, "scip", &results);
+        if done == g.instances.len() && scip_dir.is_some() {
+            mark_hopeless("scip", &results, &mut hopeless);
+        } else if let Some(note) = skip("scip", &hopeless).filter(|_| scip_dir.is_some()) {
+            for inst in &g.instances[done..] {
                 let m = Measurement::failed(&inst.name, "scip", Outcome::Skipped, note.clone());
                 record(&m, &mut results)?;
             }
         } else if let Some(dir) = &scip_dir {
             let mut files = Vec::new();
-            for inst in &g.instances {
+            for inst in &g.instances[done..] {
                 files.push((inst.name.clone(), dir.write_model(inst)?));
             }
             let run = child::run_children(
-                &inst_names,
+                &inst_names[done..],
                 "scip",
                 silence,
                 &stop,

@@ -4,6 +4,7 @@
 //! (`quoted.json`), checked against the documents with `--check`.
 
 mod mapping;
+mod parts;
 pub mod quotes;
 mod snapshots;
 mod strategies;
@@ -30,7 +31,8 @@ pub struct Ctx<'a> {
 
 /// Runs the task; `args` may hold `--out DIR`, `--only PART` (snapshots, mapping, tracking or
 /// strategies;
-/// every part by default), `--jobs N` (all cores by default), `--check` and `--refresh`.
+/// every part by default), `--jobs N` (all cores by default), `--check`, `--refresh` and
+/// `--resume` (parts finished by an earlier run of the same tree are taken from `DIR/parts/`).
 pub fn run(args: &[String]) -> Result<()> {
     let started = Instant::now();
     let root = crate::provenance::root();
@@ -39,6 +41,7 @@ pub fn run(args: &[String]) -> Result<()> {
     let mut jobs = sweep::default_jobs();
     let mut check = false;
     let mut refresh = false;
+    let mut resume = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -62,8 +65,10 @@ pub fn run(args: &[String]) -> Result<()> {
             }
             "--check" => check = true,
             "--refresh" => refresh = true,
+            "--resume" => resume = true,
             other => bail!(
-                "unknown option `{other}` (only --out DIR, --only PART, --jobs N, --check, --refresh)"
+                "unknown option `{other}` (only --out DIR, --only PART, --jobs N, --check, \
+                 --refresh, --resume)"
             ),
         }
     }
@@ -75,17 +80,22 @@ pub fn run(args: &[String]) -> Result<()> {
     };
     let mut q = quotes::Quotes::default();
     let runs = |part: &str| only.as_deref().is_none_or(|o| o == part);
-    if runs("snapshots") {
-        snapshots::run(&root, &out_dir, &mut q)?;
-    }
-    if runs("mapping") {
-        mapping::run(&ctx, &mut q)?;
-    }
-    if runs("tracking") {
-        tracking::run(&ctx, &mut q)?;
-    }
-    if runs("strategies") {
-        strategies::run(&ctx, &mut q)?;
+    let key = crate::provenance::tree_key(&root);
+    for part in PARTS.into_iter().filter(|p| runs(p)) {
+        if let Some(kept) = parts::kept(&out_dir, part, &key).filter(|_| resume) {
+            println!("\n{part}: kept from an earlier run of this tree ({key}), not run again");
+            q.extend(kept);
+            continue;
+        }
+        let mut part_q = quotes::Quotes::default();
+        match part {
+            "snapshots" => snapshots::run(&root, &out_dir, &mut part_q)?,
+            "mapping" => mapping::run(&ctx, &mut part_q)?,
+            "tracking" => tracking::run(&ctx, &mut part_q)?,
+            _ => strategies::run(&ctx, &mut part_q)?,
+        }
+        parts::keep(&out_dir, part, &key, &part_q)?;
+        q.extend(part_q);
     }
     let path = out_dir.join("quoted.json");
     q.write(&path)?;

@@ -46,9 +46,35 @@ impl Quotes {
 
     /// Writes `quoted.json`: `{"values": {name: number}, "blocks": {name: text}}`.
     pub fn write(&self, path: &Path) -> Result<()> {
-        let json = serde_json::json!({ "values": self.values, "blocks": self.blocks });
-        let text = serde_json::to_string_pretty(&json)?;
+        let text = serde_json::to_string_pretty(&self.to_json())?;
         std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))
+    }
+
+    /// The values and blocks as `{"values": {name: number}, "blocks": {name: text}}`.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({ "values": self.values, "blocks": self.blocks })
+    }
+
+    /// The quotes of [`Quotes::to_json`]'s form, or `None` when `json` is not of that form.
+    pub fn from_json(json: &serde_json::Value) -> Option<Quotes> {
+        let values = json.get("values")?.as_object()?;
+        let blocks = json.get("blocks")?.as_object()?;
+        Some(Quotes {
+            values: values
+                .iter()
+                .map(|(k, v)| v.as_f64().map(|v| (k.clone(), v)))
+                .collect::<Option<_>>()?,
+            blocks: blocks
+                .iter()
+                .map(|(k, v)| v.as_str().map(|v| (k.clone(), v.to_string())))
+                .collect::<Option<_>>()?,
+        })
+    }
+
+    /// Adds every value and block of `other`.
+    pub fn extend(&mut self, other: Quotes) {
+        self.values.extend(other.values);
+        self.blocks.extend(other.blocks);
     }
 }
 
