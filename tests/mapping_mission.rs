@@ -3,12 +3,16 @@
 //! fails otherwise), the trace files sum to the reported totals, and an identical repeat gives
 //! the identical trace, measured solve times aside.
 
+mod common;
+
 use std::path::PathBuf;
 
 use uavflow_mapping::{MappingConfig, Survey};
 use uavflow_sim::trace::{read_jsonl, read_summary, CSV_FILE, JSONL_FILE, SUMMARY_FILE};
 use uavflow_sim::{Outcome, Runner, StopReason, TraceRow, TraceWriter};
 use uavflow_solvers::Backend;
+
+use common::without_times;
 
 fn out_dir(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name)
@@ -27,16 +31,6 @@ fn fly(config: MappingConfig, dir: Option<&PathBuf>) -> Outcome {
         }
         None => Runner::new(&mut mission, solver.as_ref()).run().unwrap(),
     }
-}
-
-fn without_times(rows: &[TraceRow]) -> Vec<TraceRow> {
-    rows.iter()
-        .cloned()
-        .map(|mut r| {
-            r.solve_s = 0.0;
-            r
-        })
-        .collect()
 }
 
 fn json_round_trip(rows: &[TraceRow]) -> Vec<TraceRow> {

@@ -3,6 +3,8 @@
 //! out of energy (the recorded depletion is applied instead of the solver's diagnosis); a
 //! recorded row that is not what the run flies again is an error naming the interval and field.
 
+mod common;
+
 use std::path::PathBuf;
 
 use uavflow_mapping::{MappingConfig, Region, Survey};
@@ -11,6 +13,8 @@ use uavflow_model::{Decision, Interval};
 use uavflow_sim::trace::{read_jsonl, JSONL_FILE};
 use uavflow_sim::{Outcome, Runner, SimError, TraceRow, TraceWriter};
 use uavflow_solvers::Backend;
+
+use common::without_times;
 
 /// The short survey (7 lanes over 600 m x 300 m) in which only UAV 2, the relay, has a
 /// battery (5 kJ): it runs out part way, and the others fly on without it.
@@ -71,17 +75,6 @@ fn fly(rows: Vec<TraceRow>) -> Result<Outcome, SimError> {
         .run()
 }
 
-/// Rows with their solve times zeroed.
-fn timeless(rows: &[TraceRow]) -> Vec<TraceRow> {
-    rows.iter()
-        .cloned()
-        .map(|mut r| {
-            r.solve_s = 0.0;
-            r
-        })
-        .collect()
-}
-
 #[test]
 fn a_run_resumed_before_at_and_after_a_depletion_ends_as_the_uninterrupted_one() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("resume_depletion");
@@ -108,8 +101,8 @@ fn a_run_resumed_before_at_and_after_a_depletion_ends_as_the_uninterrupted_one()
     for k in [0, 1, out, out + 1, full.rows.len()] {
         let resumed = fly(recorded[..k].to_vec()).unwrap();
         assert_eq!(
-            timeless(&resumed.rows),
-            timeless(&full.rows),
+            without_times(&resumed.rows),
+            without_times(&full.rows),
             "resumed at {k}"
         );
         // The recorded rows keep their solve times.

@@ -117,7 +117,12 @@ fn same_files(want: &Path, got: &Path) {
         summary_without_solve_times(&w),
         summary_without_solve_times(&g)
     );
-    for name in &FILES[3..] {
+    same_bytes(want, got, &FILES[3..]);
+}
+
+/// The files `names` of run `got` equal those of run `want` byte for byte.
+fn same_bytes(want: &Path, got: &Path, names: &[&str]) {
+    for name in names {
         assert_eq!(
             std::fs::read(want.join(name)).unwrap(),
             std::fs::read(got.join(name)).unwrap(),
@@ -210,13 +215,7 @@ fn a_trace_cut_in_the_middle_of_a_line_resumes_cleanly() {
     assert!(said.contains("8 recorded intervals flown again"), "{said}");
     same_files(&reference, &out);
     // A protocol's intervals have no solve time: the files are equal byte for byte.
-    for name in FILES {
-        assert_eq!(
-            std::fs::read(reference.join(name)).unwrap(),
-            std::fs::read(out.join(name)).unwrap(),
-            "{name} differs"
-        );
-    }
+    same_bytes(&reference, &out, &FILES);
 }
 
 #[test]

@@ -71,7 +71,7 @@ enum Chosen {
     /// The mission's own (a rule or a protocol).
     Own(Decision),
     /// The solver's answer.
-    Solved(Decision, IntervalSolution),
+    Solved(Decision, Box<IntervalSolution>),
     /// The trace of the run being resumed.
     Recorded(Decision),
 }
@@ -344,14 +344,9 @@ impl<'a> Runner<'a> {
                 o.question(k, &interval)?;
             }
             packet_bits = interval.start().radio().packet_bits;
-            let decided = if k < self.replay.len() {
-                self.recorded(k, &interval, &depletions)?
-            } else {
-                self.decide(k, &interval)?
-            };
-            let (decision, answer, from_record) = match decided {
+            let (decision, answer, from_record) = match self.decide(k, &interval, &depletions)? {
                 Ok(Chosen::Own(d)) => (d, None, false),
-                Ok(Chosen::Solved(d, a)) => (d, Some(a), false),
+                Ok(Chosen::Solved(d, a)) => (d, Some(*a), false),
                 Ok(Chosen::Recorded(d)) => (d, None, true),
                 Err(stop) => match self.deplete(stop, &mut batteries, &mut depletions) {
                     Some(stop) => break stop,
@@ -473,45 +468,11 @@ impl<'a> Runner<'a> {
 
     /// The decision of interval `k`: the mission's own, or the solver's answer (with the answer);
     /// `Err(stop)` inside when the interval cannot be flown (infeasible, a limit without plan).
-    fn decide(&mut self, k: usize, interval: &Interval) -> Result<Decided, SimError> {
-        let own = self
-            .mission
-            .decide(interval)
-            .map_err(|source| SimError::Mission {
-                interval: k,
-                source,
-            })?;
-        if let Some(d) = own {
-            return Ok(Ok(Chosen::Own(d)));
-        }
-        let answer =
-            solve_interval(self.solver, interval, &self.options.solve).map_err(|source| {
-                SimError::Solver {
-                    interval: k,
-                    source,
-                }
-            })?;
-        let solution = answer.solution();
-        let limit = || StopReason::LimitReached {
-            interval: k,
-            reason: solution.reason().unwrap_or("no plan").to_string(),
-        };
-        Ok(match solution.status() {
-            Status::Optimal | Status::Feasible => match answer.decision() {
-                Some(d) => Ok(Chosen::Solved(d, answer)),
-                None => Err(limit()),
-            },
-            Status::Infeasible => Err(self.diagnose(k, interval, solution.reason())?),
-            Status::LimitReached => Err(limit()),
-        })
-    }
-
-    /// The decision of recorded interval `k` (`k` < the rows given to [`Runner::resume`]) of a
-    /// resumed run: the mission's own, made again
-    /// (a protocol's state moves on as in the recorded run), or else the next UAV the record
-    /// found out of energy (as a stop, applied like the solver's diagnosis was), or the
-    /// recorded decision.
-    fn recorded(
+    /// A recorded interval of a resumed run (`k` < the rows given to [`Runner::resume`]) makes
+    /// the mission's own decision again (a protocol's state moves on as in the recorded run),
+    /// or else takes the next UAV the record found out of energy (as a stop, applied as the
+    /// solver's diagnosis was; `depletions` are those applied so far), or the recorded decision.
+    fn decide(
         &mut self,
         k: usize,
         interval: &Interval,
@@ -527,16 +488,37 @@ impl<'a> Runner<'a> {
         if let Some(d) = own {
             return Ok(Ok(Chosen::Own(d)));
         }
-        let recorded = &self.replay[k];
-        let applied = depletions.iter().filter(|d| d.interval == k).count();
-        Ok(match recorded.depleted.get(applied) {
-            Some(d) => Err(StopReason::BatteryDepleted {
-                interval: k,
-                uav: d.uav,
-                needed_j: d.needed_j,
-                left_j: d.left_j,
-            }),
-            None => Ok(Chosen::Recorded(recorded_decision(recorded))),
+        if let Some(recorded) = self.replay.get(k) {
+            let applied = depletions.iter().filter(|d| d.interval == k).count();
+            return Ok(match recorded.depleted.get(applied) {
+                Some(d) => Err(StopReason::BatteryDepleted {
+                    interval: k,
+                    uav: d.uav,
+                    needed_j: d.needed_j,
+                    left_j: d.left_j,
+                }),
+                None => Ok(Chosen::Recorded(recorded_decision(recorded))),
+            });
+        }
+        let answer =
+            solve_interval(self.solver, interval, &self.options.solve).map_err(|source| {
+                SimError::Solver {
+                    interval: k,
+                    source,
+                }
+            })?;
+        let solution = answer.solution();
+        let limit = || StopReason::LimitReached {
+            interval: k,
+            reason: solution.reason().unwrap_or("no plan").to_string(),
+        };
+        Ok(match solution.status() {
+            Status::Optimal | Status::Feasible => match answer.decision() {
+                Some(d) => Ok(Chosen::Solved(d, Box::new(answer))),
+                None => Err(limit()),
+            },
+            Status::Infeasible => Err(self.diagnose(k, interval, solution.reason())?),
+            Status::LimitReached => Err(limit()),
         })
     }
 

@@ -37,24 +37,22 @@ pub fn write_settings(csv_path: &Path, settings: &Value) -> Result<()> {
 
 /// The cells of a CSV line (RFC 4180 quoting, as `report::csv_row` writes them).
 fn cells(line: &str) -> Vec<String> {
-    let mut out = vec![String::new()];
+    let mut out = Vec::new();
+    let mut cell = String::new();
     let mut quoted = false;
     let mut chars = line.chars().peekable();
     while let Some(c) = chars.next() {
         match (c, quoted) {
             ('"', true) if chars.peek() == Some(&'"') => {
                 chars.next();
-                out.last_mut().map(|s| s.push('"'));
+                cell.push('"');
             }
             ('"', _) => quoted = !quoted,
-            (',', false) => out.push(String::new()),
-            (c, _) => {
-                if let Some(s) = out.last_mut() {
-                    s.push(c);
-                }
-            }
+            (',', false) => out.push(std::mem::take(&mut cell)),
+            (c, _) => cell.push(c),
         }
     }
+    out.push(cell);
     out
 }
 

@@ -151,13 +151,7 @@ impl Observer for TraceWriter {
             let csv_path = self.dir.join(CSV_FILE);
             self.csv.get_ref().set_len(0).map_err(io(&csv_path))?;
         }
-        let mut text = serde_json::to_string_pretty(info).map_err(|e| SimError::BadTrace {
-            path: run_path.clone(),
-            line: 1,
-            message: format!("cannot encode the run's start information: {e}"),
-        })?;
-        text.push('\n');
-        std::fs::write(&run_path, text).map_err(io(&run_path))?;
+        write_pretty(&run_path, info, "the run's start information")?;
         self.info = Some(info.clone());
         self.write(&csv::header(info), None)
     }
@@ -183,15 +177,19 @@ impl Observer for TraceWriter {
     }
 
     fn finish(&mut self, summary: &Summary) -> Result<(), SimError> {
-        let path = self.dir.join(SUMMARY_FILE);
-        let mut text = serde_json::to_string_pretty(summary).map_err(|e| SimError::BadTrace {
-            path: path.clone(),
-            line: 1,
-            message: format!("cannot encode the summary: {e}"),
-        })?;
-        text.push('\n');
-        std::fs::write(&path, text).map_err(io(&path))
+        write_pretty(&self.dir.join(SUMMARY_FILE), summary, "the summary")
     }
+}
+
+/// Writes `value` (`what`, for the error) to `path` as pretty JSON with a final newline.
+fn write_pretty(path: &Path, value: &impl serde::Serialize, what: &str) -> Result<(), SimError> {
+    let mut text = serde_json::to_string_pretty(value).map_err(|e| SimError::BadTrace {
+        path: path.to_path_buf(),
+        line: 1,
+        message: format!("cannot encode {what}: {e}"),
+    })?;
+    text.push('\n');
+    std::fs::write(path, text).map_err(io(path))
 }
 
 /// Reads a JSON Lines trace back; every line must be a complete row.
