@@ -1,12 +1,14 @@
 //! `cargo xtask reproduce`: the paper's example intervals with every compiled backend, then the
 //! paper's mapping missions and its tracking missions with the default backend, each beside the
-//! paper's claim; the protocols (direct, MTE, LEACH, LEACH-C, PEGASIS) beside the optimiser; every figure of the two experiments; the named values the documents quote
-//! (`quoted.json`), checked against the documents with `--check`.
+//! paper's claim; the protocols (direct, MTE, LEACH, LEACH-C, PEGASIS) beside the optimiser,
+//! and their lifetimes with finite batteries (`cargo xtask compare`'s flights); every figure
+//! of the two experiments; the named values the documents quote (`quoted.json`), checked
+//! against the documents with `--check`.
 
 mod mapping;
 pub mod quotes;
 mod snapshots;
-mod strategies;
+pub(crate) mod strategies;
 pub mod sweep;
 mod tracking;
 
@@ -16,7 +18,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 
 /// The parts of the task, in the order they run.
-const PARTS: [&str; 4] = ["snapshots", "mapping", "tracking", "strategies"];
+const PARTS: [&str; 5] = ["snapshots", "mapping", "tracking", "strategies", "compare"];
 
 /// Where and how a part runs.
 pub struct Ctx<'a> {
@@ -28,9 +30,8 @@ pub struct Ctx<'a> {
     pub jobs: usize,
 }
 
-/// Runs the task; `args` may hold `--out DIR`, `--only PART` (snapshots, mapping, tracking or
-/// strategies;
-/// every part by default), `--jobs N` (all cores by default), `--check` and `--refresh`.
+/// Runs the task; `args` may hold `--out DIR`, `--only PART` (snapshots, mapping, tracking,
+/// strategies or compare; every part by default), `--jobs N` (all cores by default), `--check` and `--refresh`.
 pub fn run(args: &[String]) -> Result<()> {
     let started = Instant::now();
     let root = crate::provenance::root();
@@ -86,6 +87,9 @@ pub fn run(args: &[String]) -> Result<()> {
     }
     if runs("strategies") {
         strategies::run(&ctx, &mut q)?;
+    }
+    if runs("compare") {
+        crate::compare::part(&ctx, &mut q)?;
     }
     let path = out_dir.join("quoted.json");
     q.write(&path)?;

@@ -16,10 +16,11 @@ use anyhow::{bail, Context, Result};
 pub const REL_TOL: f64 = 0.005;
 
 /// The documents that may quote values, relative to the workspace root.
-pub const DOCUMENTS: [&str; 4] = [
+pub const DOCUMENTS: [&str; 5] = [
     "docs/reproduction.md",
     "docs/mapping.md",
     "docs/tracking.md",
+    "docs/strategies.md",
     "README.md",
 ];
 

@@ -6,7 +6,7 @@ use anyhow::{Context, Result};
 use uavflow_mapping::{MappingConfig, Survey};
 use uavflow_mission::Mission;
 use uavflow_protocols::Strategy;
-use uavflow_sim::{Outcome, Runner};
+use uavflow_sim::{Outcome, RunOptions, Runner};
 use uavflow_solvers::Backend;
 use uavflow_tracking::{Tracker, TrackingConfig};
 
@@ -15,49 +15,87 @@ use super::{sweep, Ctx};
 use crate::provenance::revision;
 
 /// The tracking bandwidth of the comparison, bit/s.
-const TRACKING_BPS: f64 = 20_000.0;
+pub(crate) const TRACKING_BPS: f64 = 20_000.0;
 
 /// One mission of the comparison.
 #[derive(Debug, Clone, Copy)]
-enum Case {
+pub(crate) enum Case {
+    /// The survey flown with a strategy.
     Mapping(Strategy),
+    /// The tracking mission flown with a strategy.
     Tracking(Strategy),
 }
 
 impl Case {
-    fn mission(self) -> &'static str {
+    /// The mission's name: `mapping` or `tracking`.
+    pub(crate) fn mission(self) -> &'static str {
         match self {
             Case::Mapping(_) => "mapping",
             Case::Tracking(_) => "tracking",
         }
     }
 
-    fn strategy(self) -> Strategy {
+    /// The strategy flown.
+    pub(crate) fn strategy(self) -> Strategy {
         match self {
             Case::Mapping(s) | Case::Tracking(s) => s,
         }
     }
 }
 
-fn fly(backend: Backend, case: Case) -> Result<Outcome> {
-    let solver = backend.solver()?;
-    let mut mission: Box<dyn Mission> = match case {
-        Case::Mapping(strategy) => Box::new(Survey::new(MappingConfig {
-            strategy,
-            ..MappingConfig::default()
-        })?),
-        Case::Tracking(strategy) => {
-            let mut config = TrackingConfig {
-                strategy,
-                ..TrackingConfig::default()
-            };
-            config.radio.bandwidth_bps = TRACKING_BPS;
-            Box::new(Tracker::new(config)?)
-        }
+/// The paper's survey as this part flies it (B = 10 Mbit/s, zeta = 0.5, no battery limit),
+/// with `strategy`.
+pub(crate) fn mapping_config(strategy: Strategy) -> MappingConfig {
+    MappingConfig {
+        strategy,
+        ..MappingConfig::default()
+    }
+}
+
+/// The paper's tracking mission as this part flies it (10 J per UAV, 60 intervals, B =
+/// [`TRACKING_BPS`]), with `strategy`.
+pub(crate) fn tracking_config(strategy: Strategy) -> TrackingConfig {
+    let mut config = TrackingConfig {
+        strategy,
+        ..TrackingConfig::default()
     };
-    Runner::new(mission.as_mut(), solver.as_ref())
+    config.radio.bandwidth_bps = TRACKING_BPS;
+    config
+}
+
+/// Flies `mission` with `backend`'s solver and `options`; errors name `case`.
+pub(crate) fn fly_mission(
+    backend: Backend,
+    mission: &mut dyn Mission,
+    options: RunOptions,
+    case: Case,
+) -> Result<Outcome> {
+    let solver = backend.solver()?;
+    Runner::new(mission, solver.as_ref())
+        .options(options)
         .run()
         .with_context(|| format!("{} with {}", case.mission(), case.strategy()))
+}
+
+fn fly(backend: Backend, case: Case) -> Result<Outcome> {
+    let mut mission: Box<dyn Mission> = match case {
+        Case::Mapping(strategy) => Box::new(Survey::new(mapping_config(strategy))?),
+        Case::Tracking(strategy) => Box::new(Tracker::new(tracking_config(strategy))?),
+    };
+    fly_mission(backend, mission.as_mut(), RunOptions::default(), case)
+}
+
+/// Intervals whose protocol plan was replaced by the direct one (the trace's `fallback`).
+pub(crate) fn fallbacks(o: &Outcome) -> usize {
+    o.rows
+        .iter()
+        .filter(|r| {
+            r.mission
+                .get("fallback")
+                .and_then(|v| v.as_str())
+                .is_some_and(|f| !f.is_empty())
+        })
+        .count()
 }
 
 /// Flies every case on `ctx.jobs` threads, prints the table, writes `strategies.csv` and
@@ -107,16 +145,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         let d = direct(case.mission());
         let share = s.energy_j / d;
         let per_interval = s.energy_j / s.intervals.max(1) as f64;
-        let fallbacks = o
-            .rows
-            .iter()
-            .filter(|r| {
-                r.mission
-                    .get("fallback")
-                    .and_then(|v| v.as_str())
-                    .is_some_and(|f| !f.is_empty())
-            })
-            .count();
+        let fallbacks = fallbacks(o);
         let stop = s.stop.describe();
         let stop: String = stop.chars().take(28).collect();
         println!(

@@ -5,19 +5,9 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::drawing;
+use super::{drawing, COLOURS};
 use crate::error::SimError;
 use crate::record::TraceRow;
-
-/// Line colours of up to six runs, then repeated.
-const COLOURS: [RGBColor; 6] = [
-    RGBColor(40, 90, 200),
-    RGBColor(200, 40, 40),
-    RGBColor(30, 150, 60),
-    RGBColor(150, 60, 170),
-    RGBColor(220, 130, 20),
-    RGBColor(20, 150, 160),
-];
 
 /// Writes energy / baseline per decision cycle k for each `(label, rows)` run to `path` (SVG).
 pub fn normalised_energy_svg(path: &Path, runs: &[(&str, &[TraceRow])]) -> Result<(), SimError> {
