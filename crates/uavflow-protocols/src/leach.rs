@@ -1,9 +1,11 @@
 //! LEACH and LEACH-C cluster heads (Heinzelman, Chandrakasan and Balakrishnan 2000, 2002).
 //!
-//! **LEACH**: in round r every UAV n that has not been a head in the last 1/p rounds (the set G)
-//! draws u uniform in [0, 1) and becomes a head when u < T(n) = p / (1 - p (r mod 1/p)), 1/p
-//! rounded to whole rounds; outside G, T(n) = 0. The draws are a hash of (seed, r, n), so a
-//! round's heads depend on nothing but the seed, the round and which UAVs headed before. UAVs
+//! **LEACH**: the rounds fall into epochs of 1/p rounds (1/p rounded to whole rounds); in round
+//! r every UAV n that has not been a head yet in r's epoch (the set G, which every UAV joins again
+//! when an epoch starts) draws u uniform in [0, 1) and becomes a head when u < T(n) = p / (1 - p
+//! (r mod 1/p)); outside G, T(n) = 0. So every UAV heads exactly once per epoch, in a random
+//! round of it. The draws are a hash of (seed, r, n), so a round's heads depend on nothing but
+//! the seed, the round and which UAVs headed before in the epoch. UAVs
 //! without energy left never head.
 //!
 //! **LEACH-C**: the base chooses k = max(1, round(p n_alive)) heads among the UAVs whose
@@ -78,7 +80,7 @@ impl Leach {
         let threshold = p / (1.0 - p * (round % period) as f64);
         let heads: Vec<usize> = (0..n)
             .filter(|&i| alive(problem, i))
-            .filter(|&i| self.last_head[i].is_none_or(|r| round >= r + period))
+            .filter(|&i| self.last_head[i].is_none_or(|r| r / period < round / period))
             .filter(|&i| draw(self.seed, round, i) < threshold)
             .collect();
         for &h in &heads {

@@ -195,3 +195,33 @@ fn pegasis_passes_data_along_the_greedy_chain_to_the_rounds_leader() {
         [0.1284864, 0.18057216, 2.744397312, 0.1284864],
     );
 }
+
+#[test]
+fn leach_draws_every_epoch_afresh_once_every_uav_has_headed() {
+    // Three UAVs, p = 1/3: epochs of 3 rounds, T = 1/3, 1/2, 1 in their rounds 0, 1, 2. Draws of
+    // seed 0 (as above, with Python's integers) for UAVs 0-2:
+    // round 0: 0.0000, 0.5080, 0.4224 -> UAV 0 (below 1/3);
+    // round 1: 0.8833, 0.8225, 0.5147 -> UAVs 1 and 2 are in G, neither below 1/2;
+    // round 2: T = 1 -> UAVs 1 and 2, the rest of G;
+    // round 3, a new epoch, every UAV in G again: 0.0264, 0.3043, 0.8970 -> UAVs 0 and 1;
+    // round 4: 0.9709, 0.0454, 0.0130 -> UAV 2, the only one left in G, below 1/2;
+    // round 5: G is empty -> no head (every UAV sends direct).
+    // (A window of the last 3 rounds instead of epochs would lock the heads to rounds 0, 2 mod
+    // 3 after the first epoch: UAV 0 alone in round 3, none in 4, UAVs 1 and 2 in 5.)
+    let problem = Snapshot::parse_problem(
+        r#"{ "uavs": [ { "position": [500.0, 0.0] }, { "position": [1000.0, 0.0] },
+            { "position": [1500.0, 0.0] } ],
+          "base": [0.0, 0.0],
+          "data_types": [ { "gamma": 0.7, "sensing_rate": 5.0 } ],
+          "sensors": [ [0], [0], [0] ],
+          "radio": { "packet_bits": 1024, "bandwidth_bps": 1e9, "interval_s": 1.0,
+            "sense_j_per_bit": 5e-8, "process_j_per_bit": 1e-8, "receive_j_per_bit": 1.35e-7,
+            "transmit_j_per_bit": 4.5e-8, "amplifier_j_per_bit_m_beta": 1e-10,
+            "path_loss_exponent": 2.0 } }"#,
+    )
+    .unwrap();
+    let mut leach = uavflow_protocols::leach::Leach::new(Some(1.0 / 3.0), 0).unwrap();
+    let heads: Vec<Vec<usize>> = (0..6).map(|r| leach.heads(r, &problem)).collect();
+    let expected: Vec<Vec<usize>> = vec![vec![0], vec![], vec![1, 2], vec![0, 1], vec![2], vec![]];
+    assert_eq!(heads, expected);
+}

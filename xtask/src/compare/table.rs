@@ -244,6 +244,22 @@ pub fn report(
             sensed(f),
             rmse.map_or(String::new(), |r| format!("{r:e}")),
         );
+        let out: Vec<String> = l
+            .depletions
+            .iter()
+            .map(|d| format!("UAV {} at {}", d.uav, d.interval))
+            .collect();
+        let aggregating: Vec<String> = s
+            .uavs
+            .iter()
+            .map(|u| u.aggregator_intervals.to_string())
+            .collect();
+        let _ = writeln!(
+            text,
+            "          out: {}; intervals aggregating per UAV: {}",
+            out.join(", "),
+            aggregating.join(", ")
+        );
         let v = format!("{prefix}.{name}");
         q.value(format!("{v}.intervals"), s.intervals as f64);
         q.value(format!("{v}.energy_{}", u.energy.to_lowercase()), energy);
