@@ -211,7 +211,20 @@ pub fn check(root: &Path, quotes: &Quotes, prefixes: &[&str], refresh: bool) -> 
                 .with_context(|| format!("writing {}", path.display()))?;
             println!("refreshed {doc}");
         }
-        differences.extend(checked.differences);
+        if refresh {
+            // What a refresh cannot rewrite: quotes the code no longer produces, bad markers.
+            let left = check_text(doc, &checked.refreshed, quotes, prefixes);
+            differences.extend(left.differences);
+        } else {
+            differences.extend(checked.differences);
+        }
+    }
+    if refresh && !differences.is_empty() {
+        bail!(
+            "refreshed, but {} quotes could not be rewritten (edit them by hand):\n{}",
+            differences.len(),
+            differences.join("\n")
+        );
     }
     if !refresh && !differences.is_empty() {
         bail!(
