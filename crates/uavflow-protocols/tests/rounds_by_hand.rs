@@ -21,23 +21,9 @@
 use uavflow_model::{evaluate, Node, Plan, Problem, Snapshot};
 use uavflow_protocols::{Ruled, Strategy};
 
-/// The four-UAV example of this file.
+/// The four-UAV example of this file (`four_in_a_line.json`).
 fn example() -> Problem {
-    Snapshot::parse_problem(
-        r#"{ "uavs": [
-            { "position": [500.0, 0.0], "battery_j": 1.0 },
-            { "position": [1000.0, 0.0], "battery_j": 5.0 },
-            { "position": [1500.0, 0.0], "battery_j": 5.0 },
-            { "position": [2000.0, 0.0], "battery_j": 9.0 } ],
-          "base": [0.0, 0.0],
-          "data_types": [ { "gamma": 0.7, "sensing_rate": 5.0 } ],
-          "sensors": [ [0], [0], [0], [0] ],
-          "radio": { "packet_bits": 1024, "bandwidth_bps": 1e9, "interval_s": 1.0,
-            "sense_j_per_bit": 5e-8, "process_j_per_bit": 1e-8, "receive_j_per_bit": 1.35e-7,
-            "transmit_j_per_bit": 4.5e-8, "amplifier_j_per_bit_m_beta": 1e-10,
-            "path_loss_exponent": 2.0 } }"#,
-    )
-    .unwrap()
+    Snapshot::parse_problem(include_str!("four_in_a_line.json")).unwrap()
 }
 
 /// Round `round` of `strategy` (head probability `p`, LEACH's draws from `seed`): the plan,

@@ -93,14 +93,7 @@ pub fn run(args: &[String]) -> Result<()> {
                 }
                 only = Some(m.clone());
             }
-            "--jobs" => {
-                let n = it.next().context("--jobs needs a number")?;
-                jobs = n
-                    .parse()
-                    .ok()
-                    .filter(|&n: &usize| n > 0)
-                    .with_context(|| format!("--jobs needs a positive number, not `{n}`"))?;
-            }
+            "--jobs" => jobs = sweep::parse_jobs(it.next())?,
             "--check" => check = true,
             "--refresh" => refresh = true,
             other => bail!("unknown option `{other}`\nusage: {USAGE}"),

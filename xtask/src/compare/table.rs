@@ -99,6 +99,26 @@ pub fn stop_words(o: &Outcome) -> String {
     }
 }
 
+/// Widths of the printed table's columns, in the order of the markdown table's.
+const WIDTHS: [usize; 14] = [9, 9, 18, 12, 9, 5, 5, 5, 22, 22, 22, 22, 14, 9];
+
+/// One row of the printed table: the first column left-aligned, the rest right-aligned.
+fn text_row(cells: &[String]) -> String {
+    let mut line = String::new();
+    for (k, (c, w)) in cells.iter().zip(WIDTHS).enumerate() {
+        let _ = match k {
+            0 | 2 => write!(line, "{c:<w$} "),
+            _ => write!(line, "{c:>w$} "),
+        };
+    }
+    line.trim_end().to_string() + "\n"
+}
+
+/// One row of a markdown table.
+fn markdown_row(cells: &[String]) -> String {
+    format!("| {} |\n", cells.join(" | "))
+}
+
 /// The tracking run's RMSE of the target's position estimate over the whole run, m.
 fn rmse_m(o: &Outcome) -> Option<f64> {
     o.summary
@@ -140,32 +160,29 @@ pub fn report(
         r.intervals,
         battery_j / direct_mean_j
     );
-    let mut md = format!(
-        "| strategy | intervals | stop | energy ({e}) | fallbacks | FND | HND | LND | data before FND ({d}) | before HND ({d}) | before LND ({d}) | whole run ({d}) | sensed ({d}) |{}\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|---|{}\n",
-        if tracking { " RMSE (m) |" } else { "" },
-        if tracking { "---|" } else { "" },
-        e = u.energy,
-        d = u.data,
-    );
-    let _ = writeln!(
-        text,
-        "{:<9} {:>9} {:<18} {:>12} {:>9} {:>5} {:>5} {:>5} {:>24} {:>24} {:>24} {:>24} {:>14}{}",
+    let mut head: Vec<String> = [
         "strategy",
         "intervals",
         "stop",
-        format!("energy ({})", u.energy),
+        &format!("energy ({})", u.energy),
         "fallbacks",
         "FND",
         "HND",
         "LND",
-        format!("before FND ({})", u.data),
-        format!("before HND ({})", u.data),
-        format!("before LND ({})", u.data),
-        format!("whole run ({})", u.data),
-        format!("sensed ({})", u.data),
-        if tracking { "  RMSE (m)" } else { "" },
-    );
+        &format!("data before FND ({})", u.data),
+        &format!("before HND ({})", u.data),
+        &format!("before LND ({})", u.data),
+        &format!("whole run ({})", u.data),
+        &format!("sensed ({})", u.data),
+    ]
+    .map(String::from)
+    .to_vec();
+    if tracking {
+        head.push("RMSE (m)".into());
+    }
+    let mut md = markdown_row(&head);
+    md.push_str(&markdown_row(&vec!["---".to_string(); head.len()]));
+    text.push_str(&text_row(&head));
     let mark = |k: Option<usize>| k.map_or("-".to_string(), |k| k.to_string());
     let per_type = |bits: &[f64]| -> String {
         bits.iter()
@@ -196,14 +213,12 @@ pub fn report(
         let stop = stop_words(o);
         let fb = fallbacks(o);
         let energy = s.energy_j * u.energy_per_j;
-        let _ = writeln!(
-            text,
-            "{:<9} {:>9} {:<18} {:>12.4} {:>9} {:>5} {:>5} {:>5} {:>24} {:>24} {:>24} {:>24} {:>14.4}{}",
-            name,
-            s.intervals,
-            stop,
-            energy,
-            fb,
+        let mut cells = vec![
+            name.to_string(),
+            s.intervals.to_string(),
+            stop.clone(),
+            format!("{energy:.4}"),
+            fb.to_string(),
             mark(marks[0]),
             mark(marks[1]),
             mark(marks[2]),
@@ -211,22 +226,11 @@ pub fn report(
             shown(&before[1]),
             shown(&before[2]),
             per_type(&all),
-            sensed_data,
-            rmse.map_or(String::new(), |r| format!("  {r:>8.3}")),
-        );
-        let _ = writeln!(
-            md,
-            "| {name} | {} | {stop} | {energy:.4} | {fb} | {} | {} | {} | {} | {} | {} | {} | {sensed_data:.4} |{}",
-            s.intervals,
-            mark(marks[0]),
-            mark(marks[1]),
-            mark(marks[2]),
-            shown(&before[0]),
-            shown(&before[1]),
-            shown(&before[2]),
-            per_type(&all),
-            rmse.map_or(String::new(), |r| format!(" {r:.3} |")),
-        );
+            format!("{sensed_data:.4}"),
+        ];
+        cells.extend(rmse.map(|r| format!("{r:.3}")));
+        text.push_str(&text_row(&cells));
+        md.push_str(&markdown_row(&cells));
         let _ = writeln!(
             csv,
             "{mission},{name},{},{},\"{}\",{:e},{fb},{},{},{},{},{},{},{},{:e},{}",

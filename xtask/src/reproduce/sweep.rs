@@ -5,11 +5,20 @@ use std::io::Write as _;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 
 /// The number of cores, the default of `--jobs`.
 pub fn default_jobs() -> usize {
     std::thread::available_parallelism().map_or(1, usize::from)
+}
+
+/// The value of `--jobs`: a positive number of threads.
+pub fn parse_jobs(value: Option<&String>) -> Result<usize> {
+    let n = value.context("--jobs needs a number")?;
+    n.parse()
+        .ok()
+        .filter(|&n: &usize| n > 0)
+        .with_context(|| format!("--jobs needs a positive number, not `{n}`"))
 }
 
 /// `f` of every case on up to `jobs` threads, in the order of `cases`; the first error (in case
