@@ -1,13 +1,15 @@
 //! `cargo xtask reproduce`: the paper's example intervals with every compiled backend, then the
 //! paper's mapping missions and its tracking missions with the default backend, each beside the
-//! paper's claim; the protocols (direct, MTE, LEACH, LEACH-C, PEGASIS) beside the optimiser; every figure of the two experiments; the named values the documents quote
-//! (`quoted.json`), checked against the documents with `--check`.
+//! paper's claim; the protocols (direct, MTE, LEACH, LEACH-C, PEGASIS) beside the optimiser,
+//! and their lifetimes with finite batteries (`cargo xtask compare`'s flights); every figure
+//! of the two experiments; the named values the documents quote (`quoted.json`), checked
+//! against the documents with `--check`.
 
 mod mapping;
 mod parts;
 pub mod quotes;
 mod snapshots;
-mod strategies;
+pub(crate) mod strategies;
 pub mod sweep;
 mod tracking;
 
@@ -17,7 +19,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 
 /// The parts of the task, in the order they run.
-const PARTS: [&str; 4] = ["snapshots", "mapping", "tracking", "strategies"];
+const PARTS: [&str; 5] = ["snapshots", "mapping", "tracking", "strategies", "compare"];
 
 /// Where and how a part runs.
 pub struct Ctx<'a> {
@@ -29,10 +31,10 @@ pub struct Ctx<'a> {
     pub jobs: usize,
 }
 
-/// Runs the task; `args` may hold `--out DIR`, `--only PART` (snapshots, mapping, tracking or
-/// strategies;
-/// every part by default), `--jobs N` (all cores by default), `--check`, `--refresh` and
-/// `--resume` (parts finished by an earlier run of the same tree are taken from `DIR/parts/`).
+/// Runs the task; `args` may hold `--out DIR`, `--only PART` (snapshots, mapping, tracking,
+/// strategies or compare; every part by default), `--jobs N` (all cores by default), `--check`,
+/// `--refresh` and `--resume` (parts finished by an earlier run of the same tree are taken from
+/// `DIR/parts/`).
 pub fn run(args: &[String]) -> Result<()> {
     let started = Instant::now();
     let root = crate::provenance::root();
@@ -55,14 +57,7 @@ pub fn run(args: &[String]) -> Result<()> {
                 }
                 only = Some(part.clone());
             }
-            "--jobs" => {
-                let n = it.next().context("--jobs needs a number")?;
-                jobs = n
-                    .parse()
-                    .ok()
-                    .filter(|&n: &usize| n > 0)
-                    .with_context(|| format!("--jobs needs a positive number, not `{n}`"))?;
-            }
+            "--jobs" => jobs = sweep::parse_jobs(it.next())?,
             "--check" => check = true,
             "--refresh" => refresh = true,
             "--resume" => resume = true,
@@ -92,7 +87,8 @@ pub fn run(args: &[String]) -> Result<()> {
             "snapshots" => snapshots::run(&root, &out_dir, &mut part_q)?,
             "mapping" => mapping::run(&ctx, &mut part_q)?,
             "tracking" => tracking::run(&ctx, &mut part_q)?,
-            _ => strategies::run(&ctx, &mut part_q)?,
+            "strategies" => strategies::run(&ctx, &mut part_q)?,
+            _ => crate::compare::part(&ctx, &mut part_q)?,
         }
         parts::keep(&out_dir, part, &key, &part_q)?;
         q.extend(part_q);

@@ -16,10 +16,11 @@ use anyhow::{bail, Context, Result};
 pub const REL_TOL: f64 = 0.005;
 
 /// The documents that may quote values, relative to the workspace root.
-pub const DOCUMENTS: [&str; 4] = [
+pub const DOCUMENTS: [&str; 5] = [
     "docs/reproduction.md",
     "docs/mapping.md",
     "docs/tracking.md",
+    "docs/strategies.md",
     "README.md",
 ];
 
@@ -236,7 +237,20 @@ pub fn check(root: &Path, quotes: &Quotes, prefixes: &[&str], refresh: bool) -> 
                 .with_context(|| format!("writing {}", path.display()))?;
             println!("refreshed {doc}");
         }
-        differences.extend(checked.differences);
+        if refresh {
+            // What a refresh cannot rewrite: quotes the code no longer produces, bad markers.
+            let left = check_text(doc, &checked.refreshed, quotes, prefixes);
+            differences.extend(left.differences);
+        } else {
+            differences.extend(checked.differences);
+        }
+    }
+    if refresh && !differences.is_empty() {
+        bail!(
+            "refreshed, but {} quotes could not be rewritten (edit them by hand):\n{}",
+            differences.len(),
+            differences.join("\n")
+        );
     }
     if !refresh && !differences.is_empty() {
         bail!(
