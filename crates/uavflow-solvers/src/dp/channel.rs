@@ -16,6 +16,8 @@
 //! shrink strictly along every path and the search ends (there are finitely many forests). A
 //! child whose caps are those of its parent inherits the parent's optimum instead of solving.
 //! Best bound first; until there is an incumbent the search dives into the child that caps p.
+//! At the root a Lagrangian price on the channel's bits (`dual`) raises the bound and offers
+//! the priced minima that fit as incumbents.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -29,6 +31,18 @@ pub(super) enum Relaxed<S> {
     /// A limit stopped it: the best plan found within the caps (energy, sent bits, solution)
     /// and a lower bound on the relaxation, J.
     Stopped(Option<(f64, Vec<f64>, S)>, f64),
+    /// No plan respects the caps.
+    Infeasible,
+}
+
+/// What the priced relaxation of a node gave at one price per pair (J per sent bit): the
+/// least energy plus priced sent bits within the node's per-pair caps.
+pub(super) enum Priced<S> {
+    /// Its minimum: the value (energy plus priced bits, J), the energy (J), the bits sent per
+    /// pair (`z * n + i`), and the solution when it keeps every limit but the channel's sums.
+    Solved(f64, f64, Vec<f64>, Option<S>),
+    /// A limit stopped it.
+    Stopped,
     /// No plan respects the caps.
     Infeasible,
 }
@@ -92,7 +106,34 @@ pub(super) struct Channel<'a> {
     pub reserve_bits: &'a [f64],
 }
 
+/// Most prices a node's Lagrangian dual tries (the search for a price at which the priced sum
+/// holds, then secant steps).
+const DUAL_STEPS: usize = 12;
+
+/// Relative slack taken off every Lagrangian bound, so that rounding in the DP's sums never
+/// makes a bound exceed the true minimum.
+const DUAL_SLACK: f64 = 1e-9;
+
+/// What a node's Lagrangian dual ended with.
+enum Dual {
+    /// A proven lower bound on the node, J.
+    Bound(f64),
+    /// No plan respects the node's caps.
+    Infeasible,
+    /// A limit stopped it, with the best bound found (J; minus infinity: none).
+    Stopped(f64),
+}
+
 impl Channel<'_> {
+    /// Bits the pairs of `sum` send under `sent`.
+    fn used(&self, sum: &SumLimit, sent: &[f64]) -> f64 {
+        (0..self.m)
+            .flat_map(|z| (0..self.n).map(move |i| (z, i)))
+            .filter(|&(z, i)| self.holds(sum, z, i))
+            .map(|(z, i)| sent[z * self.n + i])
+            .sum()
+    }
+
     fn holds(&self, sum: &SumLimit, z: usize, i: usize) -> bool {
         sum.pairs[z] >> i & 1 == 1
     }
@@ -127,14 +168,9 @@ impl Channel<'_> {
     /// violated among those, with its use and size, if any. The fewest pairs, so that a child
     /// that inherits its parent's optimum refines the sum its parent's split created.
     fn violated(&self, sums: &[SumLimit], sent: &[f64]) -> Option<(usize, f64, u32)> {
-        let n = self.n;
         let mut worst: Option<(usize, f64, f64, u32)> = None;
         for (k, sum) in sums.iter().enumerate() {
-            let used: f64 = (0..self.m)
-                .flat_map(|z| (0..n).map(move |i| (z, i)))
-                .filter(|&(z, i)| self.holds(sum, z, i))
-                .map(|(z, i)| sent[z * n + i])
-                .sum();
+            let used = self.used(sum, sent);
             let excess = used - sum.cap;
             let size: u32 = sum.pairs.iter().map(|p| p.count_ones()).sum();
             let better = |w: &(usize, f64, f64, u32)| size < w.3 || (size == w.3 && excess > w.2);
@@ -178,13 +214,105 @@ impl Channel<'_> {
     }
 }
 
+/// The Lagrangian dual of sum `k` of a node whose relaxation (energy J, use of the sum in
+/// bits: `start`) breaks it. For a price lambda >= 0 on the bits of the sum's pairs, the least
+/// energy plus priced bits within the node's caps (`price`), less lambda times the sum's limit,
+/// is a lower bound on the node's optimum (weak duality). Lambda starts at the relaxation's
+/// energy per bit and grows fourfold until the priced minimum keeps the sum; then secant steps
+/// meet the lines of the two minima either side of the limit, until the minimum at their
+/// meeting is on both lines (the dual's optimum) or [`DUAL_STEPS`]. Every priced minimum that
+/// keeps all the node's sums is offered as a plan (`best`); the dual stops early once its bound
+/// reaches `prune_at` of the incumbent.
+#[allow(clippy::too_many_arguments)]
+fn dual<S>(
+    channel: &Channel<'_>,
+    sums: &[SumLimit],
+    k: usize,
+    caps: &[f64],
+    start: (f64, f64),
+    budget: &mut Budget<'_>,
+    best: &mut Option<(f64, S)>,
+    price: &mut impl FnMut(&[f64], &[f64], &mut Budget<'_>) -> Priced<S>,
+) -> Dual {
+    let (n, m) = (channel.n, channel.m);
+    let sum = &sums[k];
+    let c = sum.cap;
+    let (mut a_e, mut a_u) = start;
+    if a_u <= c {
+        // The relaxation keeps the sum: no price raises the bound above its energy.
+        return Dual::Bound(f64::NEG_INFINITY);
+    }
+    let mut b: Option<(f64, f64)> = None;
+    let mut lambda = a_e.max(f64::MIN_POSITIVE) / a_u.max(f64::MIN_POSITIVE);
+    let mut last = f64::NAN;
+    let mut bound = f64::NEG_INFINITY;
+    let mut prices = vec![0.0; n * m];
+    for _ in 0..DUAL_STEPS {
+        if let Some((b_e, b_u)) = b {
+            lambda = ((b_e - a_e) / (a_u - b_u)).max(0.0);
+        }
+        if lambda == last || !lambda.is_finite() {
+            break;
+        }
+        last = lambda;
+        for z in 0..m {
+            for i in 0..n {
+                prices[z * n + i] = if channel.holds(sum, z, i) {
+                    lambda
+                } else {
+                    0.0
+                };
+            }
+        }
+        let (value, energy, sent, plan) = match price(caps, &prices, budget) {
+            Priced::Stopped => return Dual::Stopped(bound),
+            Priced::Infeasible => return Dual::Infeasible,
+            Priced::Solved(v, e, sent, plan) => (v, e, sent, plan),
+        };
+        let used = channel.used(sum, &sent);
+        bound = bound.max(value - lambda * c - DUAL_SLACK * (value.abs() + lambda * c));
+        if let Some(plan) = plan {
+            let fits = channel.violated(sums, &sent).is_none();
+            if fits && best.as_ref().is_none_or(|(e, _)| energy < *e) {
+                *best = Some((energy, plan));
+            }
+        }
+        let target = best
+            .as_ref()
+            .map_or(f64::INFINITY, |(e, _)| budget.prune_at(*e));
+        if bound >= target {
+            break;
+        }
+        if b.is_some() {
+            let line = a_e + lambda * a_u;
+            if value >= line - DUAL_SLACK * line.abs() {
+                break;
+            }
+        }
+        if used > c {
+            (a_e, a_u) = (energy, used);
+            if b.is_none() {
+                lambda *= 4.0;
+            }
+        } else {
+            b = Some((energy, used));
+        }
+    }
+    Dual::Bound(bound)
+}
+
 /// Searches the plans within the shared channel; `relax` solves a node's relaxation exactly
-/// under per-pair caps (bits, `z * n + i`).
-pub(super) fn search<S: Clone>(
+/// under per-pair caps (bits, `z * n + i`), and `price`, when given, the least energy plus
+/// priced sent bits under per-pair caps and per-pair prices (J/bit) for the nodes' duals.
+pub(super) fn search<S: Clone, P>(
     channel: &Channel<'_>,
     budget: &mut Budget<'_>,
     mut relax: impl FnMut(&[f64], &mut Budget<'_>) -> Relaxed<S>,
-) -> Searched<S> {
+    mut price: Option<P>,
+) -> Searched<S>
+where
+    P: FnMut(&[f64], &[f64], &mut Budget<'_>) -> Priced<S>,
+{
     let (n, m) = (channel.n, channel.m);
     let all = ((1u64 << n) - 1) as u32;
     let mut heap = BinaryHeap::new();
@@ -251,9 +379,33 @@ pub(super) fn search<S: Clone>(
             unresolved = unresolved.min(energy);
             continue;
         }
+        let mut bound_j = energy.max(node.bound_j);
+        if let Some(price) = price.as_mut().filter(|_| node.id == 0) {
+            // The dual prices the whole channel (sum 0): the limit every plan shares.
+            let start = (energy, channel.used(&node.sums[0], &sent));
+            match dual(
+                channel, &node.sums, 0, &caps, start, budget, &mut best, price,
+            ) {
+                Dual::Infeasible => continue,
+                Dual::Bound(b) => bound_j = bound_j.max(b),
+                Dual::Stopped(b) => {
+                    bound_j = bound_j.max(b);
+                    if budget.exhausted() {
+                        let open = heap.iter().map(|x| x.bound_j).fold(bound_j, f64::min);
+                        let bound = open.min(unresolved);
+                        let bound = best.as_ref().map_or(bound, |(e, _)| bound.min(*e));
+                        return Searched::Stopped(best.map(|(_, s)| s), bound);
+                    }
+                    // Beyond the DP's tracking limit: the node is split on its relaxation.
+                }
+            }
+            if bound_j >= target(&best, budget) {
+                continue;
+            }
+        }
         let [capped, others] = channel.split(&node.sums, k, used, &sent);
         let child = |sums, id, inherited| Node {
-            bound_j: energy,
+            bound_j,
             id,
             sums,
             inherited,

@@ -226,12 +226,18 @@ fn shared_fixed(
             .collect();
         (energy, sent, sols)
     };
-    let searched = channel::search(&channel, budget, |caps, budget| {
+    // The relaxation and the priced minima both solve the types: they share them in turn.
+    let solvers = std::cell::RefCell::new(solvers);
+    let counted = std::cell::Cell::new(0u64);
+    let relax = |caps: &[f64], budget: &mut Budget<'_>| {
+        let mut solvers = solvers.borrow_mut();
         for (z, s) in solvers.iter_mut().enumerate() {
             s.sent_cap.copy_from_slice(&caps[z * n..(z + 1) * n]);
         }
-        *nodes += 1;
-        match couple::solve(costs, solvers, budget, nodes) {
+        let mut nodes = counted.get() + 1;
+        let outcome = couple::solve(costs, &mut solvers, budget, &mut nodes);
+        counted.set(nodes);
+        match outcome {
             couple::Coupled::Optimal(sols) => {
                 let (e, sent, sols) = with_sent(sols);
                 channel::Relaxed::Optimal(e, sent, sols)
@@ -241,13 +247,52 @@ fn shared_fixed(
             }
             couple::Coupled::Infeasible => channel::Relaxed::Infeasible,
         }
-    });
+    };
+    // Each type alone within its battery (a relaxation of the batteries' coupling), at the
+    // prices of its pairs.
+    let load = vec![costs.capacity_limit; n];
+    let no_floor = vec![f64::NEG_INFINITY; n];
+    let (weight, no_price) = (vec![1.0; n], vec![0.0; n]);
+    let price = |caps: &[f64], prices: &[f64], budget: &mut Budget<'_>| {
+        let mut solvers = solvers.borrow_mut();
+        counted.set(counted.get() + 1);
+        let mut value = 0.0;
+        let mut sols = Vec::with_capacity(m);
+        for (z, s) in solvers.iter_mut().enumerate() {
+            let type_caps = Caps {
+                load_bits: &load,
+                load_floor_bits: &no_floor,
+                energy_j: &costs.battery_limit,
+                energy_weight: &weight,
+                load_price: &no_price,
+                sent_bits: &caps[z * n..(z + 1) * n],
+                sent_price: &prices[z * n..(z + 1) * n],
+            };
+            match s.solve(costs, type_caps, f64::INFINITY, budget) {
+                single::TypeOutcome::Solved(sol) => {
+                    value += sol.value;
+                    sols.push(sol);
+                }
+                single::TypeOutcome::NoneBelow => return channel::Priced::Infeasible,
+                single::TypeOutcome::Stopped(_) => return channel::Priced::Stopped,
+            }
+        }
+        let refs: Vec<&TypeSolution> = sols.iter().collect();
+        let fits = split::worst_violation(costs, &refs, &[]).is_none();
+        let (e, sent, sols) = with_sent(sols);
+        channel::Priced::Solved(value, e, sent, fits.then_some(sols))
+    };
+    let searched = channel::search(&channel, budget, relax, Some(price));
+    *nodes += counted.get();
     match searched {
         channel::Searched::Optimal(sols) => couple::Coupled::Optimal(sols),
         channel::Searched::Stopped(best, bound_j) => couple::Coupled::Stopped { best, bound_j },
         channel::Searched::Infeasible => couple::Coupled::Infeasible,
     }
 }
+
+/// A priced minimum for the shared channel's duals (per-pair caps, per-pair prices).
+type PriceFn<S> = fn(&[f64], &[f64], &mut Budget<'_>) -> channel::Priced<S>;
 
 /// Sensor choice: the search over sensor sets.
 fn chosen(
@@ -269,6 +314,7 @@ fn chosen(
         energy_weight: &weight,
         load_price: &price,
         sent_bits: &sent,
+        sent_price: &price,
     };
     let (mut nodes, mut entries) = (0, 0);
     let mut search = |caps: Caps<'_>, budget: &mut Budget<'_>| {
@@ -294,26 +340,26 @@ fn chosen(
         };
         let with_sent =
             |(mask, sol): (u32, TypeSolution)| (sol.energy_j, sol.sent_bits.clone(), (mask, sol));
-        let searched = channel::search(&channel, budget, |sent, budget| {
-            match search(
-                Caps {
-                    sent_bits: sent,
-                    ..caps
-                },
-                budget,
-            ) {
-                choice::Chosen::Optimal(mask, sol) => {
-                    let (e, sent, found) = with_sent((mask, sol));
-                    channel::Relaxed::Optimal(e, sent, found)
-                }
-                choice::Chosen::Stopped(best, bound_j) => {
-                    channel::Relaxed::Stopped(best.map(with_sent), bound_j)
-                }
-                choice::Chosen::Infeasible | choice::Chosen::NoAdmissibleSet => {
-                    channel::Relaxed::Infeasible
-                }
+        let relax = |sent: &[f64], budget: &mut Budget<'_>| match search(
+            Caps {
+                sent_bits: sent,
+                ..caps
+            },
+            budget,
+        ) {
+            choice::Chosen::Optimal(mask, sol) => {
+                let (e, sent, found) = with_sent((mask, sol));
+                channel::Relaxed::Optimal(e, sent, found)
             }
-        });
+            choice::Chosen::Stopped(best, bound_j) => {
+                channel::Relaxed::Stopped(best.map(with_sent), bound_j)
+            }
+            choice::Chosen::Infeasible | choice::Chosen::NoAdmissibleSet => {
+                channel::Relaxed::Infeasible
+            }
+        };
+        let no_price: Option<PriceFn<(u32, TypeSolution)>> = None;
+        let searched = channel::search(&channel, budget, relax, no_price);
         match searched {
             channel::Searched::Optimal((mask, sol)) => choice::Chosen::Optimal(mask, sol),
             channel::Searched::Stopped(best, bound_j) => choice::Chosen::Stopped(best, bound_j),

@@ -18,7 +18,7 @@ use crate::costs::Costs;
 pub(super) struct TypeSolution {
     /// Total energy of the forest as the checker computes it, J.
     pub energy_j: f64,
-    /// The objective the run minimised (weighted energy plus priced load), J.
+    /// The objective the run minimised (weighted energy plus priced load and sent bits), J.
     pub value: f64,
     /// Parent code per UAV.
     pub parent: Vec<u8>,
@@ -118,6 +118,7 @@ impl TypeSolver {
                         .map(|i| {
                             caps.energy_weight[i] * self.eval.energy_j[i]
                                 + caps.load_price[i] * self.eval.load_bits[i]
+                                + caps.sent_price[i] * self.eval.sent_bits[i]
                         })
                         .sum();
                     return TypeOutcome::Solved(TypeSolution {

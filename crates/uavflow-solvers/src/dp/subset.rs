@@ -127,8 +127,9 @@ impl Range {
 
 /// Per-UAV limits and prices of one type in one run.
 ///
-/// The DP minimises sum_i energy_weight[i] * E_i + load_price[i] * load_i (weights >= 1, prices
-/// >= 0, both 1 and 0 for plain energy), which keeps every cost increasing in the flows.
+/// The DP minimises sum_i energy_weight[i] * E_i + load_price[i] * load_i + sent_price[i] *
+/// sent_i (weights >= 1, prices >= 0; 1, 0 and 0 for plain energy), which keeps every cost
+/// increasing in the flows.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Caps<'a> {
     /// Most bits UAV i may send plus receive in this type.
@@ -145,6 +146,9 @@ pub(super) struct Caps<'a> {
     /// Most bits UAV i may send in this type (infinite: no limit); the shared channel's
     /// search splits the fleet's B*h into these.
     pub sent_bits: &'a [f64],
+    /// Price of one bit UAV i sends in this type, J/bit (at least 0): the shared channel's
+    /// Lagrangian price lambda on its bits.
+    pub sent_price: &'a [f64],
 }
 
 /// What a run found.
@@ -473,7 +477,9 @@ impl SubsetDp {
             // A leaf: senses o, receives nothing, sends o.
             let local = costs.per_packet.local_j(o, 0.0, false);
             let load = costs.per_packet.load_bits(0.0, o);
-            let cost = caps.energy_weight[s] * local + caps.load_price[s] * load;
+            let cost = caps.energy_weight[s] * local
+                + caps.load_price[s] * load
+                + caps.sent_price[s] * o * costs.per_packet.packet_bits;
             if o > 0.0
                 && load <= caps.load_bits[s]
                 && o * costs.per_packet.packet_bits <= caps.sent_bits[s]
@@ -527,6 +533,7 @@ impl SubsetDp {
             caps.load_floor_bits[v]
         };
         let (weight, price) = (caps.energy_weight[v], caps.load_price[v]);
+        let sent_price = caps.sent_price[v] * bits;
         let rest = self.rest(set);
         let reach = self.bounds.reach[v];
         // A sensor's hang entries (one class), or an untracked root's (several parts only),
@@ -544,7 +551,7 @@ impl SubsetDp {
             let out = if agg { t.gamma * (o + x) } else { o + x };
             let local = costs.per_packet.local_j(o, x, agg);
             let load = costs.per_packet.load_bits(x, out);
-            let cost = he.cost + weight * local + price * load;
+            let cost = he.cost + weight * local + price * load + sent_price * out;
             if load > lcap
                 || out * bits > scap
                 || load <= lfloor

@@ -12,6 +12,7 @@ use std::sync::Arc;
 use uavflow_model::{evaluate, DataType, Node, Problem, Radio, Sensing, SensorChoice, Uav};
 
 use super::*;
+use crate::costs::NO_LINK;
 use crate::enumerate::Enumerate;
 use crate::test_support::{assert_optimal, parent};
 use crate::Status;
@@ -264,6 +265,7 @@ fn a_floor_forces_the_sensor_to_receive() {
             energy_weight: &weight,
             load_price: &price,
             sent_bits: &[f64::INFINITY; 2],
+            sent_price: &[0.0; 2],
         };
         match solver.solve(&costs, caps, f64::INFINITY, &mut budget) {
             single::TypeOutcome::Solved(sol) => sol,
@@ -286,4 +288,57 @@ fn a_floor_forces_the_sensor_to_receive() {
     assert!(forced.load_bits[1] > 4096.0);
     // UAV 0's parent is UAV 1 and UAV 1's the base (parent codes: UAV index, n = the base).
     assert_eq!(forced.parent, vec![1, 2]);
+}
+
+#[test]
+fn a_price_on_sent_bits_turns_the_relay_into_a_direct_link() {
+    // relay_problem: relayed, 19.5584 mJ with 8192 bit sent (4096 by each of UAVs 0 and 1);
+    // direct, 37.25312 mJ with 4096 bit sent. At a price of lambda J per sent bit the relay
+    // is worth 4096 (4775 nJ + 2 lambda), the direct link 4096 (9095 nJ + lambda): they tie
+    // at lambda = 4320 nJ/bit. At 4000 nJ/bit the relay's value is 4096 * 12775 nJ, at
+    // 5000 nJ/bit the direct link's is 4096 * 14095 nJ.
+    let p = relay_problem(1e6, 1);
+    let costs = Costs::new(&p);
+    let mut solver = TypeSolver::new(&costs, TypeData::new(3, 0b001, 4.0, 1.0));
+    let options = SolveOptions::default();
+    let mut budget = Budget::new(&options, std::time::Instant::now());
+    let (load, energy) = (vec![1e6; 3], vec![f64::INFINITY; 3]);
+    let (weight, price, floor) = (vec![1.0; 3], vec![0.0; 3], vec![f64::NEG_INFINITY; 3]);
+    let sent_cap = vec![f64::INFINITY; 3];
+    let mut solve_at = |lambda: f64| {
+        let sent_price = vec![lambda; 3];
+        let caps = Caps {
+            load_bits: &load,
+            load_floor_bits: &floor,
+            energy_j: &energy,
+            energy_weight: &weight,
+            load_price: &price,
+            sent_bits: &sent_cap,
+            sent_price: &sent_price,
+        };
+        match solver.solve(&costs, caps, f64::INFINITY, &mut budget) {
+            single::TypeOutcome::Solved(sol) => sol,
+            other => panic!("expected a forest, got {other:?}"),
+        }
+    };
+    let low = solve_at(4000e-9);
+    assert_eq!(low.parent, vec![1, 3, NO_LINK]);
+    assert!((low.energy_j - relayed()).abs() < 1e-12, "{}", low.energy_j);
+    assert!(
+        (low.value - packets4(12775.0)).abs() < 1e-12,
+        "{}",
+        low.value
+    );
+    let high = solve_at(5000e-9);
+    assert_eq!(high.parent, vec![3, NO_LINK, NO_LINK]);
+    assert!(
+        (high.energy_j - direct()).abs() < 1e-12,
+        "{}",
+        high.energy_j
+    );
+    assert!(
+        (high.value - packets4(14095.0)).abs() < 1e-12,
+        "{}",
+        high.value
+    );
 }

@@ -26,6 +26,8 @@ pub(super) struct Scratch {
     pub(super) price: Vec<f64>,
     /// Per type, most bits each UAV may send (the solvers' `sent_cap`, fixed for the search).
     sent: Vec<Vec<f64>>,
+    /// Zero per UAV: the coupled search does not price sent bits.
+    no_sent_price: Vec<f64>,
     /// The type whose caps were set last.
     current: usize,
 }
@@ -69,6 +71,7 @@ impl Scratch {
             weight: vec![1.0; n],
             price: vec![0.0; n],
             sent: solvers.iter().map(|s| s.sent_cap.clone()).collect(),
+            no_sent_price: vec![0.0; n],
             current: 0,
         }
     }
@@ -81,6 +84,7 @@ impl Scratch {
             energy_weight: &self.weight,
             load_price: &self.price,
             sent_bits: &self.sent[self.current],
+            sent_price: &self.no_sent_price,
         }
     }
 

@@ -120,7 +120,10 @@ impl SubsetDp {
                     // A relay: senses nothing, receives x and sends x.
                     let local = costs.per_packet.local_j(0.0, x, false);
                     let load = costs.per_packet.load_bits(x, x);
-                    let cost = sent + weight * local + price * load;
+                    let cost = sent
+                        + weight * local
+                        + price * load
+                        + caps.sent_price[w] * x * costs.per_packet.packet_bits;
                     if e.local + send > caps.energy_j[r]
                         || load > lcap
                         || x * costs.per_packet.packet_bits > caps.sent_bits[w]
