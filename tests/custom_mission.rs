@@ -78,6 +78,7 @@ impl Mission for Watch {
             .map(|(&position, &battery_j)| Uav {
                 position,
                 battery_j,
+                energy_weight: 1.0,
             })
             .collect();
         let start = Problem::new(
@@ -230,6 +231,7 @@ impl Mission for DirectRule {
             vec![Uav {
                 position: [0.0, 100.0],
                 battery_j: batteries_j[0],
+                energy_weight: 1.0,
             }],
             [0.0, 0.0],
             vec![DataType {

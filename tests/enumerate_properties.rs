@@ -45,6 +45,7 @@ impl Spec {
             .map(|(&position, &battery_j)| Uav {
                 position,
                 battery_j,
+                energy_weight: 1.0,
             })
             .collect();
         let types = self

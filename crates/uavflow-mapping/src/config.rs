@@ -347,6 +347,7 @@ impl MappingConfig {
             vec![Uav {
                 position: self.base_m,
                 battery_j: None,
+                energy_weight: 1.0,
             }],
             self.base_m,
             vec![DataType {

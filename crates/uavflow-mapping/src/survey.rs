@@ -240,6 +240,7 @@ impl Survey {
             .map(|(i, t)| Uav {
                 position: t.body.position,
                 battery_j: batteries_j.get(i).copied().flatten(),
+                energy_weight: 1.0,
             })
             .collect();
         // A UAV out of energy (0 J left) no longer senses; a data type only it sensed is gone,

@@ -144,6 +144,9 @@ pub struct Evaluation {
     pub uavs: Vec<UavEnergy>,
     /// Total energy sum_i E_i, J.
     pub energy_j: f64,
+    /// The objective sum_i w_i E_i with the problem's energy weights, J (equal to `energy_j`
+    /// bit for bit when every weight is 1).
+    pub objective_j: f64,
     /// Bits sent over every link by every UAV, sum_i sum_z sum_j L lambda_ijz (bit): the left
     /// side of (bw) with the shared bandwidth scope.
     pub channel_bits: f64,
@@ -236,6 +239,7 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
         return Evaluation {
             uavs: vec![UavEnergy::default(); n],
             energy_j: 0.0,
+            objective_j: 0.0,
             channel_bits: 0.0,
             violations,
         };
@@ -555,9 +559,11 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
         }
     }
     let energy_j = uavs.iter().map(|e| e.energy_j).sum();
+    let objective_j = problem.objective_of(uavs.iter().map(|e| e.energy_j));
     Evaluation {
         uavs,
         energy_j,
+        objective_j,
         channel_bits,
         violations,
     }

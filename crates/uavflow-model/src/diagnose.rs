@@ -133,6 +133,7 @@ mod tests {
             vec![Uav {
                 position: [0.0, 100.0],
                 battery_j: Some(battery_j),
+                energy_weight: 1.0,
             }],
             [0.0, 0.0],
             vec![DataType {

@@ -21,6 +21,21 @@ pub struct Uav {
     pub position: [f64; 2],
     /// Energy state e_i, J; `None` means no energy-state limit in this interval.
     pub battery_j: Option<f64>,
+    /// Weight w_i of the UAV's energy in the objective sum_i w_i E_i (dimensionless, finite and
+    /// > 0; 1 is the paper's plain energy).
+    pub energy_weight: f64,
+}
+
+impl Uav {
+    /// A UAV at `position` (m) with energy state `battery_j` (J, `None`: no limit) and energy
+    /// weight 1.
+    pub fn new(position: [f64; 2], battery_j: Option<f64>) -> Uav {
+        Uav {
+            position,
+            battery_j,
+            energy_weight: 1.0,
+        }
+    }
 }
 
 /// One data type z: the unit of aggregation (only data of one type can be aggregated).
@@ -179,6 +194,16 @@ impl Problem {
             finite(&format!("uavs[{i}].position[1]"), u.position[1])?;
             if let Some(b) = u.battery_j {
                 non_negative(&format!("uavs[{i}].battery_j"), b, "J")?;
+            }
+            let w = u.energy_weight;
+            if !w.is_finite() || w <= 0.0 {
+                return Err(invalid(
+                    format!("uavs[{i}].energy_weight"),
+                    format!(
+                        "must be a finite number greater than zero (the weight of the UAV's \
+                         energy in the objective; 1 for plain energy), got {w}"
+                    ),
+                ));
             }
         }
         finite("base[0]", base[0])?;
@@ -420,6 +445,27 @@ impl Problem {
     /// The fleet, indexed by 0-based UAV number.
     pub fn uavs(&self) -> &[Uav] {
         &self.uavs
+    }
+
+    /// Weight w_i of UAV `i`'s energy in the objective sum_i w_i E_i (dimensionless).
+    pub fn energy_weight(&self, i: usize) -> f64 {
+        self.uavs[i].energy_weight
+    }
+
+    /// True when some energy weight w_i differs from 1, so the objective sum_i w_i E_i is not
+    /// the plain energy sum_i E_i.
+    pub fn is_weighted(&self) -> bool {
+        self.uavs.iter().any(|u| u.energy_weight != 1.0)
+    }
+
+    /// The objective sum_i w_i E_i of per-UAV energies `energy_j` (J, index order): with every
+    /// weight 1 it is their plain sum bit for bit.
+    pub fn objective_of(&self, energy_j: impl IntoIterator<Item = f64>) -> f64 {
+        self.uavs
+            .iter()
+            .zip(energy_j)
+            .map(|(u, e)| u.energy_weight * e)
+            .sum()
     }
 
     /// Base-station position, m.

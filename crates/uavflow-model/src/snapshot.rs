@@ -21,6 +21,9 @@ pub struct UavSpec {
     /// Energy state e_i, J (optional: no limit when absent).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub battery_j: Option<f64>,
+    /// Weight w_i of the UAV's energy in the objective sum_i w_i E_i (optional, default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub energy_weight: Option<f64>,
 }
 
 /// One data type as written in a snapshot.
@@ -219,6 +222,7 @@ impl Snapshot {
             .map(|u| Uav {
                 position: u.position,
                 battery_j: u.battery_j,
+                energy_weight: u.energy_weight.unwrap_or(1.0),
             })
             .collect();
         let data_types: Vec<DataType> = data_types
@@ -305,6 +309,7 @@ impl Snapshot {
                 .map(|u| UavSpec {
                     position: u.position,
                     battery_j: u.battery_j,
+                    energy_weight: Some(u.energy_weight).filter(|&w| w != 1.0),
                 })
                 .collect(),
             base: problem.base(),
@@ -444,5 +449,38 @@ mod tests {
         let text = CONTRACT.replace("\"gamma\": 0.7", "\"gamma\": 1.5");
         let err = Snapshot::parse_problem(&text).unwrap_err();
         assert_eq!(err.field(), "data_types[0].gamma");
+    }
+
+    #[test]
+    fn energy_weights_parse_default_to_one_and_round_trip() {
+        let p = Snapshot::parse_problem(CONTRACT).unwrap();
+        assert!(!p.is_weighted());
+        assert_eq!(p.energy_weight(1), 1.0);
+        let text = CONTRACT.replace("\"battery_j\": 10.0", "\"battery_j\": 10.0, \"energy_weight\": 2.5");
+        let p = Snapshot::parse_problem(&text).unwrap();
+        assert!(p.is_weighted());
+        assert_eq!((p.energy_weight(0), p.energy_weight(1)), (2.5, 1.0));
+        // 2.5 * 1 + 1 * 2 + 1 * 4 = 8.5.
+        assert_eq!(p.objective_of([1.0, 2.0, 4.0]), 8.5);
+        let back = Snapshot::from_problem(&p).to_json();
+        assert_eq!(Snapshot::parse_problem(&back).unwrap(), p);
+        // A weight of 1 is not written back: the file stays as it was without weights.
+        let plain = Snapshot::from_problem(&Snapshot::parse_problem(CONTRACT).unwrap()).to_json();
+        assert!(!plain.contains("energy_weight"), "{plain}");
+    }
+
+    #[test]
+    fn bad_energy_weights_name_the_field() {
+        for bad in ["0", "0.0", "-1", "-0.5", "1e400", "\"heavy\""] {
+            let text = CONTRACT.replace(
+                "{ \"position\": [100.0, 0.0] }",
+                &format!("{{ \"position\": [100.0, 0.0], \"energy_weight\": {bad} }}"),
+            );
+            let err = Snapshot::parse_problem(&text).unwrap_err();
+            assert!(
+                err.to_string().contains("uavs[1].energy_weight"),
+                "{bad}: {err}"
+            );
+        }
     }
 }

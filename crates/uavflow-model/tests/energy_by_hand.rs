@@ -30,6 +30,7 @@ fn problem(positions: &[[f64; 2]], sensors: Vec<Vec<usize>>, m: usize, bw: f64) 
             .map(|&p| Uav {
                 position: p,
                 battery_j: None,
+                energy_weight: 1.0,
             })
             .collect(),
         [0.0, 0.0],
@@ -307,4 +308,41 @@ fn paper_literal_constraints_accept_the_cycle() {
     assert!(close(e.uavs[0].energy_j, e0), "{:?} vs {e0}", e.uavs[0]);
     assert!(close(e.uavs[1].energy_j, e0));
     assert!(close(e.energy_j, 2.0 * e0 + 5.6064e-3));
+}
+
+#[test]
+fn weighted_objective_of_two_direct_senders() {
+    // UAV 0 at (0, 100) and UAV 1 at (100, 0), each 100 m from the base, each sensing 5
+    // packets and sending them directly: E_0 = E_1 = 5 * (51.2 + 1070.08) uJ = 5.6064 mJ.
+    // With w = (3, 0.5) the objective is 3 * 5.6064 + 0.5 * 5.6064 = 19.6224 mJ; the energy
+    // stays 11.2128 mJ.
+    let mut p = problem(
+        &[[0.0, 100.0], [100.0, 0.0]],
+        vec![vec![0], vec![0]],
+        1,
+        7000.0,
+    );
+    let plan = Plan {
+        sensors: vec![vec![0], vec![0]],
+        links: vec![link(0, Node::Base, 0, 5.0), link(1, Node::Base, 0, 5.0)],
+        aggregators: vec![vec![], vec![]],
+    };
+    let plain = evaluate(&p, &plan);
+    assert_eq!(plain.objective_j, plain.energy_j);
+    let mut uavs = p.uavs().to_vec();
+    uavs[0].energy_weight = 3.0;
+    uavs[1].energy_weight = 0.5;
+    p = Problem::new(
+        uavs,
+        p.base(),
+        p.data_types().to_vec(),
+        p.sensing().clone(),
+        *p.radio(),
+    )
+    .unwrap();
+    let e = evaluate(&p, &plan);
+    assert!(e.is_feasible(), "{:?}", e.violations);
+    assert!(close(e.energy_j, 11.2128e-3), "{}", e.energy_j);
+    assert!(close(e.objective_j, 19.6224e-3), "{}", e.objective_j);
+    assert_eq!(e.energy_j, plain.energy_j);
 }

@@ -229,6 +229,7 @@ fn one_uav() -> Problem {
         vec![Uav {
             position: [0.0, 100.0],
             battery_j: None,
+            energy_weight: 1.0,
         }],
         [0.0, 0.0],
         vec![DataType {
@@ -269,10 +270,12 @@ fn bad_distance_matrices_are_refused_naming_the_entry() {
             Uav {
                 position: [0.0, 0.0],
                 battery_j: None,
+                energy_weight: 1.0,
             },
             Uav {
                 position: [1.0, 0.0],
                 battery_j: None,
+                energy_weight: 1.0,
             },
         ],
         [0.0, 0.0],

@@ -60,6 +60,7 @@ mod tests {
         let uav = |x: f64| Uav {
             position: [x, 0.0],
             battery_j: None,
+            energy_weight: 1.0,
         };
         Problem::new(
             vec![uav(100.0), uav(-100.0)],

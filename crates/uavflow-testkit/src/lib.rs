@@ -87,6 +87,7 @@ pub fn arb_problem(size: Size) -> impl Strategy<Value = Problem> {
                         .map(|(&(x, y), &b)| Uav {
                             position: [x, y],
                             battery_j: b,
+                            energy_weight: 1.0,
                         })
                         .collect();
                     // Bandwidth in units of the largest stream: from ~1 stream to ~12 streams.

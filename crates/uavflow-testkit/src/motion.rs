@@ -54,6 +54,7 @@ pub fn seeded_motion_problem(family: MotionFamily, seed: u64) -> MotionProblem {
         .map(|&position| Uav {
             position,
             battery_j: Some(10.0),
+            energy_weight: 1.0,
         })
         .collect();
     let target = Target {

@@ -142,6 +142,7 @@ pub fn seeded_problem(family: Family, seed: u64) -> Problem {
             Uav {
                 position: p,
                 battery_j,
+                energy_weight: 1.0,
             }
         })
         .collect();

@@ -173,6 +173,7 @@ impl Tracker {
             .map(|(i, &position)| Uav {
                 position,
                 battery_j: batteries_j.get(i).copied().flatten(),
+                energy_weight: 1.0,
             })
             .collect();
         let start = Problem::new(

@@ -320,10 +320,12 @@ fn runner_interval() -> MotionProblem {
         Uav {
             position: [12.5, -40.25],
             battery_j: Some(0.02),
+            energy_weight: 1.0,
         },
         Uav {
             position: [-230.0, 17.0 / 3.0],
             battery_j: None,
+            energy_weight: 1.0,
         },
     ];
     let placeholder = Sensing::Choice(SensorChoice {

@@ -119,6 +119,7 @@ mod tests {
             .map(|&position| Uav {
                 position,
                 battery_j: None,
+                energy_weight: 1.0,
             })
             .collect();
         let n = positions.len();

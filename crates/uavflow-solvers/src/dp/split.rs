@@ -255,6 +255,7 @@ mod tests {
                 uavflow_model::Uav {
                     position: [1.0, 0.0],
                     battery_j: None,
+                    energy_weight: 1.0,
                 };
                 n
             ],

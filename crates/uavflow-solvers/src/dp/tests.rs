@@ -33,6 +33,7 @@ fn problem(
         .map(|&position| Uav {
             position,
             battery_j,
+            energy_weight: 1.0,
         })
         .collect();
     let types = gammas

@@ -249,6 +249,7 @@ mod tests {
         let uav = Uav {
             position: [1.0, 0.0],
             battery_j: None,
+            energy_weight: 1.0,
         };
         let p = Problem::new(
             vec![uav; 2],

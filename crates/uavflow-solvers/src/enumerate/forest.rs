@@ -311,6 +311,7 @@ mod tests {
             .map(|i| Uav {
                 position: [100.0 * (i as f64 + 1.0), 0.0],
                 battery_j: None,
+                energy_weight: 1.0,
             })
             .collect();
         let types = DataType {

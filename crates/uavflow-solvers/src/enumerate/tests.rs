@@ -32,6 +32,7 @@ fn uavs(positions: &[[f64; 2]], batteries: &[Option<f64>]) -> Vec<Uav> {
         .map(|(i, &position)| Uav {
             position,
             battery_j: batteries.get(i).copied().flatten(),
+            energy_weight: 1.0,
         })
         .collect()
 }

@@ -50,6 +50,7 @@ fn interval(
             .map(|&position| Uav {
                 position,
                 battery_j: None,
+                energy_weight: 1.0,
             })
             .collect(),
         [0.0, 0.0],
@@ -311,6 +312,7 @@ fn random_interval(rng: &mut SplitMix64) -> MotionProblem {
         .map(|_| Uav {
             position: near(rng, 120.0),
             battery_j: (rng.uniform(0.0, 1.0) < 0.3).then(|| rng.uniform(2e-3, 20e-3)),
+            energy_weight: 1.0,
         })
         .collect();
     let radio = Radio {
