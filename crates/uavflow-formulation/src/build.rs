@@ -136,7 +136,8 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
                 for &z in list {
                     own[z * n + i] = Own::Always;
                     milp.add_objective_constant(
-                        radio.sense_j_per_bit * l * problem.data_types()[z].sensing_rate,
+                        problem.energy_weight(i)
+                            * (radio.sense_j_per_bit * l * problem.data_types()[z].sensing_rate),
                     );
                 }
             }
@@ -150,7 +151,7 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
                         VarKind::Binary,
                         0.0,
                         1.0,
-                        radio.sense_j_per_bit * l * rate,
+                        problem.energy_weight(i) * (radio.sense_j_per_bit * l * rate),
                     );
                     index.s[i] = Some(s);
                     own[i] = Own::Chosen(s);
@@ -181,13 +182,18 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
                 let tag = format!("u{i}_{}_z{z}", node_name(n, j));
                 let k = index.link(i, j, z);
                 index.c[k] = Some(milp.add_var(format!("c_{tag}"), VarKind::Binary, 0.0, 1.0, 0.0));
-                let rx = if j < n { radio.receive_j_per_bit } else { 0.0 };
+                // Weighted: the sender's w_i on transmitting, the receiver's w_j on receiving.
+                let rx = if j < n {
+                    problem.energy_weight(j) * radio.receive_j_per_bit
+                } else {
+                    0.0
+                };
                 index.lam[k] = Some(milp.add_var(
                     format!("lam_{tag}"),
                     VarKind::Continuous,
                     0.0,
                     b.link,
-                    (problem.tx_j_per_bit(i, to) + rx) * l,
+                    (problem.energy_weight(i) * problem.tx_j_per_bit(i, to) + rx) * l,
                 ));
             }
         }
@@ -208,7 +214,7 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
                 VarKind::Continuous,
                 0.0,
                 b.entering,
-                radio.process_j_per_bit * l,
+                problem.energy_weight(i) * (radio.process_j_per_bit * l),
             );
         }
     }

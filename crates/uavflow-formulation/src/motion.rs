@@ -4,8 +4,9 @@
 //!
 //! Every distance is measured at the end positions (model.md point 10). The program is
 //! [`MotionMinlp::milp`] with these changes, which an outside modeller applies:
-//! - the objective and UAV i's battery row (eupdate) gain, for every flow lambda_e of a link
-//!   e = (i, j), the amplifier energy w_e lambda_e |p_i - p_j|^beta ([`AmplifierTerm`]);
+//! - UAV i's battery row (eupdate) gains, for every flow lambda_e of a link e = (i, j), the
+//!   amplifier energy k_e lambda_e |p_i - p_j|^beta, and the objective the same term times the
+//!   sender's energy weight w_i ([`AmplifierTerm`]);
 //! - the coefficient of s_i in the (infocon) row is pi_i(p_i) = a - b ln max(|p_i - t|^2, 1)
 //!   ([`Information`]), and s_i = 1 needs |p_i - t| <= r_s (srange);
 //! - every UAV ends within [h v_min, h v_max] of its start (yawcons), and every pair ends
@@ -16,7 +17,8 @@ use uavflow_model::{MotionProblem, Node, Problem, Radio, Sensing, SensorChoice};
 use crate::build::{build, FormulationOptions};
 use crate::milp::{Milp, VarId};
 
-/// The amplifier energy of one flow, w lambda |p_from - p_to|^beta, J.
+/// The amplifier energy of one flow, k lambda |p_from - p_to|^beta, J (in the objective
+/// w_from k lambda |p_from - p_to|^beta, w_from the sender's energy weight).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AmplifierTerm {
     /// The flow lambda_ijz of the link, packets.
@@ -25,8 +27,10 @@ pub struct AmplifierTerm {
     pub from: usize,
     /// The receiver: a UAV or the base.
     pub to: Node,
-    /// w = eps_rf L, J per packet per m^beta.
+    /// k = eps_rf L, J per packet per m^beta: the coefficient in the sender's battery row.
     pub weight: f64,
+    /// w_i k, J per packet per m^beta: the coefficient in the objective sum_i w_i E_i.
+    pub objective_weight: f64,
 }
 
 /// The information contribution pi(d) = a - b ln max(d^2, 1) of a sensor at distance d from
@@ -92,6 +96,7 @@ pub fn build_motion(problem: &MotionProblem, options: &FormulationOptions) -> Mo
                     from: i,
                     to,
                     weight,
+                    objective_weight: start.energy_weight(i) * weight,
                 });
             }
         }
@@ -150,7 +155,10 @@ mod tests {
         // Two UAVs: u0 -> u1, u0 -> base, u1 -> u0, u1 -> base.
         assert_eq!(m.amplifier.len(), 4);
         let w = Radio::PAPER_TRACKING.amplifier_j_per_bit_m_beta * 1024.0;
-        assert!(m.amplifier.iter().all(|t| t.weight == w));
+        assert!(m
+            .amplifier
+            .iter()
+            .all(|t| t.weight == w && t.objective_weight == w));
         // Sending one packet to the base costs (eps_t) L; receiving from a UAV adds eps_r L.
         let l = 1024.0;
         for t in &m.amplifier {

@@ -130,6 +130,31 @@ pub fn arb_shared_problem(size: Size) -> impl Strategy<Value = Problem> {
     })
 }
 
+/// The problems of `inner` with random energy weights w_i: each UAV's weight is 1 with
+/// probability 0.3, otherwise drawn from [0.2, 5] (so weights below and above 1 both occur).
+pub fn arb_weighted<S: Strategy<Value = Problem>>(inner: S) -> impl Strategy<Value = Problem> {
+    (
+        inner,
+        prop::collection::vec(prop::option::weighted(0.7, 0.2..5.0f64), 32),
+    )
+        .prop_map(|(p, draws)| {
+            let weights: Vec<f64> = draws.iter().map(|w| w.unwrap_or(1.0)).collect();
+            with_weights(&p, &weights)
+        })
+}
+
+/// `problem` with UAV i's energy weight set to `weights[i]` (dimensionless, > 0; `weights`
+/// at least as long as the fleet), everything else unchanged.
+pub fn with_weights(problem: &Problem, weights: &[f64]) -> Problem {
+    let mut snapshot = Snapshot::from_problem(problem);
+    for (u, &w) in snapshot.uavs.iter_mut().zip(weights) {
+        u.energy_weight = Some(w);
+    }
+    snapshot
+        .into_problem()
+        .expect("a valid problem with positive weights is valid")
+}
+
 /// Interprets `choices` (any length, reused cyclically) as a sensor set and a delivering
 /// routing of `problem`: per type, a random order of the UAVs in which each UAV may link only to
 /// the base or to a UAV earlier in the order (so no cycles), then, from the last UAV to the

@@ -71,10 +71,11 @@ def read_motion(m, path):
             m.addCons(v == sq(i, j))
             dist[(i, j)] = v
         return dist[(i, j)]
-    amp = {}
-    for flow, i, j, w in d["amplifier"]:
+    amp, obj = {}, []
+    for flow, i, j, w, ow in d["amplifier"]:
         term = sq(i, j) if beta == 2.0 else dvar(i, j) ** (beta / 2.0)
         amp.setdefault(i, []).append(w * x[flow] * term)
+        obj.append(ow * x[flow] * term)
     # Information pi_i = a - b ln max(|p_i - t|^2, 1) and the sensing range (srange).
     a, b = d["information"]["a"], d["information"]["b"]
     t, rs = d["target"], d["sensing_range_m"]
@@ -108,7 +109,7 @@ def read_motion(m, path):
     # The amplifier energy in the objective's scaled units, so that SCIP's feasibility
     # tolerance on this row is one of the objective's, not 1e-6 J (which is 1e-4 of an energy).
     eta = m.addVar("amplifier_scaled", lb=0.0)
-    m.addCons(eta >= quicksum(k * e for es in amp.values() for e in es))
+    m.addCons(eta >= quicksum(k * e for e in obj))
     m.setObjective(quicksum((v[4] * k) * x[j] for j, v in enumerate(d["vars"]) if v[4] != 0.0)
                    + eta, "minimize")
     return k, d["objective_constant"]
@@ -237,7 +238,7 @@ impl Workdir {
 
 /// The motion interval's MINLP as the script's `read_motion` reads it: the position-free MILP
 /// (variables `[name, "B" | "C", lower, upper or null, cost]`, rows `[name, [[var, coef]],
-/// lower or null, upper or null]`), the amplifier terms `[flow, from, to (-1: base), weight]`,
+/// lower or null, upper or null]`), the amplifier terms `[flow, from, to (-1: base), weight, objective weight]`,
 /// the sensor variables, the (infocon) and battery rows, pi's coefficients and the geometry.
 fn motion_json(problem: &MotionProblem) -> Value {
     let minlp = build_motion(problem, &FormulationOptions::default());
@@ -271,7 +272,7 @@ fn motion_json(problem: &MotionProblem) -> Value {
                 Node::Uav(j) => j as i64,
                 Node::Base => -1,
             };
-            json!([t.flow.0, t.from, to, t.weight])
+            json!([t.flow.0, t.from, to, t.weight, t.objective_weight])
         })
         .collect();
     let start = problem.start();
