@@ -1,5 +1,7 @@
 //! Every compiled backend agrees with the exact reference on feasibility and on the optimal
-//! energy (to 1e-6 relative), and every plan it returns passes the model's checker. The
+//! objective sum_i w_i E_i (the energy when every weight is 1; to 1e-6 relative), its bound
+//! never exceeds the reference's optimum, and every plan it returns passes the model's
+//! checker. The
 //! reference is `enumerate`; instances it refuses as too large are compared against the first
 //! compiled backend, in `Backend::ALL` order, that proves an optimum or infeasibility.
 
@@ -9,7 +11,7 @@ use proptest::test_runner::TestRunner;
 use uavflow::model::{evaluate, Problem};
 use uavflow::model::{BandwidthScope, Snapshot};
 use uavflow::solvers::{Backend, Solution, SolveError, SolveOptions, Status};
-use uavflow_testkit::{arb_problem, arb_shared_problem, Size};
+use uavflow_testkit::{arb_problem, arb_shared_problem, arb_weighted, Size};
 
 fn run(backend: Backend, problem: &Problem) -> Option<Solution> {
     match backend
@@ -45,7 +47,17 @@ fn compare(problem: &Problem) -> Result<(), TestCaseError> {
             backend,
             ref_name
         );
-        if let (Some(e), Some(r)) = (s.energy_j(), reference.energy_j()) {
+        if let (Some(b), Some(r)) = (s.bound_j(), reference.objective_j()) {
+            prop_assert!(
+                b <= r + 1e-6 * r.abs().max(1e-12),
+                "{}: bound {} J above {}'s optimum {} J",
+                backend,
+                b,
+                ref_name,
+                r
+            );
+        }
+        if let (Some(e), Some(r)) = (s.objective_j(), reference.objective_j()) {
             prop_assert!(
                 (e - r).abs() <= 1e-6 * r.abs().max(1e-12),
                 "{}: {} J, {}: {} J",
@@ -92,6 +104,30 @@ proptest! {
     /// The same with up to 4 UAVs and up to 3 types (the channel couples every type).
     #[test]
     fn backends_agree_shared_several_types(problem in shared(Size { max_uavs: 4, max_types: 3 })) {
+        compare(&problem)?;
+    }
+
+    /// Energy weights w_i in [0.2, 5] (some 1): up to 5 UAVs, one type.
+    #[test]
+    fn backends_agree_weighted_one_type(
+        problem in arb_weighted(arb_problem(Size { max_uavs: 5, max_types: 1 })),
+    ) {
+        compare(&problem)?;
+    }
+
+    /// Energy weights with up to 4 UAVs and up to 3 types coupled by bandwidth and battery.
+    #[test]
+    fn backends_agree_weighted_several_types(
+        problem in arb_weighted(arb_problem(Size { max_uavs: 4, max_types: 3 })),
+    ) {
+        compare(&problem)?;
+    }
+
+    /// Energy weights under the shared channel, up to 4 UAVs and up to 2 types.
+    #[test]
+    fn backends_agree_weighted_shared(
+        problem in arb_weighted(shared(Size { max_uavs: 4, max_types: 2 })),
+    ) {
         compare(&problem)?;
     }
 }

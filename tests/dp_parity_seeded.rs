@@ -1,5 +1,6 @@
 //! The `dp` backend agrees with the `enumerate` reference (and with HiGHS when the `highs`
-//! feature is on) on feasibility and on the optimal energy, to 1e-6 relative, on the seeded
+//! feature is on) on feasibility and on the optimal objective sum_i w_i E_i (the energy when
+//! every weight is 1), to 1e-6 relative, and its bounds are bounds, on the seeded
 //! instance families of the benchmark up to 8 UAVs (every family the reference accepts, the
 //! shared channel's included) and on
 //! random instances (against the reference only: `backend_parity.rs` covers HiGHS there); every
@@ -9,7 +10,8 @@ use proptest::prelude::*;
 use uavflow::model::{evaluate, Problem};
 use uavflow::solvers::{Backend, Solution, SolveError, SolveOptions, Status};
 use uavflow_testkit::{
-    arb_problem, arb_shared_problem, seeded_problem, BandwidthRegime, Family, Size,
+    arb_problem, arb_shared_problem, arb_weighted, seeded_problem, with_weights, BandwidthRegime,
+    Family, Size, SplitMix64,
 };
 
 /// `Ok(None)` when the reference refuses the instance as too large.
@@ -37,7 +39,12 @@ fn disagreement(problem: &Problem, dp: &Solution, other: &Solution) -> Option<St
             other.reason()
         ));
     }
-    if let (Some(e), Some(r)) = (dp.energy_j(), other.energy_j()) {
+    if let (Some(b), Some(r)) = (dp.bound_j(), other.objective_j()) {
+        if b > r + 1e-6 * r.abs().max(1e-12) {
+            return Some(format!("dp's bound {b} J above {name}'s optimum {r} J"));
+        }
+    }
+    if let (Some(e), Some(r)) = (dp.objective_j(), other.objective_j()) {
         if (e - r).abs() > 1e-6 * r.abs().max(1e-12) {
             return Some(format!("dp {e} J vs {name} {r} J"));
         }
@@ -98,14 +105,20 @@ fn families(uavs: usize, types: usize, sensor_choice: bool) -> Vec<Family> {
     out
 }
 
-/// Compares on `seeds` seeds of every family of the sizes given; returns how many instances
-/// the reference accepted.
-fn seeded(sizes: &[(usize, usize, bool)], seeds: u64) -> usize {
+/// Compares on `seeds` seeds of every family of the sizes given (with energy weights drawn
+/// from [0.2, 5] by the seed when `weighted`); returns how many instances the reference
+/// accepted.
+fn seeded(sizes: &[(usize, usize, bool)], seeds: u64, weighted: bool) -> usize {
     let mut compared = 0;
     for &(n, m, choice) in sizes {
         for f in families(n, m, choice) {
             for seed in 0..seeds {
-                let p = seeded_problem(f, seed);
+                let mut p = seeded_problem(f, seed);
+                if weighted {
+                    let mut rng = SplitMix64::new(seed ^ 0x5EED_F00D);
+                    let w: Vec<f64> = (0..p.n()).map(|_| rng.uniform(0.2, 5.0)).collect();
+                    p = with_weights(&p, &w);
+                }
                 match compare(&p, true) {
                     Ok(true) => compared += 1,
                     Ok(false) => {}
@@ -121,14 +134,24 @@ fn seeded(sizes: &[(usize, usize, bool)], seeds: u64) -> usize {
 fn one_type_fixed_sensors_up_to_8_uavs() {
     let sizes: Vec<_> = (1..=8).map(|n| (n, 1, false)).collect();
     let seeds = if Backend::Highs.is_compiled() { 3 } else { 8 };
-    assert!(seeded(&sizes, seeds) > 0);
+    assert!(seeded(&sizes, seeds, false) > 0);
 }
 
 #[test]
 fn sensor_choice_up_to_8_uavs() {
     let sizes: Vec<_> = (1..=8).map(|n| (n, 1, true)).collect();
     let seeds = if Backend::Highs.is_compiled() { 3 } else { 8 };
-    assert!(seeded(&sizes, seeds) > 0);
+    assert!(seeded(&sizes, seeds, false) > 0);
+}
+
+/// The families with energy weights, one and two types, fixed sensors and sensor choice.
+#[test]
+fn weighted_families_up_to_7_uavs() {
+    let sizes: Vec<_> = (1..=7)
+        .flat_map(|n| [(n, 1, false), (n, 1, true), (n, 2, false)])
+        .collect();
+    let seeds = if Backend::Highs.is_compiled() { 2 } else { 4 };
+    assert!(seeded(&sizes, seeds, true) > 0);
 }
 
 #[test]
@@ -137,7 +160,7 @@ fn several_types_where_the_reference_can_go() {
         .flat_map(|n| [(n, 2, false), (n, 3, false)])
         .collect();
     let seeds = if Backend::Highs.is_compiled() { 3 } else { 8 };
-    assert!(seeded(&sizes, seeds) > 0);
+    assert!(seeded(&sizes, seeds, false) > 0);
 }
 
 proptest! {
@@ -165,6 +188,30 @@ proptest! {
     #[test]
     fn dp_agrees_shared_several_types(
         problem in arb_shared_problem(Size { max_uavs: 4, max_types: 3 })
+    ) {
+        compare(&problem, false).map_err(TestCaseError::fail)?;
+    }
+
+    /// Energy weights in [0.2, 5] (some 1): up to 6 UAVs with one type.
+    #[test]
+    fn dp_agrees_weighted_one_type(
+        problem in arb_weighted(arb_problem(Size { max_uavs: 6, max_types: 1 }))
+    ) {
+        compare(&problem, false).map_err(TestCaseError::fail)?;
+    }
+
+    /// Energy weights: up to 4 UAVs with up to 3 types, coupled by bandwidth and battery.
+    #[test]
+    fn dp_agrees_weighted_several_types(
+        problem in arb_weighted(arb_problem(Size { max_uavs: 4, max_types: 3 }))
+    ) {
+        compare(&problem, false).map_err(TestCaseError::fail)?;
+    }
+
+    /// Energy weights on the shared channel: up to 5 UAVs with up to 2 types.
+    #[test]
+    fn dp_agrees_weighted_shared(
+        problem in arb_weighted(arb_shared_problem(Size { max_uavs: 5, max_types: 2 }))
     ) {
         compare(&problem, false).map_err(TestCaseError::fail)?;
     }

@@ -183,8 +183,17 @@ fn render_with(
     let capacity_bits = radio.capacity_bits();
     let baseline = evaluate(problem, &baseline_plan(problem));
     let energy_j = solution.energy_j();
+    // With energy weights the search minimises sum_i w_i E_i: saving, bound and gap are on it.
+    let weighted = problem.is_weighted();
+    let objective_j = solution.objective_j();
     let bound_j = solution.bound_j();
-    let largest = [Some(baseline.energy_j), energy_j, bound_j]
+    let largest = [
+        Some(baseline.energy_j),
+        Some(baseline.objective_j),
+        energy_j,
+        objective_j,
+        bound_j,
+    ]
         .into_iter()
         .flatten()
         .filter(|v| v.is_finite())
@@ -380,6 +389,13 @@ fn render_with(
     if let Some(total) = energy_j {
         let _ = writeln!(out, "total energy:     {}", show(total));
     }
+    if let (true, Some(objective)) = (weighted, objective_j) {
+        let _ = writeln!(
+            out,
+            "objective:        {} (sum_i w_i E_i with the snapshot's energy weights)",
+            show(objective)
+        );
+    }
     if let (true, Some(checked)) = (radio.shared_channel(), solution.plan()) {
         let sent = checked.evaluation().channel_bits;
         let _ = writeln!(
@@ -437,11 +453,19 @@ fn render_with(
         "baseline energy:  {} ({baseline_note}{violates})",
         show(baseline.energy_j)
     );
-    if let Some(total) = energy_j {
-        let saving = if baseline.energy_j > 0.0 {
+    if weighted {
+        let _ = writeln!(out, "baseline obj.:    {}", show(baseline.objective_j));
+    }
+    let (compared, base, of) = if weighted {
+        (objective_j, baseline.objective_j, " objective")
+    } else {
+        (energy_j, baseline.energy_j, "")
+    };
+    if let Some(total) = compared {
+        let saving = if base > 0.0 {
             format!(
-                "{:.2} % of the baseline",
-                100.0 * (baseline.energy_j - total) / baseline.energy_j
+                "{:.2} % of the baseline{of}",
+                100.0 * (base - total) / base
             )
         } else {
             "n/a (the baseline uses no energy)".to_string()
@@ -451,16 +475,14 @@ fn render_with(
     if solution.status() != Status::Optimal {
         if let Some(bound) = bound_j {
             let _ = writeln!(out, "lower bound:      {}", show(bound));
-            if let Some(total) = energy_j {
+            if let Some(total) = compared {
                 let gap = if total > 0.0 {
                     format!("{} %", sig4(100.0 * (total - bound).max(0.0) / total))
                 } else {
                     "0 %".to_string()
                 };
-                let _ = writeln!(
-                    out,
-                    "gap:              {gap} (total energy above the lower bound)"
-                );
+                let what = if weighted { "objective" } else { "total energy" };
+                let _ = writeln!(out, "gap:              {gap} ({what} above the lower bound)");
             }
         }
     }

@@ -42,6 +42,14 @@ pub(crate) struct Costs {
     pub shared_channel: bool,
     /// Battery e_i plus half the checker's tolerance, J (infinite when the UAV has no limit).
     pub battery_limit: Vec<f64>,
+    /// Energy weight w_i of each UAV in the objective sum_i w_i E_i (dimensionless).
+    pub weight: Vec<f64>,
+    /// The lightest weight min_i w_i: the unit of the `dp` backend's objective (dimensionless).
+    pub weight_unit: f64,
+    /// w_i / min_j w_j (at least 1, exactly 1 for the lightest UAV): the `dp` backend minimises
+    /// sum_i unit_weight_i E_i = objective / `weight_unit`, so that its bounds on plain energy
+    /// stay bounds (dimensionless).
+    pub unit_weight: Vec<f64>,
 }
 
 impl Costs {
@@ -64,8 +72,14 @@ impl Costs {
                 .fold(f64::INFINITY, f64::min);
             cheapest_tx_pp.push(cheapest);
         }
+        let weight: Vec<f64> = (0..n).map(|i| problem.energy_weight(i)).collect();
+        let weight_unit = weight.iter().copied().fold(f64::INFINITY, f64::min);
+        let unit_weight = weight.iter().map(|&w| w / weight_unit).collect();
         Costs {
             n,
+            weight,
+            weight_unit,
+            unit_weight,
             per_packet,
             tx_pp,
             cheapest_tx_pp,
@@ -78,6 +92,24 @@ impl Costs {
                 .map(|u| u.battery_j.map_or(f64::INFINITY, search_limit))
                 .collect(),
         }
+    }
+
+    /// The objective sum_i w_i E_i of per-UAV energies `energy_j` (J), summed in index order
+    /// (the checker's `objective_j` bit for bit when the energies are the checker's).
+    #[inline]
+    pub fn objective(&self, energy_j: &[f64]) -> f64 {
+        self.weight.iter().zip(energy_j).map(|(w, e)| w * e).sum()
+    }
+
+    /// The `dp` backend's objective sum_i (w_i / min_j w_j) E_i of per-UAV energies
+    /// `energy_j` (J in units of the lightest weight; the plain sum when every weight is 1).
+    #[inline]
+    pub fn unit_objective(&self, energy_j: &[f64]) -> f64 {
+        self.unit_weight
+            .iter()
+            .zip(energy_j)
+            .map(|(w, e)| w * e)
+            .sum()
     }
 
     /// Transmit cost from UAV `i` to parent code `to` (a UAV index or n for the base), J/packet.

@@ -14,15 +14,15 @@ pub enum SolveError {
         /// What the checker found.
         violations: Vec<Violation>,
     },
-    /// The backend claimed a lower bound above the energy of its own plan.
-    #[error("backend `{solver}` claims bound {bound_j} J above its plan's energy {energy_j} J")]
+    /// The backend claimed a lower bound above the objective of its own plan.
+    #[error("backend `{solver}` claims bound {bound_j} J above its plan's objective {objective_j} J")]
     BoundAbovePlan {
         /// Backend name.
         solver: &'static str,
-        /// Claimed bound, J.
+        /// Claimed bound on the objective sum_i w_i E_i, J.
         bound_j: f64,
-        /// Energy of the plan, J.
-        energy_j: f64,
+        /// Objective sum_i w_i E_i of the plan, J.
+        objective_j: f64,
     },
     /// The instance is beyond what this backend can handle; says what it can.
     #[error("backend `{solver}` cannot solve this instance: {message}")]

@@ -46,8 +46,8 @@ pub(crate) fn solution_from_point(
     match bound_j {
         None => Ok(Solution::optimal_checked(solver, plan, stats)),
         Some(b) => {
-            let energy = plan.energy_j();
-            Solution::feasible_checked(solver, plan, b.min(energy), stats)
+            let objective = plan.objective_j();
+            Solution::feasible_checked(solver, plan, b.min(objective), stats)
         }
     }
 }

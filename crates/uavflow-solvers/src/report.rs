@@ -50,12 +50,16 @@ pub struct SolutionReport {
     /// Why there is no plan (infeasible or limit reached).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
-    /// Total energy of the plan recomputed by the model, J.
+    /// Total energy of the plan recomputed by the model, sum_i E_i (unweighted), J.
     pub energy_j: Option<f64>,
-    /// Proven lower bound on the optimum, J.
+    /// Proven lower bound on the optimal objective sum_i w_i E_i, J.
     pub bound_j: Option<f64>,
     /// Energy of the single-hop baseline at the same state, J.
     pub baseline_energy_j: f64,
+    /// The plan's objective sum_i w_i E_i recomputed by the model, J: present when some
+    /// energy weight differs from 1 and there is a plan.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objective: Option<f64>,
     /// `sensors[i]`: types UAV i senses.
     pub sensors: Vec<Vec<usize>>,
     /// Active links with flows.
@@ -141,6 +145,7 @@ impl SolutionReport {
             energy_j: solution.energy_j(),
             bound_j: solution.bound_j(),
             baseline_energy_j,
+            objective: solution.objective_j().filter(|_| problem.is_weighted()),
             sensors,
             links,
             aggregators,

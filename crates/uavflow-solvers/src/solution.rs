@@ -11,7 +11,8 @@ use crate::error::SolveError;
 pub enum Status {
     /// The plan is proven optimal within the options' gaps.
     Optimal,
-    /// A limit stopped the search; the plan is feasible and `bound_j` is a proven lower bound.
+    /// A limit stopped the search; the plan is feasible and `bound_j` is a proven lower bound
+    /// on the objective sum_i w_i E_i.
     Feasible,
     /// No plan exists; `reason` says why.
     Infeasible,
@@ -88,9 +89,15 @@ impl CheckedPlan {
         &self.evaluation
     }
 
-    /// Total energy of the plan as the model computes it, J.
+    /// Total energy of the plan as the model computes it, sum_i E_i, J.
     pub fn energy_j(&self) -> f64 {
         self.evaluation.energy_j
+    }
+
+    /// The plan's objective sum_i w_i E_i as the model computes it, J (the energy when every
+    /// weight is 1).
+    pub fn objective_j(&self) -> f64 {
+        self.evaluation.objective_j
     }
 }
 
@@ -106,7 +113,7 @@ pub struct Solution {
 }
 
 impl Solution {
-    /// A proven optimum: the plan is checked, and the bound equals its energy.
+    /// A proven optimum: the plan is checked, and the bound equals its objective.
     pub fn optimal(
         solver: &'static str,
         problem: &Problem,
@@ -122,15 +129,15 @@ impl Solution {
         Solution {
             solver,
             status: Status::Optimal,
-            bound_j: Some(plan.energy_j()),
+            bound_j: Some(plan.objective_j()),
             plan: Some(plan),
             reason: None,
             stats,
         }
     }
 
-    /// A feasible plan with a proven lower bound `bound_j` (J) on the optimum, which must not
-    /// exceed the plan's energy.
+    /// A feasible plan with a proven lower bound `bound_j` (J) on the optimal objective, which
+    /// must not exceed the plan's objective.
     pub fn feasible(
         solver: &'static str,
         problem: &Problem,
@@ -149,20 +156,20 @@ impl Solution {
         bound_j: f64,
         stats: SolveStats,
     ) -> Result<Solution, SolveError> {
-        let energy_j = plan.energy_j();
+        let objective_j = plan.objective_j();
         if !bound_j.is_finite()
-            || bound_j > energy_j + uavflow_model::REL_TOL * energy_j.abs().max(1e-12)
+            || bound_j > objective_j + uavflow_model::REL_TOL * objective_j.abs().max(1e-12)
         {
             return Err(SolveError::BoundAbovePlan {
                 solver,
                 bound_j,
-                energy_j,
+                objective_j,
             });
         }
         Ok(Solution {
             solver,
             status: Status::Feasible,
-            bound_j: Some(bound_j.min(energy_j)),
+            bound_j: Some(bound_j.min(objective_j)),
             plan: Some(plan),
             reason: None,
             stats,
@@ -213,12 +220,18 @@ impl Solution {
         self.plan.as_ref()
     }
 
-    /// Energy of the plan, J, as recomputed by the model.
+    /// Energy of the plan sum_i E_i, J, as recomputed by the model.
     pub fn energy_j(&self) -> Option<f64> {
         self.plan.as_ref().map(CheckedPlan::energy_j)
     }
 
-    /// Proven lower bound on the optimal energy, J.
+    /// Objective of the plan sum_i w_i E_i, J, as recomputed by the model (its energy when
+    /// every weight is 1).
+    pub fn objective_j(&self) -> Option<f64> {
+        self.plan.as_ref().map(CheckedPlan::objective_j)
+    }
+
+    /// Proven lower bound on the optimal objective sum_i w_i E_i, J.
     pub fn bound_j(&self) -> Option<f64> {
         self.bound_j
     }

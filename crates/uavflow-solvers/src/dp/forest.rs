@@ -114,7 +114,8 @@ pub(super) struct ForestCost {
     pub energy_j: Vec<f64>,
     /// Bits sent per UAV (its outflow times L).
     pub sent_bits: Vec<f64>,
-    /// Total energy, J.
+    /// The backend's objective sum_i (w_i / min_j w_j) E_i (`Costs::unit_objective`), J in
+    /// units of the lightest weight: the total energy when every weight is 1.
     pub total_j: f64,
     inflow: Vec<f64>,
     children: Vec<u32>,
@@ -184,7 +185,7 @@ impl ForestCost {
             }
         }
         let linked = parent.iter().filter(|&&p| p != NO_LINK).count();
-        self.total_j = self.energy_j.iter().sum();
+        self.total_j = costs.unit_objective(&self.energy_j);
         done == linked
     }
 }

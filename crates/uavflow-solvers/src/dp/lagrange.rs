@@ -40,10 +40,11 @@ impl Prices {
             .sum()
     }
 
-    /// Writes type z's DP weights (1 + the prices of the energy rows containing z) and load
-    /// prices (the prices of the load rows containing z), per UAV.
-    pub fn weights(&self, z: usize, weight: &mut [f64], price: &mut [f64]) {
-        weight.iter_mut().for_each(|w| *w = 1.0);
+    /// Writes type z's DP weights (`base`, the objective's weight w_i / min_j w_j, + the prices
+    /// of the energy rows containing z) and load prices (the prices of the load rows containing
+    /// z), per UAV.
+    pub fn weights(&self, z: usize, base: &[f64], weight: &mut [f64], price: &mut [f64]) {
+        weight.copy_from_slice(base);
         price.iter_mut().for_each(|p| *p = 0.0);
         for (r, &p) in self.rows.iter().zip(&self.price) {
             if r.types >> z & 1 == 1 {

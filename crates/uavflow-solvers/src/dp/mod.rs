@@ -176,9 +176,13 @@ fn fixed(
     };
     match outcome {
         couple::Coupled::Optimal(sols) => Solution::optimal(NAME, problem, plan_of(&sols), stats),
-        couple::Coupled::Stopped { best, bound_j } => {
-            answer_at_limit(problem, budget, best.map(|s| plan_of(&s)), bound_j, stats)
-        }
+        couple::Coupled::Stopped { best, bound_j } => answer_at_limit(
+            problem,
+            budget,
+            best.map(|s| plan_of(&s)),
+            costs.weight_unit * bound_j,
+            stats,
+        ),
         couple::Coupled::Infeasible => Ok(Solution::infeasible(
             NAME,
             reason::fixed(problem, costs),
@@ -259,7 +263,7 @@ fn chosen(
     let n = problem.n();
     let t = problem.data_types()[0];
     let load = vec![costs.capacity_limit; n];
-    let (weight, price) = (vec![1.0; n], vec![0.0; n]);
+    let (weight, price) = (costs.unit_weight.clone(), vec![0.0; n]);
     let floor = vec![f64::NEG_INFINITY; n];
     let sent = vec![f64::INFINITY; n];
     let caps = Caps {
@@ -346,7 +350,7 @@ fn chosen(
             problem,
             budget,
             best.map(|(m, s)| plan_of(m, &s)),
-            bound_j,
+            costs.weight_unit * bound_j,
             stats,
         ),
         choice::Chosen::Infeasible => Ok(Solution::infeasible(
@@ -362,8 +366,8 @@ fn chosen(
     }
 }
 
-/// The answer when a limit stopped the search: the incumbent with the bound (optimal if the
-/// gap is closed anyway), or no plan with the bound.
+/// The answer when a limit stopped the search: the incumbent with the bound `bound_j` on the
+/// objective sum_i w_i E_i (J; optimal if the gap is closed anyway), or no plan with the bound.
 fn answer_at_limit(
     problem: &Problem,
     budget: &Budget<'_>,
@@ -381,9 +385,9 @@ fn answer_at_limit(
         ));
     };
     let checked = crate::CheckedPlan::check(NAME, problem, plan)?;
-    let energy = checked.energy_j();
-    let bound_j = bound.unwrap_or(0.0).min(energy).max(0.0);
-    if budget.options().gap_closed(energy, bound_j) {
+    let objective = checked.objective_j();
+    let bound_j = bound.unwrap_or(0.0).min(objective).max(0.0);
+    if budget.options().gap_closed(objective, bound_j) {
         Ok(Solution::optimal_checked(NAME, checked, stats))
     } else {
         Solution::feasible_checked(NAME, checked, bound_j, stats)

@@ -16,7 +16,8 @@ use crate::costs::Costs;
 /// One type's optimal forest within some caps, with its per-UAV load and energy.
 #[derive(Debug, Clone)]
 pub(super) struct TypeSolution {
-    /// Total energy of the forest as the checker computes it, J.
+    /// The forest's objective sum_i (w_i / min_j w_j) E_i (its total energy as the checker
+    /// computes it when every weight is 1), J in units of the lightest weight.
     pub energy_j: f64,
     /// The objective the run minimised (weighted energy plus priced load), J.
     pub value: f64,

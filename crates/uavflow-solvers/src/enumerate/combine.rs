@@ -54,14 +54,14 @@ impl TypeTable {
         self.energy_j.is_empty()
     }
 
-    /// Energy of forest `k`, J.
+    /// Objective sum_i w_i E_i of forest `k`, J.
     pub fn energy_of(&self, k: usize) -> f64 {
         self.energy_j[k]
     }
 
     /// Stores a forest that fits on its own (amortised growth, no allocation per forest).
     pub fn push(&mut self, f: &Forest<'_>) {
-        self.energy_j.push(f.total_j);
+        self.energy_j.push(f.objective_j);
         self.load_bits.extend_from_slice(f.load_bits);
         self.uav_energy_j.extend_from_slice(f.energy_j);
         self.parents.extend_from_slice(f.parent);
@@ -73,7 +73,7 @@ impl TypeTable {
         }
     }
 
-    /// Sorts the forests by increasing energy (ties keep enumeration order).
+    /// Sorts the forests by increasing objective (ties keep enumeration order).
     pub fn sort(&mut self) {
         let n = self.n;
         let mut order: Vec<usize> = (0..self.len()).collect();
@@ -97,7 +97,7 @@ impl TypeTable {
         self.parents = parents;
     }
 
-    /// The least energy of a stored forest, J (infinite when the table is empty).
+    /// The least objective of a stored forest, J (infinite when the table is empty).
     pub fn min_energy_j(&self) -> f64 {
         self.energy_j.first().copied().unwrap_or(f64::INFINITY)
     }
@@ -284,7 +284,7 @@ mod tests {
                         parent: &[NO_LINK; 2],
                         load_bits: &load,
                         energy_j: &energy,
-                        total_j: energy[0] + energy[1],
+                        objective_j: energy[0] + energy[1],
                         channel_bits: 0.0,
                         fits: true,
                     });

@@ -1,5 +1,5 @@
 //! Enumeration of the routing forests of one data type, each evaluated in place (no allocation
-//! per forest): per-UAV radio load (bit), per-UAV energy (J) and total energy (J).
+//! per forest): per-UAV radio load (bit), per-UAV energy (J) and the objective sum_i w_i E_i (J).
 //!
 //! A routing forest of type z gives every UAV that holds data of z (it senses z or receives z)
 //! exactly one outgoing link, to another UAV or the base; a UAV holding no data of z has no link;
@@ -13,18 +13,20 @@ use std::ops::ControlFlow;
 use crate::costs::{Costs, NO_LINK};
 
 impl Costs {
-    /// A lower bound (J) on the energy of any routing forest of one type whose sensors are
-    /// `sensors`, each sensing `rate` packets: every sensor senses; a sensor with a child
-    /// aggregates and processes at least its own packets, one without is a leaf and sends its
-    /// own packets over at least its cheapest link; and every forest has a leaf.
+    /// A lower bound (J) on the objective sum_i w_i E_i of any routing forest of one type
+    /// whose sensors are `sensors`, each sensing `rate` packets: every sensor senses; a sensor
+    /// with a child aggregates and processes at least its own packets, one without is a leaf and
+    /// sends its own packets over at least its cheapest link; and every forest has a leaf. Each
+    /// of these energies is the sensor's own, so it counts with the sensor's weight w_i.
     pub fn forest_lower_bound(&self, sensors: impl Iterator<Item = usize>, rate: f64) -> f64 {
         let mut sum = 0.0;
         let mut leaf_extra = f64::INFINITY;
         for i in sensors {
             let t = self.cheapest_tx_pp[i];
             let cheaper = t.min(self.per_packet.process_j);
-            sum += self.per_packet.sense_j + cheaper;
-            leaf_extra = leaf_extra.min(t - cheaper);
+            let w = self.weight[i];
+            sum += w * (self.per_packet.sense_j + cheaper);
+            leaf_extra = leaf_extra.min(w * (t - cheaper));
         }
         if leaf_extra.is_finite() {
             rate * (sum + leaf_extra)
@@ -47,7 +49,7 @@ impl Costs {
     }
 }
 
-/// The forest being visited: parent codes, per-UAV load and energy, total energy.
+/// The forest being visited: parent codes, per-UAV load and energy, objective.
 #[derive(Debug)]
 pub(super) struct Forest<'a> {
     /// Parent code of every UAV ([`NO_LINK`], a UAV index, or n for the base).
@@ -56,8 +58,8 @@ pub(super) struct Forest<'a> {
     pub load_bits: &'a [f64],
     /// Energy per UAV for this type, J.
     pub energy_j: &'a [f64],
-    /// Total energy of this type, J.
-    pub total_j: f64,
+    /// Objective sum_i w_i E_i of this type, J (its total energy when every weight is 1).
+    pub objective_j: f64,
     /// Bits this type sends over all links, bit (the type's part of the shared (bw)).
     pub channel_bits: f64,
     /// Whether every UAV's load and energy alone respect its (bw) and battery limits, and the
@@ -244,12 +246,12 @@ impl<'c> ForestEnumerator<'c> {
                 }
             }
         }
-        let total_j = self.energy_j.iter().sum();
+        let objective_j = c.objective(&self.energy_j);
         visit(&Forest {
             parent: &self.parent,
             load_bits: &self.load_bits,
             energy_j: &self.energy_j,
-            total_j,
+            objective_j,
             channel_bits,
             fits: fits && c.channel_fits(channel_bits),
         })
@@ -262,17 +264,20 @@ mod tests {
     use crate::costs::code_to_node;
     use proptest::prelude::*;
     use uavflow_model::{evaluate, DataType, Plan, Problem, Radio, Routing, Sensing, Uav};
-    use uavflow_testkit::{arb_problem, Size};
+    use uavflow_testkit::{arb_problem, arb_weighted, Size};
 
     proptest! {
         #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
 
         /// Every forest the enumerator visits carries the checker's energy and load of every
-        /// UAV and the checker's total energy, to the last bit (both use the model's
-        /// `PacketEnergy::type_energy` and sum in the same order).
+        /// UAV and the checker's objective sum_i w_i E_i, to the last bit (both use the
+        /// model's `PacketEnergy::type_energy` and weigh and sum in the same order).
         #[test]
         fn every_forest_costs_what_the_checker_says(
-            problem in arb_problem(Size { max_uavs: 4, max_types: 1 }),
+            problem in prop_oneof![
+                arb_problem(Size { max_uavs: 4, max_types: 1 }),
+                arb_weighted(arb_problem(Size { max_uavs: 4, max_types: 1 })),
+            ],
         ) {
             let n = problem.n();
             let t = problem.data_types()[0];
@@ -290,7 +295,7 @@ mod tests {
                 }
                 let plan = Plan::from_routing(&problem, sensors.clone(), &routing);
                 let eval = evaluate(&problem, &plan);
-                let same = f.total_j == eval.energy_j
+                let same = f.objective_j == eval.objective_j
                     && (0..n).all(|i| {
                         f.energy_j[i] == eval.uavs[i].energy_j
                             && f.load_bits[i] == eval.uavs[i].load_bits

@@ -19,6 +19,7 @@ use crate::{Solution, SolveError, SolveStats};
 /// The cheapest fitting forest found so far by a one-type search.
 #[derive(Debug)]
 struct Best {
+    /// Its objective sum_i w_i E_i, J.
     energy_j: Option<f64>,
     parent: Vec<u8>,
 }
@@ -63,9 +64,9 @@ impl<'a> Search<'a> {
             if f.fits
                 && best
                     .energy_j
-                    .is_none_or(|e| f.total_j.total_cmp(&e).is_lt())
+                    .is_none_or(|e| f.objective_j.total_cmp(&e).is_lt())
             {
-                best.energy_j = Some(f.total_j);
+                best.energy_j = Some(f.objective_j);
                 best.parent.copy_from_slice(f.parent);
             }
             if budget.tick() {

@@ -142,7 +142,7 @@ pub(crate) fn lower_bound(
                 .to_string(),
         ),
         Status::Optimal => {
-            let e = solution.energy_j().unwrap_or(0.0);
+            let e = solution.objective_j().unwrap_or(0.0);
             let allowed = (tighter.relative_gap() * e.abs()).max(tighter.absolute_gap_j());
             Relaxed::Bound((e - allowed).max(0.0))
         }

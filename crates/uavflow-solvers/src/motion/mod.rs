@@ -241,7 +241,7 @@ fn solve_exact(
     if let Some(options) = clock.limited(clock.options())? {
         solves += 1;
         let routed = solver.solve(&found.problem, &options)?;
-        if let (Some(e), Some(p)) = (routed.energy_j(), routed.plan()) {
+        if let (Some(e), Some(p)) = (routed.objective_j(), routed.plan()) {
             if e < energy_j {
                 energy_j = e;
                 plan = p.plan().clone();

@@ -90,9 +90,9 @@ pub(crate) struct Incumbent {
 }
 
 impl Incumbent {
-    /// Energy of the incumbent's plan, J.
+    /// Objective sum_i w_i E_i of the incumbent's plan, J.
     pub fn energy_j(&self) -> f64 {
-        self.solution.energy_j().unwrap_or(f64::INFINITY)
+        self.solution.objective_j().unwrap_or(f64::INFINITY)
     }
 }
 
@@ -282,7 +282,7 @@ impl<'a> Search<'a> {
         };
         self.solves += 1;
         let solution = self.solver.solve(&problem, &options)?;
-        let Some(energy_j) = solution.energy_j() else {
+        let Some(energy_j) = solution.objective_j() else {
             return Ok(score);
         };
         score.energy_j = energy_j;

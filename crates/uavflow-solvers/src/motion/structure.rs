@@ -20,12 +20,13 @@ pub(crate) struct Structure {
     pub parent: [u8; MAX_N],
     /// Bit i set when UAV i senses.
     pub sensors: u8,
-    /// Per UAV, its energy besides the amplifier term, J: sensing, processing (o3), receiving
-    /// (o4) and eps_t L f of transmitting (o5).
+    /// Per UAV, its energy besides the amplifier term times its energy weight w_i, J: w_i
+    /// (sensing, processing (o3), receiving (o4) and eps_t L f of transmitting (o5)).
     pub fixed_j: [f64; MAX_N],
-    /// Per UAV, the amplifier weight w = eps_rf L f of its link, J/m^beta (0 without a link).
+    /// Per UAV, the amplifier weight of its link in the objective, w_i eps_rf L f, J/m^beta (0
+    /// without a link).
     pub weight: [f64; MAX_N],
-    /// C(S, F) = sum of `fixed_j`, J.
+    /// C(S, F) = sum of `fixed_j`, J of the objective sum_i w_i E_i.
     pub constant_j: f64,
     /// Per UAV, the longest link its battery allows, m, with e_i read as the fixed-position
     /// backends read it (e_i plus half the checker's slack) and 1e-12 more for rounding: the
@@ -33,8 +34,8 @@ pub(crate) struct Structure {
     pub link_max: [f64; MAX_N],
     /// The same without the 1e-12: the limit incumbents keep, m.
     pub link_max_kept: [f64; MAX_N],
-    /// A lower bound on E over every motion (`constant_j` plus each link's weight times its
-    /// least possible length to the beta), J.
+    /// A lower bound on the objective sum_i w_i E_i over every motion (`constant_j` plus each
+    /// link's weight times its least possible length to the beta), J.
     pub cheap_j: f64,
 }
 
@@ -153,6 +154,7 @@ pub(crate) fn structures(scene: &Scene, start: &Problem) -> Vec<Structure> {
     }
     let relaxed_min = scene.info.relaxed_min(n);
     let batteries: Vec<Option<f64>> = start.uavs().iter().map(|u| u.battery_j).collect();
+    let weights: Vec<f64> = start.uavs().iter().map(|u| u.energy_weight).collect();
 
     let mut out = Vec::new();
     let mut parent = [NO_LINK; MAX_N];
@@ -209,6 +211,7 @@ pub(crate) fn structures(scene: &Scene, start: &Problem) -> Vec<Structure> {
                 &radio,
                 data_type,
                 &batteries,
+                &weights,
                 limit,
             ) else {
                 continue;
@@ -298,7 +301,8 @@ fn flows(
 
 /// The constants of one structure, or `None` when a load breaks (bw) (`limit`, bit: each UAV's
 /// load, or with the shared scope the bits the fleet sends), a link
-/// cannot be short enough for (colcons), or a battery cannot pay for it.
+/// cannot be short enough for (colcons), or a battery cannot pay for it. Batteries are checked
+/// on the UAV's energy; the objective's terms carry its energy weight `weights[i]`.
 #[allow(clippy::too_many_arguments)]
 fn constants(
     scene: &Scene,
@@ -310,6 +314,7 @@ fn constants(
     radio: &Radio,
     data_type: uavflow_model::DataType,
     batteries: &[Option<f64>],
+    weights: &[f64],
     limit: f64,
 ) -> Option<Structure> {
     let n = scene.n;
@@ -350,9 +355,9 @@ fn constants(
         let fixed =
             per_packet.local_j(own, inflow, aggregates) + radio.transmit_j_per_bit * l * out;
         let w = radio.amplifier_j_per_bit_m_beta * l * out;
-        s.fixed_j[i] = fixed;
-        s.weight[i] = w;
-        s.constant_j += fixed;
+        s.fixed_j[i] = weights[i] * fixed;
+        s.weight[i] = weights[i] * w;
+        s.constant_j += s.fixed_j[i];
         let p = usize::from(parent[i]);
         let least = if p < n {
             regions[i].gap_to(&regions[p]).max(scene.safety)
@@ -377,7 +382,7 @@ fn constants(
                 }
             }
         }
-        s.cheap_j += w * least.powf(scene.beta);
+        s.cheap_j += s.weight[i] * least.powf(scene.beta);
     }
     s.cheap_j += s.constant_j;
     Some(s)

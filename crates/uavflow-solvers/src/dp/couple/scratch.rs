@@ -135,9 +135,9 @@ impl Scratch {
             *cap = cap.min(s.limit - reserved);
         }
         match prices {
-            Some(p) => p.weights(z, &mut self.weight, &mut self.price),
+            Some(p) => p.weights(z, &costs.unit_weight, &mut self.weight, &mut self.price),
             None => {
-                self.weight.iter_mut().for_each(|w| *w = 1.0);
+                self.weight.copy_from_slice(&costs.unit_weight);
                 self.price.iter_mut().for_each(|p| *p = 0.0);
             }
         }

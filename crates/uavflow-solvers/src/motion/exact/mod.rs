@@ -58,7 +58,7 @@ pub(crate) struct Found {
     pub problem: Problem,
     /// The plan, checked by the model at the end positions.
     pub plan: Plan,
-    /// Its energy as the model computes it, J.
+    /// Its objective sum_i w_i E_i as the model computes it, J.
     pub energy_j: f64,
 }
 
@@ -67,8 +67,8 @@ pub(crate) struct Found {
 pub(crate) struct Answer {
     /// The best decision found.
     pub best: Option<Found>,
-    /// A lower bound on the energy of every decision of the interval, J (at most the best
-    /// energy).
+    /// A lower bound on the objective sum_i w_i E_i of every decision of the interval, J (at
+    /// most the best one's).
     pub bound_j: f64,
     /// Whether the search ran to its end: no limit stopped it and no node was left unsolved.
     /// With `best`, its energy is then within the options' gap of `bound_j`; without, no
@@ -462,7 +462,7 @@ impl Search<'_> {
         if !evaluation.is_feasible() {
             return false;
         }
-        let energy_j = evaluation.energy_j;
+        let energy_j = evaluation.objective_j;
         if self.best.as_ref().is_none_or(|b| energy_j < b.energy_j) {
             self.best = Some(Found {
                 motion,
