@@ -209,7 +209,11 @@ fn check_contract_shape(json: &Value, n: usize) {
         (energy - sum).abs() <= 1e-12 * energy.abs(),
         "energy_j {energy} != sum over UAVs {sum}"
     );
-    assert!(as_f64(&json["bound_j"], "bound_j") <= energy * (1.0 + 1e-9));
+    // The bound is on the objective: sum_i w_i E_i with energy weights, else the energy.
+    let objective = json
+        .get("objective")
+        .map_or(energy, |o| as_f64(o, "objective"));
+    assert!(as_f64(&json["bound_j"], "bound_j") <= objective * (1.0 + 1e-9));
     for link in json["links"].as_array().expect("links") {
         for k in ["from", "to", "data_type", "packets"] {
             assert!(link.get(k).is_some(), "no `{k}` in link {link}");
@@ -536,4 +540,24 @@ fn export_writes_labelled_models_and_rejects_invalid_snapshots() {
     assert_eq!(out.status.code(), Some(2));
     assert!(out.stdout.is_empty());
     assert!(stderr(&out).contains("data_types[0].gamma"));
+}
+
+/// `tests/snapshots/valid/energy_weights.json` (worked by hand in `tests/energy_weights.rs`):
+/// with w_0 = 25 both UAVs send straight to the base, energy 26572.8 uJ, objective 25 * 5606.4
+/// + 20966.4 = 161126.4 uJ; the text names the objective too. Without weights there is no
+/// `objective` field.
+#[test]
+fn energy_weights_add_the_objective_to_the_answer() {
+    let path = snapshots().join("valid/energy_weights.json");
+    let json = solve_json(&path, 0);
+    assert_eq!(json["status"], "optimal", "{json}");
+    assert_close(as_f64(&json["energy_j"], "energy_j"), 26572.8e-6, "energy_j");
+    assert_close(as_f64(&json["objective"], "objective"), 161126.4e-6, "objective");
+    assert_close(as_f64(&json["bound_j"], "bound_j"), 161126.4e-6, "bound_j");
+    let out = solve(&path, &[]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = stdout(&out);
+    assert!(text.contains("objective:        161.1 mJ"), "{text}");
+    let plain = solve_json(&snapshots().join("valid/contract_example.json"), 0);
+    assert!(plain.get("objective").is_none(), "{plain}");
 }

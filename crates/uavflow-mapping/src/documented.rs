@@ -53,7 +53,9 @@ data_types = "{types}"
 gamma = "{gamma}"
 # Initial energy e_i(0) of every UAV, J; absent: no battery limit [the paper gives none].
 {battery}
-# Who routes ["optimal"]: "optimal" [the optimiser's proven least-energy plan], or a protocol:
+# Who routes ["optimal"]: "optimal" [the optimiser's proven least-energy plan],
+# "optimal-lifetime" [the optimiser with energy weights w_i = e_i(0) / e_i(k), initial over
+# remaining battery: it spares the UAVs that run low; 1 without a battery], or a protocol:
 # "direct" [every sensor straight to the base], "mte" [cheapest multi-hop paths], "leach",
 # "leach-c", "pegasis". A protocol's plan that breaks a constraint is replaced by "direct"
 # (trace column `fallback`).

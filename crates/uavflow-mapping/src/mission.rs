@@ -46,7 +46,7 @@ impl Mission for Survey {
     fn start(&mut self, seed: u64) -> Result<(), MissionError> {
         let c = self.config();
         self.protocol = match c.strategy {
-            Strategy::Optimal => None,
+            Strategy::Optimal | Strategy::OptimalLifetime => None,
             s => Some(Ruled::with_head_probability(s, seed, c.head_probability)?),
         };
         Ok(())

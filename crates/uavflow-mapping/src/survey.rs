@@ -237,10 +237,13 @@ impl Survey {
             .tracks
             .iter()
             .enumerate()
-            .map(|(i, t)| Uav {
-                position: t.body.position,
-                battery_j: batteries_j.get(i).copied().flatten(),
-                energy_weight: 1.0,
+            .map(|(i, t)| {
+                let battery_j = batteries_j.get(i).copied().flatten();
+                Uav {
+                    position: t.body.position,
+                    battery_j,
+                    energy_weight: c.strategy.energy_weight(c.battery_j, battery_j),
+                }
             })
             .collect();
         // A UAV out of energy (0 J left) no longer senses; a data type only it sensed is gone,

@@ -75,7 +75,7 @@ pub struct Ruled {
 
 impl Ruled {
     /// The protocol of `strategy` with LEACH's default head probability 1/n; `seed` drives
-    /// LEACH's draws. [`Strategy::Optimal`] is not a protocol.
+    /// LEACH's draws. [`Strategy::Optimal`] and [`Strategy::OptimalLifetime`] are not protocols.
     pub fn new(strategy: Strategy, seed: u64) -> Result<Ruled, ProtocolError> {
         Ruled::with_head_probability(strategy, seed, None)
     }
@@ -88,7 +88,9 @@ impl Ruled {
         p: Option<f64>,
     ) -> Result<Ruled, ProtocolError> {
         let engine = match strategy {
-            Strategy::Optimal => return Err(ProtocolError::NotAProtocol(strategy.name())),
+            Strategy::Optimal | Strategy::OptimalLifetime => {
+                return Err(ProtocolError::NotAProtocol(strategy.name()))
+            }
             Strategy::Direct => Engine::Direct(Direct),
             Strategy::Mte => Engine::Mte(Mte),
             Strategy::Leach => Engine::Leach(Leach::new(p, seed)?),

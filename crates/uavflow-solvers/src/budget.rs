@@ -16,6 +16,9 @@ pub(crate) struct Budget<'o> {
     deadline: Option<Instant>,
     countdown: u32,
     stopped: bool,
+    /// J per unit of the searched objective (the `dp` backend's is in units of the lightest
+    /// energy weight), so that the absolute gap stays one in J.
+    unit_j: f64,
 }
 
 impl<'o> Budget<'o> {
@@ -28,7 +31,14 @@ impl<'o> Budget<'o> {
             deadline: options.time_limit().and_then(|d| start.checked_add(d)),
             countdown: CHECK_EVERY,
             stopped: false,
+            unit_j: 1.0,
         }
+    }
+
+    /// The same budget for a search whose objective is in units of `unit_j` J (> 0).
+    pub fn in_units_of(mut self, unit_j: f64) -> Self {
+        self.unit_j = unit_j;
+        self
     }
 
     /// Counts one unit of work; true once the time limit has passed or a stop was requested.
@@ -67,10 +77,11 @@ impl<'o> Budget<'o> {
         self.options
     }
 
-    /// The largest energy (J) a candidate may have and still improve on `incumbent_j` by more
-    /// than the options' gaps; a subtree whose lower bound reaches it can be pruned.
+    /// The largest objective (in the search's units) a candidate may have and still improve on
+    /// `incumbent_j` by more than the options' gaps; a subtree whose lower bound reaches it can
+    /// be pruned.
     pub fn prune_at(&self, incumbent_j: f64) -> f64 {
         let o = self.options;
-        incumbent_j - (o.relative_gap() * incumbent_j.abs()).max(o.absolute_gap_j())
+        incumbent_j - (o.relative_gap() * incumbent_j.abs()).max(o.absolute_gap_j() / self.unit_j)
     }
 }

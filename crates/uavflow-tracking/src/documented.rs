@@ -49,7 +49,9 @@ base_m = {base}
 # Decision intervals flown at most [60]; the run stops earlier when an interval cannot be flown.
 intervals = {intervals}
 # Who routes ["optimal"]: "optimal" [the optimiser chooses sensors, routing and every UAV's
-# motion]; or a protocol whose UAVs fly the pursuit rule, every UAV in sensing range sensing:
+# motion]; "optimal-lifetime" [the same with energy weights w_i = e_i(0) / e_i(k), initial
+# over remaining battery, so it spares the UAVs that run low]; or a protocol whose UAVs fly
+# the pursuit rule, every UAV in sensing range sensing:
 # "direct" [straight to the base], "mte" [cheapest multi-hop paths], "leach", "leach-c",
 # "pegasis". A protocol's plan that breaks a constraint is replaced by "direct" (trace column
 # `fallback`).

@@ -170,10 +170,13 @@ impl Tracker {
             .positions
             .iter()
             .enumerate()
-            .map(|(i, &position)| Uav {
-                position,
-                battery_j: batteries_j.get(i).copied().flatten(),
-                energy_weight: 1.0,
+            .map(|(i, &position)| {
+                let battery_j = batteries_j.get(i).copied().flatten();
+                Uav {
+                    position,
+                    battery_j,
+                    energy_weight: c.strategy.energy_weight(c.battery_j, battery_j),
+                }
             })
             .collect();
         let start = Problem::new(
@@ -295,7 +298,7 @@ impl Mission for Tracker {
     fn start(&mut self, seed: u64) -> Result<(), MissionError> {
         self.rng = Rng::seed_from_u64(seed);
         self.protocol = match self.config.strategy {
-            Strategy::Optimal => None,
+            Strategy::Optimal | Strategy::OptimalLifetime => None,
             s => Some(Ruled::with_head_probability(
                 s,
                 seed,

@@ -84,7 +84,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
             .unwrap_or(f64::NAN)
     };
     println!(
-        "{:<9} {:<9} {:>9} {:<28} {:>14} {:>12} {:>9} {:>10} {:>5} {:>5} {:>5}",
+        "{:<9} {:<16} {:>9} {:<28} {:>14} {:>12} {:>9} {:>10} {:>5} {:>5} {:>5}",
         "mission",
         "strategy",
         "intervals",
@@ -120,7 +120,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         let stop = s.stop.describe();
         let stop: String = stop.chars().take(28).collect();
         println!(
-            "{:<9} {:<9} {:>9} {:<28} {:>14.4} {:>12.5} {:>9.3} {:>10} {:>5} {:>5} {:>5}",
+            "{:<9} {:<16} {:>9} {:<28} {:>14.4} {:>12.5} {:>9.3} {:>10} {:>5} {:>5} {:>5}",
             case.mission(),
             case.strategy().name(),
             s.intervals,

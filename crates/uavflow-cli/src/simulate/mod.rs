@@ -75,8 +75,9 @@ pub fn run(args: &SimulateArgs) -> Result<Code, Failure> {
 /// The flags every mission takes beside its own.
 #[derive(Debug, Args)]
 pub struct RunFlags {
-    /// Who routes (overrides the mission file's `strategy`): `optimal` (the optimiser), or a
-    /// protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
+    /// Who routes (overrides the mission file's `strategy`): `optimal` (the optimiser),
+    /// `optimal-lifetime` (the optimiser with energy weights w_i = e_i(0) / e_i(k), initial
+    /// over remaining battery), or a protocol: `direct`, `mte`, `leach`, `leach-c`, `pegasis`.
     #[arg(long, value_name = "NAME", value_parser = parse_strategy)]
     pub strategy: Option<Strategy>,
 

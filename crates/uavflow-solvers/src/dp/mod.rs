@@ -73,8 +73,8 @@ impl Solver for Dp {
     fn solve(&self, problem: &Problem, options: &SolveOptions) -> Result<Solution, SolveError> {
         let start = Instant::now();
         check_size(problem, options)?;
-        let mut budget = Budget::new(options, start);
         let costs = Costs::new(problem);
+        let mut budget = Budget::new(options, start).in_units_of(costs.weight_unit);
         match problem.sensing() {
             Sensing::Fixed(types) => fixed(problem, &costs, types, &mut budget),
             Sensing::Choice(choice) => chosen(problem, &costs, choice, &mut budget),
