@@ -54,16 +54,27 @@ fn a_heavy_weight_makes_both_uavs_send_directly() {
     for backend in Backend::compiled() {
         let s = solve(backend, &plain);
         assert_eq!(s.status(), Status::Optimal, "{backend}");
-        assert!(close(s.energy_j().unwrap(), 12006.4e-6), "{backend}: {:?}", s.energy_j());
+        assert!(
+            close(s.energy_j().unwrap(), 12006.4e-6),
+            "{backend}: {:?}",
+            s.energy_j()
+        );
         assert_eq!(parent_of(&s, 1), Node::Uav(0), "{backend}: (b) unweighted");
 
         let s = solve(backend, &weighted);
         assert_eq!(s.status(), Status::Optimal, "{backend}");
         assert_eq!(parent_of(&s, 0), Node::Base, "{backend}: (a) weighted");
         assert_eq!(parent_of(&s, 1), Node::Base, "{backend}: (a) weighted");
-        assert!(close(s.energy_j().unwrap(), 26572.8e-6), "{backend}: {:?}", s.energy_j());
+        assert!(
+            close(s.energy_j().unwrap(), 26572.8e-6),
+            "{backend}: {:?}",
+            s.energy_j()
+        );
         assert!(close(s.objective_j().unwrap(), 161126.4e-6), "{backend}");
-        assert!(close(s.bound_j().unwrap(), 161126.4e-6), "{backend}: the bound is on the objective");
+        assert!(
+            close(s.bound_j().unwrap(), 161126.4e-6),
+            "{backend}: the bound is on the objective"
+        );
         let report = SolutionReport::new(&weighted, &s);
         assert_eq!(report.objective, s.objective_j());
         assert_eq!(report.energy_j, s.energy_j());
@@ -96,8 +107,15 @@ fn weights_of_one_are_the_unweighted_answer_bit_for_bit() {
         for backend in Backend::compiled() {
             let (a, b) = (solve(backend, &plain), solve(backend, &ones));
             assert_eq!(a.status(), b.status(), "{backend}");
-            assert_eq!(a.plan().map(|p| p.plan()), b.plan().map(|p| p.plan()), "{backend}");
-            assert_eq!(a.energy_j().map(f64::to_bits), b.energy_j().map(f64::to_bits));
+            assert_eq!(
+                a.plan().map(|p| p.plan()),
+                b.plan().map(|p| p.plan()),
+                "{backend}"
+            );
+            assert_eq!(
+                a.energy_j().map(f64::to_bits),
+                b.energy_j().map(f64::to_bits)
+            );
             assert_eq!(a.objective_j(), a.energy_j(), "{backend}");
             assert_eq!(a.bound_j().map(f64::to_bits), b.bound_j().map(f64::to_bits));
             assert_eq!(SolutionReport::new(&ones, &b).objective, None);

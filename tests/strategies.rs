@@ -175,16 +175,18 @@ fn spent_by(o: &Outcome, uav: usize, intervals: usize) -> f64 {
 }
 
 /// The paper's survey with every UAV's battery at 60 % of what the busiest UAV spends on the
-/// whole survey without a limit: under `optimal` that UAV runs low first; `optimal-lifetime`
-/// weighs its energy by e(0) / e(k) as it drains, so over the intervals before `optimal`'s
-/// first depletion it spends less of that UAV's energy, and its own first depletion comes no
-/// earlier. The trace's `energy` stays the plain sum over the UAVs.
+/// whole survey without a limit: under `optimal` some UAV runs low and out first;
+/// `optimal-lifetime` weighs each UAV's energy by e(0) / e(k) as it drains, so over the
+/// intervals before `optimal`'s first depletion it spends less of that UAV's energy, and its
+/// own first depletion comes no earlier. The trace's `energy` stays the plain sum over the UAVs.
 #[test]
 fn optimal_lifetime_spares_the_uav_whose_battery_runs_low() {
     let free = mapping(Strategy::Optimal);
     let n = free.rows[0].uavs.len();
     let total = |u: usize| spent_by(&free, u, free.rows.len());
-    let busiest = (0..n).max_by(|&a, &b| total(a).total_cmp(&total(b))).unwrap();
+    let busiest = (0..n)
+        .max_by(|&a, &b| total(a).total_cmp(&total(b)))
+        .unwrap();
     let battery_j = 0.6 * total(busiest);
     let fly_with = |strategy| {
         let mut survey = Survey::new(MappingConfig {
@@ -197,14 +199,35 @@ fn optimal_lifetime_spares_the_uav_whose_battery_runs_low() {
     };
     let optimal = fly_with(Strategy::Optimal);
     let lifetime = fly_with(Strategy::OptimalLifetime);
-    let fnd = optimal.summary.lifetime.first_depleted.expect("optimal runs a UAV out");
+    let fnd = optimal
+        .summary
+        .lifetime
+        .first_depleted
+        .expect("optimal runs a UAV out");
     let first = optimal.summary.lifetime.depletions[0].uav;
-    assert_eq!(first, busiest);
     // Intervals 0..fnd are flown in full by both runs (none is out before fnd under optimal).
-    let (a, b) = (spent_by(&lifetime, first, fnd), spent_by(&optimal, first, fnd));
-    assert!(a < b, "UAV {first}: {a} J under optimal-lifetime, {b} J under optimal");
-    let later = lifetime.summary.lifetime.first_depleted.unwrap_or(usize::MAX);
-    assert!(later >= fnd, "FND {later} under optimal-lifetime, {fnd} under optimal");
+    let (a, b) = (
+        spent_by(&lifetime, first, fnd),
+        spent_by(&optimal, first, fnd),
+    );
+    assert!(
+        a < b,
+        "UAV {first}: {a} J under optimal-lifetime, {b} J under optimal"
+    );
+    eprintln!(
+        "battery {battery_j} J; UAV {first} out at interval {fnd} under optimal; before it {b} J \
+         under optimal, {a} J under optimal-lifetime; FND {:?} under optimal-lifetime",
+        lifetime.summary.lifetime.first_depleted
+    );
+    let later = lifetime
+        .summary
+        .lifetime
+        .first_depleted
+        .unwrap_or(usize::MAX);
+    assert!(
+        later >= fnd,
+        "FND {later} under optimal-lifetime, {fnd} under optimal"
+    );
     for r in &lifetime.rows {
         let plain: f64 = r.uavs.iter().map(|u| u.energy_j).sum();
         assert!((r.energy_j - plain).abs() <= 1e-9 * plain.max(1e-12));

@@ -194,10 +194,10 @@ fn render_with(
         objective_j,
         bound_j,
     ]
-        .into_iter()
-        .flatten()
-        .filter(|v| v.is_finite())
-        .fold(0.0_f64, f64::max);
+    .into_iter()
+    .flatten()
+    .filter(|v| v.is_finite())
+    .fold(0.0_f64, f64::max);
     let unit = energy_unit(largest);
     let show = |j: f64| format!("{} {}", sig4(j * unit.per_joule), unit.name);
     let stats = solution.stats();
@@ -463,10 +463,7 @@ fn render_with(
     };
     if let Some(total) = compared {
         let saving = if base > 0.0 {
-            format!(
-                "{:.2} % of the baseline{of}",
-                100.0 * (base - total) / base
-            )
+            format!("{:.2} % of the baseline{of}", 100.0 * (base - total) / base)
         } else {
             "n/a (the baseline uses no energy)".to_string()
         };
@@ -481,8 +478,15 @@ fn render_with(
                 } else {
                     "0 %".to_string()
                 };
-                let what = if weighted { "objective" } else { "total energy" };
-                let _ = writeln!(out, "gap:              {gap} ({what} above the lower bound)");
+                let what = if weighted {
+                    "objective"
+                } else {
+                    "total energy"
+                };
+                let _ = writeln!(
+                    out,
+                    "gap:              {gap} ({what} above the lower bound)"
+                );
             }
         }
     }

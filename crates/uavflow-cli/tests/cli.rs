@@ -551,8 +551,16 @@ fn energy_weights_add_the_objective_to_the_answer() {
     let path = snapshots().join("valid/energy_weights.json");
     let json = solve_json(&path, 0);
     assert_eq!(json["status"], "optimal", "{json}");
-    assert_close(as_f64(&json["energy_j"], "energy_j"), 26572.8e-6, "energy_j");
-    assert_close(as_f64(&json["objective"], "objective"), 161126.4e-6, "objective");
+    assert_close(
+        as_f64(&json["energy_j"], "energy_j"),
+        26572.8e-6,
+        "energy_j",
+    );
+    assert_close(
+        as_f64(&json["objective"], "objective"),
+        161126.4e-6,
+        "objective",
+    );
     assert_close(as_f64(&json["bound_j"], "bound_j"), 161126.4e-6, "bound_j");
     let out = solve(&path, &[]);
     assert_eq!(out.status.code(), Some(0));

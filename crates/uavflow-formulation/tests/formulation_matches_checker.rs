@@ -183,12 +183,24 @@ fn weighted_coefficients_by_hand() {
             .cost
     };
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
-    assert!(close(cost("lam_u0_u1_z0"), 2.209280e-3), "{}", cost("lam_u0_u1_z0"));
-    assert!(close(cost("lam_u1_u0_z0"), 0.811520e-3), "{}", cost("lam_u1_u0_z0"));
+    assert!(
+        close(cost("lam_u0_u1_z0"), 2.209280e-3),
+        "{}",
+        cost("lam_u0_u1_z0")
+    );
+    assert!(
+        close(cost("lam_u1_u0_z0"), 0.811520e-3),
+        "{}",
+        cost("lam_u1_u0_z0")
+    );
     assert!(close(cost("w_u0_z0"), 2.0 * 10.24e-6));
     assert!(close(cost("w_u1_z0"), 0.5 * 10.24e-6));
     // Sensing is fixed: (2 + 0.5) * 5 packets * 51.2 uJ = 0.64 mJ of objective constant.
-    assert!(close(f.milp.objective_constant(), 0.64e-3), "{}", f.milp.objective_constant());
+    assert!(
+        close(f.milp.objective_constant(), 0.64e-3),
+        "{}",
+        f.milp.objective_constant()
+    );
     let mut lp = Vec::new();
     uavflow_formulation::export::write_lp(&f.milp, "t", &mut lp).unwrap();
     let lp = String::from_utf8(lp).unwrap();

@@ -456,7 +456,10 @@ mod tests {
         let p = Snapshot::parse_problem(CONTRACT).unwrap();
         assert!(!p.is_weighted());
         assert_eq!(p.energy_weight(1), 1.0);
-        let text = CONTRACT.replace("\"battery_j\": 10.0", "\"battery_j\": 10.0, \"energy_weight\": 2.5");
+        let text = CONTRACT.replace(
+            "\"battery_j\": 10.0",
+            "\"battery_j\": 10.0, \"energy_weight\": 2.5",
+        );
         let p = Snapshot::parse_problem(&text).unwrap();
         assert!(p.is_weighted());
         assert_eq!((p.energy_weight(0), p.energy_weight(1)), (2.5, 1.0));

@@ -15,7 +15,9 @@ pub enum SolveError {
         violations: Vec<Violation>,
     },
     /// The backend claimed a lower bound above the objective of its own plan.
-    #[error("backend `{solver}` claims bound {bound_j} J above its plan's objective {objective_j} J")]
+    #[error(
+        "backend `{solver}` claims bound {bound_j} J above its plan's objective {objective_j} J"
+    )]
     BoundAbovePlan {
         /// Backend name.
         solver: &'static str,

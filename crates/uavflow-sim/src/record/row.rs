@@ -111,7 +111,8 @@ pub struct TraceRow {
     pub normalised: f64,
     /// Whether the baseline plan itself satisfies every constraint ((bw), battery).
     pub baseline_feasible: bool,
-    /// Proven lower bound on the interval's optimum, J.
+    /// Proven lower bound on the interval's optimal objective sum_i w_i E_i (its optimal
+    /// energy unless the problem has energy weights, as under `optimal-lifetime`), J.
     pub bound_j: Option<f64>,
     /// Wall-clock time of the solve, s (the only field that differs between identical runs).
     pub solve_s: f64,

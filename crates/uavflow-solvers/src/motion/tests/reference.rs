@@ -12,16 +12,17 @@ use uavflow_model::{evaluate_decision, Decision, Interval, Motion, MotionProblem
 use crate::enumerate::Enumerate;
 use crate::{SolveOptions, Solver};
 
-/// The best decision the reference found: its energy (J) and every UAV's (speed, heading).
+/// The best decision the reference found: its objective (J) and every UAV's (speed, heading).
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Reference {
-    /// Energy of the decision as the model's checker computes it, J.
+    /// Objective sum_i w_i E_i of the decision as the model's checker computes it (its energy
+    /// when every weight is 1), J.
     pub energy_j: f64,
     /// Per UAV, (speed m/s, heading rad).
     pub controls: Vec<(f64, f64)>,
 }
 
-/// Energy of the best plan at the fleet motion `controls` ((speed, heading) per UAV), or
+/// Objective sum_i w_i E_i of the best plan at the fleet motion `controls` ((speed, heading) per UAV), or
 /// `None` when the motion or every plan breaks a constraint.
 fn energy(p: &MotionProblem, controls: &[(f64, f64)]) -> Option<f64> {
     let h = p.interval_s();
@@ -58,7 +59,7 @@ fn energy(p: &MotionProblem, controls: &[(f64, f64)]) -> Option<f64> {
         motion: Some(motion),
     };
     let (_, evaluation) = evaluate_decision(&Interval::Moving(p.clone()), &decision).ok()?;
-    evaluation.is_feasible().then_some(evaluation.energy_j)
+    evaluation.is_feasible().then_some(evaluation.objective_j)
 }
 
 /// The pattern search from `start` (energy `e`): moves one UAV's speed and heading by the
