@@ -543,9 +543,9 @@ fn export_writes_labelled_models_and_rejects_invalid_snapshots() {
 }
 
 /// `tests/snapshots/valid/energy_weights.json` (worked by hand in `tests/energy_weights.rs`):
-/// with w_0 = 25 both UAVs send straight to the base, energy 26572.8 uJ, objective 25 * 5606.4
-/// + 20966.4 = 161126.4 uJ; the text names the objective too. Without weights there is no
-/// `objective` field.
+/// with w_0 = 25 both UAVs send straight to the base, energy 26572.8 uJ, objective
+/// 25 * 5606.4 + 20966.4 = 161126.4 uJ; the text names the objective too. Without weights
+/// there is no `objective` field.
 #[test]
 fn energy_weights_add_the_objective_to_the_answer() {
     let path = snapshots().join("valid/energy_weights.json");
