@@ -87,6 +87,7 @@ pub fn arb_problem(size: Size) -> impl Strategy<Value = Problem> {
                         .map(|(&(x, y), &b)| Uav {
                             position: [x, y],
                             battery_j: b,
+                            energy_weight: 1.0,
                         })
                         .collect();
                     // Bandwidth in units of the largest stream: from ~1 stream to ~12 streams.
@@ -127,6 +128,31 @@ pub fn arb_shared_problem(size: Size) -> impl Strategy<Value = Problem> {
             .into_problem()
             .expect("a valid problem with another bandwidth is valid")
     })
+}
+
+/// The problems of `inner` with random energy weights w_i: each UAV's weight is 1 with
+/// probability 0.3, otherwise drawn from [0.2, 5] (so weights below and above 1 both occur).
+pub fn arb_weighted<S: Strategy<Value = Problem>>(inner: S) -> impl Strategy<Value = Problem> {
+    (
+        inner,
+        prop::collection::vec(prop::option::weighted(0.7, 0.2..5.0f64), 32),
+    )
+        .prop_map(|(p, draws)| {
+            let weights: Vec<f64> = draws.iter().map(|w| w.unwrap_or(1.0)).collect();
+            with_weights(&p, &weights)
+        })
+}
+
+/// `problem` with UAV i's energy weight set to `weights[i]` (dimensionless, > 0; `weights`
+/// at least as long as the fleet), everything else unchanged.
+pub fn with_weights(problem: &Problem, weights: &[f64]) -> Problem {
+    let mut snapshot = Snapshot::from_problem(problem);
+    for (u, &w) in snapshot.uavs.iter_mut().zip(weights) {
+        u.energy_weight = Some(w);
+    }
+    snapshot
+        .into_problem()
+        .expect("a valid problem with positive weights is valid")
 }
 
 /// Interprets `choices` (any length, reused cyclically) as a sensor set and a delivering
