@@ -460,67 +460,24 @@ fn the_bound_never_exceeds_a_sampled_feasible_decision() {
     assert!(feasible_samples >= 5000, "{feasible_samples}");
 }
 
-#[test]
-fn the_exact_search_is_never_beaten_by_the_reference() {
-    let mut rng = SplitMix64::new(0x7265_6665_7265_6e63);
+/// Solves `cases` intervals drawn by `draw` exactly and checks that neither the objective
+/// sum_i w_i E_i of the answer (its energy when every weight is 1) nor its bound is beaten by
+/// the reference's grid of motions; returns how many intervals the reference could compare.
+fn never_beaten_by_the_reference(
+    rng: &mut SplitMix64,
+    cases: usize,
+    mut draw: impl FnMut(&mut SplitMix64) -> MotionProblem,
+) -> usize {
     let options = SolveOptions::default();
     let mut compared = 0;
-    for case in 0..24 {
-        let p = random_interval(&mut rng);
+    for case in 0..cases {
+        let p = draw(rng);
         let (speeds, headings) = if p.n() == 2 { (4, 32) } else { (3, 10) };
         let reference = reference::reference(&p, speeds, headings, 2);
         let answer = solve(&Dp::default(), &p, &options).unwrap();
         let status = answer.solution().status();
         eprintln!(
-            "case {case}: n {} status {status} energy {:?} bound {:?} reference {:?}",
-            p.n(),
-            answer.solution().energy_j(),
-            answer.solution().bound_j(),
-            reference.as_ref().map(|r| r.energy_j)
-        );
-        if answer.solution().plan().is_some() {
-            assert_checked(&p, &answer);
-        }
-        let Some(r) = reference else {
-            continue;
-        };
-        compared += 1;
-        assert_ne!(status, Status::Infeasible, "case {case}: {r:?}");
-        let e = answer.solution().energy_j().expect("a plan");
-        assert!(
-            e <= r.energy_j * (1.0 + 1e-9),
-            "case {case}: {e} J > reference {} J at {:?}",
-            r.energy_j,
-            r.controls
-        );
-        let b = answer.solution().bound_j().unwrap();
-        assert!(b <= r.energy_j * (1.0 + 1e-9), "case {case}: bound {b} J");
-    }
-    assert!(compared >= 12, "{compared} of 24");
-}
-
-/// `p` with every UAV's energy weight drawn from [0.2, 5].
-fn weighted(p: MotionProblem, rng: &mut SplitMix64) -> MotionProblem {
-    let w: Vec<f64> = (0..p.n()).map(|_| rng.uniform(0.2, 5.0)).collect();
-    let start = uavflow_testkit::with_weights(p.start(), &w);
-    MotionProblem::new(start, *p.target(), *p.limits()).unwrap()
-}
-
-/// As above with energy weights: the exact search minimises sum_i w_i E_i, and neither its
-/// objective nor its bound is beaten by the reference's grid of motions.
-#[test]
-fn the_exact_search_is_never_beaten_by_the_reference_with_energy_weights() {
-    let mut rng = SplitMix64::new(0x7765_6967_6874);
-    let options = SolveOptions::default();
-    let mut compared = 0;
-    for case in 0..12 {
-        let p = weighted(random_interval(&mut rng), &mut rng);
-        let (speeds, headings) = if p.n() == 2 { (4, 32) } else { (3, 10) };
-        let reference = reference::reference(&p, speeds, headings, 2);
-        let answer = solve(&Dp::default(), &p, &options).unwrap();
-        let status = answer.solution().status();
-        eprintln!(
-            "case {case}: n {} status {status} energy {:?} bound {:?} reference {:?}",
+            "case {case}: n {} status {status} objective {:?} bound {:?} reference {:?}",
             p.n(),
             answer.solution().objective_j(),
             answer.solution().bound_j(),
@@ -544,5 +501,30 @@ fn the_exact_search_is_never_beaten_by_the_reference_with_energy_weights() {
         let b = answer.solution().bound_j().unwrap();
         assert!(b <= r.energy_j * (1.0 + 1e-9), "case {case}: bound {b} J");
     }
+    compared
+}
+
+#[test]
+fn the_exact_search_is_never_beaten_by_the_reference() {
+    let mut rng = SplitMix64::new(0x7265_6665_7265_6e63);
+    let compared = never_beaten_by_the_reference(&mut rng, 24, random_interval);
+    assert!(compared >= 12, "{compared} of 24");
+}
+
+/// `p` with every UAV's energy weight drawn from [0.2, 5].
+fn weighted(p: MotionProblem, rng: &mut SplitMix64) -> MotionProblem {
+    let w: Vec<f64> = (0..p.n()).map(|_| rng.uniform(0.2, 5.0)).collect();
+    let start = uavflow_testkit::with_weights(p.start(), &w);
+    MotionProblem::new(start, *p.target(), *p.limits()).unwrap()
+}
+
+/// As above with energy weights: the exact search minimises sum_i w_i E_i.
+#[test]
+fn the_exact_search_is_never_beaten_by_the_reference_with_energy_weights() {
+    let mut rng = SplitMix64::new(0x7765_6967_6874);
+    let compared = never_beaten_by_the_reference(&mut rng, 12, |rng| {
+        let p = random_interval(rng);
+        weighted(p, rng)
+    });
     assert!(compared >= 6, "{compared} of 12");
 }
