@@ -70,6 +70,9 @@ struct Node<S> {
     bound_j: f64,
     id: u64,
     sums: Vec<SumLimit>,
+    /// Per sum, the price (J/bit) its Lagrangian dual starts from: the parent's, 0 for the sum
+    /// the split added.
+    lambdas: Vec<f64>,
     inherited: Option<(Vec<f64>, f64, Vec<f64>, S)>,
 }
 
@@ -106,9 +109,14 @@ pub(super) struct Channel<'a> {
     pub reserve_bits: &'a [f64],
 }
 
-/// Most prices a node's Lagrangian dual tries (the search for a price at which the priced sum
-/// holds, then secant steps).
-const DUAL_STEPS: usize = 12;
+/// Most priced minima the root's Lagrangian dual solves.
+const ROOT_DUAL_STEPS: usize = 12;
+
+/// Most priced minima the Lagrangian dual of a node below the root solves.
+const NODE_DUAL_STEPS: usize = 3;
+
+/// Rounds of coordinate ascent over a node's sums.
+const DUAL_ROUNDS: usize = 2;
 
 /// Relative slack taken off every Lagrangian bound, so that rounding in the DP's sums never
 /// makes a bound exceed the true minimum.
@@ -116,8 +124,9 @@ const DUAL_SLACK: f64 = 1e-9;
 
 /// What a node's Lagrangian dual ended with.
 enum Dual {
-    /// A proven lower bound on the node, J.
-    Bound(f64),
+    /// A proven lower bound on the node (J), the prices per sum (J/bit) that gave it, and the
+    /// bits sent per pair by a priced minimum that breaks one of the node's sums, if any.
+    Bound(f64, Vec<f64>, Option<Vec<f64>>),
     /// No plan respects the node's caps.
     Infeasible,
     /// A limit stopped it, with the best bound found (J; minus infinity: none).
@@ -214,91 +223,236 @@ impl Channel<'_> {
     }
 }
 
-/// The Lagrangian dual of sum `k` of a node whose relaxation (energy J, use of the sum in
-/// bits: `start`) breaks it. For a price lambda >= 0 on the bits of the sum's pairs, the least
-/// energy plus priced bits within the node's caps (`price`), less lambda times the sum's limit,
-/// is a lower bound on the node's optimum (weak duality). Lambda starts at the relaxation's
-/// energy per bit and grows fourfold until the priced minimum keeps the sum; then secant steps
-/// meet the lines of the two minima either side of the limit, until the minimum at their
-/// meeting is on both lines (the dual's optimum) or [`DUAL_STEPS`]. Every priced minimum that
-/// keeps all the node's sums is offered as a plan (`best`); the dual stops early once its bound
-/// reaches `prune_at` of the incumbent.
+/// One priced minimum of a node: the Lagrangian bound it gives (J), its value (energy plus
+/// priced bits, J) and the bits sent per pair.
+struct PricedAt {
+    bound: f64,
+    value: f64,
+    sent: Vec<f64>,
+    coupled: bool,
+}
+
+/// The priced minimum within `caps` at the prices `lambdas` (J/bit, one per sum of `sums`; a
+/// pair's price is the sum of the prices of the sums that hold it). For any prices >= 0 its
+/// value less sum_k lambda_k c_k is a lower bound on the node's optimum (weak duality: every
+/// plan of the node keeps every sum, so its priced bits are at most sum_k lambda_k c_k); a
+/// relative [`DUAL_SLACK`] is taken off against rounding. A minimum that keeps every sum and
+/// the coupling between types is offered as a plan (`best`).
+#[allow(clippy::too_many_arguments)]
+fn priced_at<S>(
+    channel: &Channel<'_>,
+    sums: &[SumLimit],
+    lambdas: &[f64],
+    caps: &[f64],
+    prices: &mut [f64],
+    budget: &mut Budget<'_>,
+    best: &mut Option<(f64, S)>,
+    price: &mut impl FnMut(&[f64], &[f64], &mut Budget<'_>) -> Priced<S>,
+) -> Result<PricedAt, Dual> {
+    let n = channel.n;
+    prices.fill(0.0);
+    let mut charged = 0.0;
+    for (sum, &lambda) in sums.iter().zip(lambdas) {
+        if lambda > 0.0 {
+            charged += lambda * sum.cap;
+            for (z, &mask) in sum.pairs.iter().enumerate() {
+                for i in 0..n {
+                    if mask >> i & 1 == 1 {
+                        prices[z * n + i] += lambda;
+                    }
+                }
+            }
+        }
+    }
+    let (value, energy, sent, plan) = match price(caps, prices, budget) {
+        Priced::Stopped => return Err(Dual::Stopped(f64::NEG_INFINITY)),
+        Priced::Infeasible => return Err(Dual::Infeasible),
+        Priced::Solved(v, e, sent, plan) => (v, e, sent, plan),
+    };
+    let coupled = plan.is_some();
+    if let Some(plan) = plan {
+        let fits = channel.violated(sums, &sent).is_none();
+        if fits && best.as_ref().is_none_or(|(e, _)| energy < *e) {
+            *best = Some((energy, plan));
+        }
+    }
+    let bound = value - charged - DUAL_SLACK * (value.abs() + charged);
+    Ok(PricedAt {
+        bound,
+        value,
+        sent,
+        coupled,
+    })
+}
+
+/// The Lagrangian dual of a node: prices lambda_k >= 0 on its sums (J/bit), raised by
+/// coordinate ascent from `start` (the parent's prices). Along sum k, with the other prices
+/// fixed, every priced minimum f gives a line value_f + (mu - lambda_k) u_f in the price mu
+/// (u_f: the bits f sends in the sum), the dual along k is the least of those lines less mu c_k,
+/// and its maximum lies where a line with u > c_k meets one with u <= c_k. A sum broken by
+/// the current minimum has its price raised (from the minimum's energy per bit, fourfold until
+/// some minimum keeps the sum), a sum with slack and a positive price has it lowered (to 0
+/// first); then secant steps meet the two lines until the minimum at their meeting lies on
+/// both, or `steps` priced minima in all. Every bound is recomputed from a priced minimum
+/// (`priced_at`), so the steps only choose prices and never affect validity. `plain`: the
+/// relaxation's (energy, bits per pair), the minimum at prices 0 when `start` is all 0 and
+/// there is one type (the plain and the priced relaxation then coincide). The dual stops
+/// early once its bound reaches `prune_at` of the incumbent.
 #[allow(clippy::too_many_arguments)]
 fn dual<S>(
     channel: &Channel<'_>,
     sums: &[SumLimit],
-    k: usize,
     caps: &[f64],
-    start: (f64, f64),
+    start: &[f64],
+    plain: Option<(f64, &[f64])>,
+    steps: usize,
     budget: &mut Budget<'_>,
     best: &mut Option<(f64, S)>,
     price: &mut impl FnMut(&[f64], &[f64], &mut Budget<'_>) -> Priced<S>,
 ) -> Dual {
     let (n, m) = (channel.n, channel.m);
-    let sum = &sums[k];
-    let c = sum.cap;
-    let (mut a_e, mut a_u) = start;
-    if a_u <= c {
-        // The relaxation keeps the sum: no price raises the bound above its energy.
-        return Dual::Bound(f64::NEG_INFINITY);
-    }
-    let mut b: Option<(f64, f64)> = None;
-    let mut lambda = a_e.max(f64::MIN_POSITIVE) / a_u.max(f64::MIN_POSITIVE);
-    let mut last = f64::NAN;
-    let mut bound = f64::NEG_INFINITY;
     let mut prices = vec![0.0; n * m];
-    for _ in 0..DUAL_STEPS {
-        if let Some((b_e, b_u)) = b {
-            lambda = ((b_e - a_e) / (a_u - b_u)).max(0.0);
+    let mut lambdas = start.to_vec();
+    let mut solves = 0;
+    let mut top = f64::NEG_INFINITY;
+    let mut top_lambdas = lambdas.clone();
+    let mut top_sent: Option<Vec<f64>> = None;
+    let mut breaking: Option<Vec<f64>> = None;
+    let mut top_coupled = false;
+    let target = |best: &Option<(f64, S)>, budget: &Budget<'_>| {
+        best.as_ref()
+            .map_or(f64::INFINITY, |(e, _)| budget.prune_at(*e))
+    };
+    let plain = plain.filter(|_| m == 1 && start.iter().all(|&l| l == 0.0));
+    // The current minimum: (value, bits per pair) at `lambdas`.
+    let mut current: (f64, Vec<f64>) = match plain {
+        Some((e, sent)) => (e, sent.to_vec()),
+        None => {
+            solves += 1;
+            match priced_at(
+                channel,
+                sums,
+                &lambdas,
+                caps,
+                &mut prices,
+                budget,
+                best,
+                price,
+            ) {
+                Ok(at) => {
+                    top = at.bound;
+                    top_coupled = at.coupled;
+                    top_sent = Some(at.sent.clone());
+                    (at.value, at.sent)
+                }
+                Err(Dual::Stopped(_)) => return Dual::Stopped(top),
+                Err(other) => return other,
+            }
         }
-        if lambda == last || !lambda.is_finite() {
-            break;
-        }
-        last = lambda;
-        for z in 0..m {
-            for i in 0..n {
-                prices[z * n + i] = if channel.holds(sum, z, i) {
-                    lambda
-                } else {
-                    0.0
+    };
+    if channel.violated(sums, &current.1).is_some() && (top_coupled || plain.is_some()) {
+        breaking = Some(current.1.clone());
+    }
+    'rounds: for _ in 0..DUAL_ROUNDS {
+        let mut moved = false;
+        // Newest sum first: the one the split added has price 0.
+        for k in (0..sums.len()).rev() {
+            if solves >= steps || top >= target(best, budget) {
+                break 'rounds;
+            }
+            let c = sums[k].cap;
+            let u = channel.used(&sums[k], &current.1);
+            if !(u > c || (u < c && lambdas[k] > 0.0)) {
+                continue;
+            }
+            let mu0 = lambdas[k];
+            // Lines (value at mu = 0 along k, bits in sum k): `a` breaks the sum, `b` keeps it.
+            let line0 = (current.0 - mu0 * u, u);
+            let (mut a, mut b) = if u > c {
+                (Some(line0), None)
+            } else {
+                (None, Some(line0))
+            };
+            let mut mu = mu0;
+            let mut last = f64::NAN;
+            while solves < steps {
+                mu = match (a, b) {
+                    (Some(a), Some(b)) => ((b.0 - a.0) / (a.1 - b.1)).max(0.0),
+                    (Some(a), None) if mu == 0.0 => {
+                        (a.0 + 0.0).max(f64::MIN_POSITIVE) / a.1.max(f64::MIN_POSITIVE)
+                    }
+                    (Some(_), None) => mu * 4.0,
+                    _ => 0.0,
                 };
+                if mu == last || !mu.is_finite() {
+                    break;
+                }
+                last = mu;
+                lambdas[k] = mu;
+                solves += 1;
+                let at = match priced_at(
+                    channel,
+                    sums,
+                    &lambdas,
+                    caps,
+                    &mut prices,
+                    budget,
+                    best,
+                    price,
+                ) {
+                    Ok(at) => at,
+                    Err(Dual::Stopped(_)) => {
+                        if budget.exhausted() {
+                            return Dual::Stopped(top);
+                        }
+                        break 'rounds;
+                    }
+                    Err(other) => return other,
+                };
+                let u = channel.used(&sums[k], &at.sent);
+                if at.coupled && channel.violated(sums, &at.sent).is_some() {
+                    breaking = Some(at.sent.clone());
+                }
+                if at.bound > top {
+                    (top, top_lambdas) = (at.bound, lambdas.clone());
+                    top_sent = Some(at.sent.clone());
+                    top_coupled = at.coupled;
+                    moved = true;
+                }
+                let line = (at.value - mu * u, u);
+                let on_both = a.is_some_and(|a| {
+                    let on_a = a.0 + mu * a.1;
+                    b.is_some() && at.value >= on_a - DUAL_SLACK * on_a.abs()
+                });
+                current = (at.value, at.sent);
+                if on_both || top >= target(best, budget) {
+                    break;
+                }
+                if u > c {
+                    a = Some(line);
+                } else {
+                    b = Some(line);
+                }
+            }
+            // Continue from the best prices found.
+            if lambdas != top_lambdas {
+                lambdas.clone_from(&top_lambdas);
+                if let Some(sent) = &top_sent {
+                    // The value at the best prices: its bound plus the charged limits.
+                    let charged: f64 = sums.iter().zip(&lambdas).map(|(s, l)| l * s.cap).sum();
+                    current = (top + charged, sent.clone());
+                }
             }
         }
-        let (value, energy, sent, plan) = match price(caps, &prices, budget) {
-            Priced::Stopped => return Dual::Stopped(bound),
-            Priced::Infeasible => return Dual::Infeasible,
-            Priced::Solved(v, e, sent, plan) => (v, e, sent, plan),
-        };
-        let used = channel.used(sum, &sent);
-        bound = bound.max(value - lambda * c - DUAL_SLACK * (value.abs() + lambda * c));
-        if let Some(plan) = plan {
-            let fits = channel.violated(sums, &sent).is_none();
-            if fits && best.as_ref().is_none_or(|(e, _)| energy < *e) {
-                *best = Some((energy, plan));
-            }
-        }
-        let target = best
-            .as_ref()
-            .map_or(f64::INFINITY, |(e, _)| budget.prune_at(*e));
-        if bound >= target {
+        if !moved {
             break;
-        }
-        if b.is_some() {
-            let line = a_e + lambda * a_u;
-            if value >= line - DUAL_SLACK * line.abs() {
-                break;
-            }
-        }
-        if used > c {
-            (a_e, a_u) = (energy, used);
-            if b.is_none() {
-                lambda *= 4.0;
-            }
-        } else {
-            b = Some((energy, used));
         }
     }
-    Dual::Bound(bound)
+    let branch = top_sent
+        .filter(|sent| channel.violated(sums, sent).is_some())
+        .filter(|_| top_coupled)
+        .or(breaking);
+    Dual::Bound(top, top_lambdas, branch)
 }
 
 /// Searches the plans within the shared channel; `relax` solves a node's relaxation exactly
@@ -323,6 +477,7 @@ where
             pairs: vec![all; m],
             cap: channel.limit_bits,
         }],
+        lambdas: vec![0.0],
         inherited: None,
     });
     let mut next_id = 1u64;
@@ -369,25 +524,43 @@ where
         if energy >= target(&best, budget) {
             continue;
         }
-        let Some((k, used, size)) = channel.violated(&node.sums, &sent) else {
+        let Some(mut violated) = channel.violated(&node.sums, &sent) else {
             best = Some((energy, sol));
             continue;
         };
-        if size < 2 {
+        if violated.2 < 2 {
             // The relaxation imposes every one-pair limit; one broken would be rounding at the
             // cap. The node stays open with its bound rather than being split without progress.
             unresolved = unresolved.min(energy);
             continue;
         }
         let mut bound_j = energy.max(node.bound_j);
-        if let Some(price) = price.as_mut().filter(|_| node.id == 0) {
-            // The dual prices the whole channel (sum 0): the limit every plan shares.
-            let start = (energy, channel.used(&node.sums[0], &sent));
+        let mut lambdas = node.lambdas.clone();
+        let mut branch_sent = None;
+        if let Some(price) = price.as_mut() {
+            let steps = if node.id == 0 {
+                ROOT_DUAL_STEPS
+            } else {
+                NODE_DUAL_STEPS
+            };
+            let plain = Some((energy, sent.as_slice()));
             match dual(
-                channel, &node.sums, 0, &caps, start, budget, &mut best, price,
+                channel,
+                &node.sums,
+                &caps,
+                &node.lambdas,
+                plain,
+                steps,
+                budget,
+                &mut best,
+                price,
             ) {
                 Dual::Infeasible => continue,
-                Dual::Bound(b) => bound_j = bound_j.max(b),
+                Dual::Bound(b, at, branch) => {
+                    bound_j = bound_j.max(b);
+                    lambdas = at;
+                    branch_sent = branch;
+                }
                 Dual::Stopped(b) => {
                     bound_j = bound_j.max(b);
                     if budget.exhausted() {
@@ -403,15 +576,31 @@ where
                 continue;
             }
         }
-        let [capped, others] = channel.split(&node.sums, k, used, &sent);
-        let child = |sums, id, inherited| Node {
+        // Split on a priced minimum that breaks a sum of two or more pairs when the dual found
+        // one (the minimum the node's prices cannot yet exclude), else on the relaxation.
+        let mut split_sent = &sent;
+        if let Some(priced) = &branch_sent {
+            if let Some(v) = channel.violated(&node.sums, priced).filter(|v| v.2 >= 2) {
+                (violated, split_sent) = (v, priced);
+            }
+        }
+        let (k, used, _) = violated;
+        let [capped, others] = channel.split(&node.sums, k, used, split_sent);
+        lambdas.push(0.0);
+        let child = |sums, id, lambdas, inherited| Node {
             bound_j,
             id,
             sums,
+            lambdas,
             inherited,
         };
-        let first = child(capped, next_id, None);
-        let second = child(others, next_id + 1, Some((caps.clone(), energy, sent, sol)));
+        let first = child(capped, next_id, lambdas.clone(), None);
+        let second = child(
+            others,
+            next_id + 1,
+            lambdas,
+            Some((caps.clone(), energy, sent, sol)),
+        );
         next_id += 2;
         heap.push(second);
         if best.is_none() {

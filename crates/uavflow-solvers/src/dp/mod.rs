@@ -30,6 +30,7 @@ mod greedy;
 mod lagrange;
 mod master;
 mod memo;
+mod priced;
 mod reason;
 mod single;
 mod split;
@@ -233,6 +234,8 @@ fn shared_fixed(
     // The relaxation and the priced minima both solve the types: they share them in turn.
     let solvers = std::cell::RefCell::new(solvers);
     let counted = std::cell::Cell::new(0u64);
+    let memo = std::cell::RefCell::new(priced::PricedMemo::new(m));
+    let zero = vec![0.0; n];
     let relax = |caps: &[f64], budget: &mut Budget<'_>| {
         let mut solvers = solvers.borrow_mut();
         for (z, s) in solvers.iter_mut().enumerate() {
@@ -243,6 +246,15 @@ fn shared_fixed(
         counted.set(nodes);
         match outcome {
             couple::Coupled::Optimal(sols) => {
+                if let [sol] = sols.as_slice() {
+                    // One type: the relaxation is its priced minimum at prices 0, whose value
+                    // is its energy.
+                    let sol = TypeSolution {
+                        value: sol.energy_j,
+                        ..sol.clone()
+                    };
+                    memo.borrow_mut().store(0, caps, &zero, &sol);
+                }
                 let (e, sent, sols) = with_sent(sols);
                 channel::Relaxed::Optimal(e, sent, sols)
             }
@@ -256,24 +268,32 @@ fn shared_fixed(
     // prices of its pairs.
     let load = vec![costs.capacity_limit; n];
     let no_floor = vec![f64::NEG_INFINITY; n];
-    let (weight, no_price) = (vec![1.0; n], vec![0.0; n]);
+    let no_price = vec![0.0; n];
     let price = |caps: &[f64], prices: &[f64], budget: &mut Budget<'_>| {
         let mut solvers = solvers.borrow_mut();
         counted.set(counted.get() + 1);
         let mut value = 0.0;
         let mut sols = Vec::with_capacity(m);
+        let mut memo = memo.borrow_mut();
         for (z, s) in solvers.iter_mut().enumerate() {
+            let (sent_caps, sent_prices) = (&caps[z * n..(z + 1) * n], &prices[z * n..(z + 1) * n]);
+            if let Some(sol) = memo.recall(z, sent_caps, sent_prices) {
+                value += sol.value;
+                sols.push(sol);
+                continue;
+            }
             let type_caps = Caps {
                 load_bits: &load,
                 load_floor_bits: &no_floor,
                 energy_j: &costs.battery_limit,
-                energy_weight: &weight,
+                energy_weight: &costs.unit_weight,
                 load_price: &no_price,
-                sent_bits: &caps[z * n..(z + 1) * n],
-                sent_price: &prices[z * n..(z + 1) * n],
+                sent_bits: sent_caps,
+                sent_price: sent_prices,
             };
             match s.solve(costs, type_caps, f64::INFINITY, budget) {
                 single::TypeOutcome::Solved(sol) => {
+                    memo.store(z, sent_caps, sent_prices, &sol);
                     value += sol.value;
                     sols.push(sol);
                 }
