@@ -16,8 +16,11 @@
 //! shrink strictly along every path and the search ends (there are finitely many forests). A
 //! child whose caps are those of its parent inherits the parent's optimum instead of solving.
 //! Best bound first; until there is an incumbent the search dives into the child that caps p.
-//! At the root a Lagrangian price on the channel's bits (`dual`) raises the bound and offers
-//! the priced minima that fit as incumbents.
+//! At every node a Lagrangian price per sum on its pairs' bits (`dual`, warm-started from the
+//! parent's prices) raises the bound and offers the priced minima that fit as incumbents; the
+//! node is then split on the priced minimum at its best prices when that breaks a sum (and
+//! keeps the coupling between types), instead of on the relaxation's optimum. Such a plan too
+//! lies in neither child or breaks a sum with fewer pairs there, so the search still ends.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
