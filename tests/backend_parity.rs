@@ -11,7 +11,7 @@ use proptest::test_runner::TestRunner;
 use uavflow::model::{evaluate, Problem};
 use uavflow::model::{BandwidthScope, Snapshot};
 use uavflow::solvers::{Backend, Solution, SolveError, SolveOptions, Status};
-use uavflow_testkit::{arb_problem, arb_shared_problem, arb_weighted, Size};
+use uavflow_testkit::{arb_bases, arb_problem, arb_shared_problem, arb_weighted, Size};
 
 fn run(backend: Backend, problem: &Problem) -> Option<Solution> {
     match backend
@@ -127,6 +127,53 @@ proptest! {
     #[test]
     fn backends_agree_weighted_shared(
         problem in arb_weighted(shared(Size { max_uavs: 4, max_types: 2 })),
+    ) {
+        compare(&problem)?;
+    }
+}
+
+proptest! {
+    // Few cases: these instances are as large as the ones above, and CI is near its budget.
+    #![proptest_config(ProptestConfig { cases: 8, ..ProptestConfig::default() })]
+
+    /// Two or three bases (a `bases` list), up to 6 UAVs with one type: `dp`, `enumerate` and
+    /// the protocols' reduction to each sender's nearest base against `bnb` and HiGHS, which
+    /// solve the formulation with one link per base.
+    #[test]
+    fn backends_agree_bases_one_type(
+        problem in arb_bases(arb_problem(Size { max_uavs: 6, max_types: 1 })),
+    ) {
+        compare(&problem)?;
+    }
+
+    /// Several bases, up to 4 UAVs and up to 3 types.
+    #[test]
+    fn backends_agree_bases_several_types(
+        problem in arb_bases(arb_problem(Size { max_uavs: 4, max_types: 3 })),
+    ) {
+        compare(&problem)?;
+    }
+
+    /// Several bases under the shared channel, up to 5 UAVs and up to 2 types.
+    #[test]
+    fn backends_agree_bases_shared(
+        problem in arb_bases(shared(Size { max_uavs: 5, max_types: 2 })),
+    ) {
+        compare(&problem)?;
+    }
+
+    /// Several bases with energy weights, up to 5 UAVs and one type.
+    #[test]
+    fn backends_agree_bases_weighted_one_type(
+        problem in arb_weighted(arb_bases(arb_problem(Size { max_uavs: 5, max_types: 1 }))),
+    ) {
+        compare(&problem)?;
+    }
+
+    /// Several bases with energy weights, up to 4 UAVs and up to 2 types.
+    #[test]
+    fn backends_agree_bases_weighted_several_types(
+        problem in arb_weighted(arb_bases(arb_problem(Size { max_uavs: 4, max_types: 2 }))),
     ) {
         compare(&problem)?;
     }

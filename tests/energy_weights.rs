@@ -63,8 +63,8 @@ fn a_heavy_weight_makes_both_uavs_send_directly() {
 
         let s = solve(backend, &weighted);
         assert_eq!(s.status(), Status::Optimal, "{backend}");
-        assert_eq!(parent_of(&s, 0), Node::Base, "{backend}: (a) weighted");
-        assert_eq!(parent_of(&s, 1), Node::Base, "{backend}: (a) weighted");
+        assert_eq!(parent_of(&s, 0), Node::Base(0), "{backend}: (a) weighted");
+        assert_eq!(parent_of(&s, 1), Node::Base(0), "{backend}: (a) weighted");
         assert!(
             close(s.energy_j().unwrap(), 26572.8e-6),
             "{backend}: {:?}",

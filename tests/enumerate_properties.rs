@@ -192,7 +192,7 @@ fn random_routing(problem: &Problem, sensors: &[Vec<usize>], rng: &mut Rng) -> R
             if senses(i) || rng.below(2) == 1 {
                 let k = rng.below(n + 1);
                 let to = if k == i || k == n {
-                    Node::Base
+                    Node::Base(0)
                 } else {
                     Node::Uav(k)
                 };
@@ -301,7 +301,7 @@ fn every_plan(problem: &Problem, max: usize) -> Option<Vec<Plan>> {
                 c /= per_uav;
                 let to = match choice {
                     0 => None,
-                    k if k - 1 == i => Some(Node::Base),
+                    k if k - 1 == i => Some(Node::Base(0)),
                     k => Some(Node::Uav(k - 1)),
                 };
                 routing.set(i, z, to);

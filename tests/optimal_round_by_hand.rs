@@ -41,7 +41,7 @@ fn the_optimum_of_the_four_uav_round_is_the_aggregating_chain() {
         assert_eq!(
             next,
             vec![
-                (0, Node::Base),
+                (0, Node::Base(0)),
                 (1, Node::Uav(0)),
                 (2, Node::Uav(1)),
                 (3, Node::Uav(2))

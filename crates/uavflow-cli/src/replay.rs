@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use anyhow::anyhow;
 use clap::Args;
 use uavflow_model::Node;
-use uavflow_sim::record::{LinkTarget, RULE};
+use uavflow_sim::record::RULE;
 use uavflow_sim::trace::{read_jsonl, JSONL_FILE};
 use uavflow_sim::TraceRow;
 use uavflow_solvers::{solve_interval, Backend};
@@ -91,18 +91,11 @@ fn parse_tolerance(text: &str) -> Result<f64, String> {
     }
 }
 
-/// The links of a trace row, as (from, to, type): `to` = n for the base.
-fn trace_links(row: &TraceRow) -> BTreeSet<(usize, usize, usize)> {
-    let n = row.uavs.len();
+/// The links of a trace row, as (from, to, type).
+fn trace_links(row: &TraceRow) -> BTreeSet<(usize, Node, usize)> {
     row.links
         .iter()
-        .map(|l| {
-            let to = match l.to {
-                LinkTarget::Uav(j) => j,
-                LinkTarget::Base => n,
-            };
-            (l.from, to, l.data_type)
-        })
+        .map(|l| (l.from, l.to.node(), l.data_type))
         .collect()
 }
 
@@ -181,18 +174,11 @@ pub fn run(args: &ReplayArgs) -> Result<Code, Failure> {
             None => why.push(format!("no plan, trace {:.9e} J", row.energy_j)),
         }
         let same_plan = s.plan().is_some_and(|p| {
-            let n = row.uavs.len();
-            let links: BTreeSet<(usize, usize, usize)> = p
+            let links: BTreeSet<(usize, Node, usize)> = p
                 .plan()
                 .links
                 .iter()
-                .map(|l| {
-                    let to = match l.to {
-                        Node::Uav(j) => j,
-                        Node::Base => n,
-                    };
-                    (l.from, to, l.data_type)
-                })
+                .map(|l| (l.from, l.to, l.data_type))
                 .collect();
             links == trace_links(row)
         });

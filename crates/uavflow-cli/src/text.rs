@@ -331,16 +331,21 @@ fn render_with(
             // The plan has passed the checker, so its indices exist; stay defensive anyway.
             let in_range = link.from < problem.n()
                 && match link.to {
-                    Node::Base => true,
+                    Node::Base(k) => k < problem.n_bases(),
                     Node::Uav(j) => j < problem.n(),
                 };
+            // The file's spelling: "base" for the one `base`, "base k" in a `bases` list.
+            let to = match link.to {
+                Node::Base(_) if !problem.lists_bases() => "base".to_string(),
+                to => to.to_string(),
+            };
             let distance = if in_range {
                 format!("({:.1} m)", problem.distance_m(link.from, link.to))
             } else {
                 String::new()
             };
             link_rows.push(vec![
-                format!("UAV {} -> {}", link.from, link.to),
+                format!("UAV {} -> {to}", link.from),
                 format!("type {}", link.data_type),
                 format!("{:.3} packets", link.packets),
                 distance,

@@ -1,6 +1,8 @@
 //! Builds the exact MILP of one decision interval from a validated problem.
 //!
-//! Variables (UAV i, target j a UAV or the base, type z): c_ijz links, lambda_ijz flows,
+//! Variables (UAV i, target j a UAV or a base, type z): c_ijz links, lambda_ijz flows (one pair
+//! per base when the problem has several, so the solvers that read this model solve it without
+//! the reduction to the nearest base),
 //! a_iz aggregator flags, w_iz = a_iz T_iz (the exact linear form of aggregator times entering
 //! data), s_i sensor choice (tracking only), and the delivery variables. Row names start with
 //! the paper's label: `c1`, `c2`, `c3`, `c7` (link-flow coupling, including the structural
@@ -41,7 +43,9 @@ pub struct FormulationOptions {
 pub(crate) struct Index {
     pub(crate) n: usize,
     pub(crate) m: usize,
-    /// c_ijz, at `(z * n + i) * (n + 1) + j` with j = n the base; `None` for j = i.
+    /// Number of base stations K.
+    pub(crate) bases: usize,
+    /// c_ijz, at `(z * n + i) * (n + K) + j` with j = n + k base k; `None` for j = i.
     pub(crate) c: Vec<Option<VarId>>,
     /// lambda_ijz, same layout as `c`.
     pub(crate) lam: Vec<Option<VarId>>,
@@ -59,7 +63,20 @@ pub(crate) struct Index {
 
 impl Index {
     pub(crate) fn link(&self, i: usize, j: usize, z: usize) -> usize {
-        (z * self.n + i) * (self.n + 1) + j
+        (z * self.n + i) * (self.n + self.bases) + j
+    }
+
+    /// The node of target column `j`: UAV j for j < n, base j - n otherwise.
+    pub(crate) fn node(&self, j: usize) -> Node {
+        node_of(self.n, j)
+    }
+
+    /// The column of node `to` (a UAV's index, or n + k for base k).
+    pub(crate) fn column(&self, to: Node) -> usize {
+        match to {
+            Node::Uav(j) => j,
+            Node::Base(k) => self.n + k,
+        }
     }
 }
 
@@ -79,11 +96,24 @@ impl IntervalMilp {
     }
 }
 
-fn node_name(n: usize, j: usize) -> String {
-    if j == n {
+/// The node of target column `j` of a fleet of `n`: UAV j for j < n, base j - n otherwise.
+fn node_of(n: usize, j: usize) -> Node {
+    if j < n {
+        Node::Uav(j)
+    } else {
+        Node::Base(j - n)
+    }
+}
+
+/// The name of target column `j` in variable and row names: `u{j}`, `base` (one base) or
+/// `b{k}` (base k of several).
+fn node_name(n: usize, bases: usize, j: usize) -> String {
+    if j < n {
+        format!("u{j}")
+    } else if bases == 1 {
         "base".into()
     } else {
-        format!("u{j}")
+        format!("b{}", j - n)
     }
 }
 
@@ -112,6 +142,9 @@ impl Own {
 /// Builds the interval MILP of `problem`.
 pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
     let (n, m) = (problem.n(), problem.m());
+    let nb = problem.n_bases();
+    // Target columns: the n UAVs, then the K bases.
+    let width = n + nb;
     let radio = problem.radio();
     let l = radio.packet_bits;
     let literal = options.delivery == Delivery::PaperLiteralAllowsDataLoss;
@@ -119,14 +152,16 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
     let mut index = Index {
         n,
         m,
-        c: vec![None; n * (n + 1) * m],
-        lam: vec![None; n * (n + 1) * m],
+        bases: nb,
+        c: vec![None; n * width * m],
+        lam: vec![None; n * width * m],
         a: Vec::with_capacity(n * m),
         s: vec![None; n],
         w: Vec::with_capacity(n * m),
         p: vec![None; n * m],
-        f: vec![None; n * (n + 1) * m],
+        f: vec![None; n * width * m],
     };
+    let name = |j: usize| node_name(n, nb, j);
 
     // Sensor choice s_i (tracking) or fixed sensing (mapping): sensing energy eps_s L lambda_bar.
     let mut own = vec![Own::Never; n * m];
@@ -174,12 +209,12 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
     for z in 0..m {
         for i in 0..n {
             let b = flow_bounds(problem, i, z, literal);
-            for j in 0..=n {
+            for j in 0..width {
                 if j == i {
                     continue;
                 }
-                let to = if j == n { Node::Base } else { Node::Uav(j) };
-                let tag = format!("u{i}_{}_z{z}", node_name(n, j));
+                let to = node_of(n, j);
+                let tag = format!("u{i}_{}_z{z}", name(j));
                 let k = index.link(i, j, z);
                 index.c[k] = Some(milp.add_var(format!("c_{tag}"), VarKind::Binary, 0.0, 1.0, 0.0));
                 // Weighted: the sender's w_i on transmitting, the receiver's w_j on receiving.
@@ -199,7 +234,7 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
         }
     }
     let (c_ids, lam_ids) = (index.c.clone(), index.lam.clone());
-    let link = |i: usize, j: usize, z: usize| (z * n + i) * (n + 1) + j;
+    let link = |i: usize, j: usize, z: usize| (z * n + i) * width + j;
     let c = |i: usize, j: usize, z: usize| c_ids[link(i, j, z)].expect("link variable");
     let lam = |i: usize, j: usize, z: usize| lam_ids[link(i, j, z)].expect("flow variable");
 
@@ -228,9 +263,12 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
             let o = own[z * n + i];
             let a = a_ids[z * n + i];
             let w = w_ids[z * n + i];
-            let outs: Vec<VarId> = (0..=n).filter(|&j| j != i).map(|j| c(i, j, z)).collect();
+            let outs: Vec<VarId> = (0..width).filter(|&j| j != i).map(|j| c(i, j, z)).collect();
             let ins: Vec<VarId> = (0..n).filter(|&k| k != i).map(|k| c(k, i, z)).collect();
-            let out_flow: Vec<VarId> = (0..=n).filter(|&j| j != i).map(|j| lam(i, j, z)).collect();
+            let out_flow: Vec<VarId> = (0..width)
+                .filter(|&j| j != i)
+                .map(|j| lam(i, j, z))
+                .collect();
             let in_flow: Vec<VarId> = (0..n).filter(|&k| k != i).map(|k| lam(k, i, z)).collect();
 
             // (c3) at most one outgoing link per UAV and type.
@@ -241,8 +279,8 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
             );
 
             // (c7) lambda_ijz <= U_z c_ijz, and in the literal model lambda_ijz >= eps c_ijz.
-            for j in (0..=n).filter(|&j| j != i) {
-                let tag = format!("u{i}_{}_z{z}", node_name(n, j));
+            for j in (0..width).filter(|&j| j != i) {
+                let tag = format!("u{i}_{}_z{z}", name(j));
                 milp.add_le(
                     format!("c7_{tag}"),
                     vec![(lam(i, j, z), 1.0), (c(i, j, z), -b.link)],
@@ -306,10 +344,13 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
             milp.add_eq(format!("eq3a_u{i}_z{z}"), t, -k);
         }
 
-        // (c2): some UAV sends type z to the base.
+        // (c2): some UAV sends type z to some base.
         milp.add_ge(
             format!("c2_z{z}"),
-            (0..n).map(|i| (c(i, n, z), 1.0)).collect(),
+            (0..n)
+                .flat_map(|i| (n..width).map(move |j| (i, j)))
+                .map(|(i, j)| (c(i, j, z), 1.0))
+                .collect(),
             1.0,
         );
 
@@ -346,21 +387,21 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
                 }
             }
             Delivery::SingleCommodityFlow => {
-                let mut f = vec![None; n * (n + 1)];
+                let mut f = vec![None; n * width];
                 for i in 0..n {
-                    for j in (0..=n).filter(|&j| j != i) {
-                        let cap = if j == n { n as f64 } else { (n - 1) as f64 };
+                    for j in (0..width).filter(|&j| j != i) {
+                        let cap = if j >= n { n as f64 } else { (n - 1) as f64 };
                         let v = milp.add_var(
-                            format!("f_u{i}_{}_z{z}", node_name(n, j)),
+                            format!("f_u{i}_{}_z{z}", name(j)),
                             VarKind::Continuous,
                             0.0,
                             cap,
                             0.0,
                         );
-                        f[i * (n + 1) + j] = Some(v);
+                        f[i * width + j] = Some(v);
                         index.f[link(i, j, z)] = Some(v);
                         milp.add_le(
-                            format!("delivcap_u{i}_{}_z{z}", node_name(n, j)),
+                            format!("delivcap_u{i}_{}_z{z}", name(j)),
                             vec![(v, 1.0), (c(i, j, z), -cap)],
                             0.0,
                         );
@@ -368,12 +409,12 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
                 }
                 for i in 0..n {
                     let mut t = Vec::new();
-                    for j in (0..=n).filter(|&j| j != i) {
-                        t.push((f[i * (n + 1) + j].expect("flow"), 1.0));
+                    for j in (0..width).filter(|&j| j != i) {
+                        t.push((f[i * width + j].expect("flow"), 1.0));
                         t.push((c(i, j, z), -1.0));
                     }
                     for k in (0..n).filter(|&k| k != i) {
-                        t.push((f[k * (n + 1) + i].expect("flow"), -1.0));
+                        t.push((f[k * width + i].expect("flow"), -1.0));
                     }
                     milp.add_eq(format!("deliv_u{i}_z{z}"), t, 0.0);
                 }
@@ -392,7 +433,7 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
         let mut sent = Vec::new();
         for z in 0..m {
             for i in 0..n {
-                for j in (0..=n).filter(|&j| j != i) {
+                for j in (0..width).filter(|&j| j != i) {
                     sent.push((lam(i, j, z), 1.0));
                 }
             }
@@ -404,9 +445,9 @@ pub fn build(problem: &Problem, options: &FormulationOptions) -> IntervalMilp {
         let mut energy = Vec::new();
         let mut constant = 0.0;
         for z in 0..m {
-            for j in (0..=n).filter(|&j| j != i) {
+            for j in (0..width).filter(|&j| j != i) {
                 load.push((lam(i, j, z), 1.0));
-                let to = if j == n { Node::Base } else { Node::Uav(j) };
+                let to = node_of(n, j);
                 energy.push((lam(i, j, z), problem.tx_j_per_bit(i, to) * l));
             }
             for k in (0..n).filter(|&k| k != i) {

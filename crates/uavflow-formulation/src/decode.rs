@@ -41,10 +41,10 @@ pub fn decode(problem: &Problem, f: &IntervalMilp, x: &[f64]) -> Result<Plan, Fo
     let mut routing = Routing::new(n, m);
     for z in 0..m {
         for i in 0..n {
-            for j in (0..=n).filter(|&j| j != i) {
+            for j in (0..n + f.index.bases).filter(|&j| j != i) {
                 if let Some(c) = f.index.c[f.index.link(i, j, z)] {
                     if x[c.0] > ONE {
-                        routing.set(i, z, Some(if j == n { Node::Base } else { Node::Uav(j) }));
+                        routing.set(i, z, Some(f.index.node(j)));
                     }
                 }
             }
@@ -53,10 +53,7 @@ pub fn decode(problem: &Problem, f: &IntervalMilp, x: &[f64]) -> Result<Plan, Fo
     let mut plan = Plan::from_routing(problem, sensors, &routing);
     if f.options.delivery == Delivery::PaperLiteralAllowsDataLoss {
         for link in &mut plan.links {
-            let j = match link.to {
-                Node::Uav(j) => j,
-                Node::Base => n,
-            };
+            let j = f.index.column(link.to);
             if let Some(v) = f.index.lam[f.index.link(link.from, j, link.data_type)] {
                 link.packets = x[v.0];
             }
@@ -70,7 +67,7 @@ pub fn decode(problem: &Problem, f: &IntervalMilp, x: &[f64]) -> Result<Plan, Fo
     Ok(plan)
 }
 
-/// The MILP point of a delivering plan (every type's links a forest into the base): links,
+/// The MILP point of a delivering plan (every type's links a forest into the bases): links,
 /// recomputed flows, aggregator flags, the products w = a T, sensors, and the delivery
 /// variables. The point is feasible for the MILP exactly when the plan passes the checker.
 pub fn encode(problem: &Problem, f: &IntervalMilp, plan: &Plan) -> Vec<f64> {
@@ -103,7 +100,7 @@ pub fn encode(problem: &Problem, f: &IntervalMilp, plan: &Plan) -> Vec<f64> {
                     break;
                 }
             }
-            depth[i] = d + usize::from(parent[k] == Some(Node::Base));
+            depth[i] = d + usize::from(matches!(parent[k], Some(Node::Base(_))));
             if parent[i].is_some() {
                 let mut k = i;
                 loop {
@@ -128,11 +125,7 @@ pub fn encode(problem: &Problem, f: &IntervalMilp, plan: &Plan) -> Vec<f64> {
                 };
             }
             if let Some(to) = parent[i] {
-                let j = match to {
-                    Node::Uav(j) => j,
-                    Node::Base => n,
-                };
-                let k = f.index.link(i, j, z);
+                let k = f.index.link(i, f.index.column(to), z);
                 if let (Some(c), Some(l)) = (f.index.c[k], f.index.lam[k]) {
                     x[c.0] = 1.0;
                     x[l.0] = flows.outflow[i];

@@ -12,7 +12,7 @@
 //! - every UAV ends within [h v_min, h v_max] of its start (yawcons), and every pair ends
 //!   r_safe to r_c apart (colcons).
 
-use uavflow_model::{MotionProblem, Node, Problem, Radio, Sensing, SensorChoice};
+use uavflow_model::{MotionProblem, Node, Radio, Sensing, SensorChoice};
 
 use crate::build::{build, FormulationOptions};
 use crate::milp::{Milp, VarId};
@@ -68,28 +68,28 @@ pub fn build_motion(problem: &MotionProblem, options: &FormulationOptions) -> Mo
     let start = problem.start();
     let n = start.n();
     let radio = *start.radio();
-    let free = Problem::new(
-        start.uavs().to_vec(),
-        start.base(),
-        start.data_types().to_vec(),
-        Sensing::Choice(SensorChoice {
-            info_gain: vec![0.0; n],
-            min_info: problem.target().min_info,
-            eligible: vec![true; n],
-        }),
-        Radio {
-            amplifier_j_per_bit_m_beta: 0.0,
-            ..radio
-        },
-    )
-    .expect("the start problem with eps_rf = 0 and every UAV eligible is valid");
+    let free = start
+        .rebuilt(
+            start.uavs().to_vec(),
+            start.data_types().to_vec(),
+            Sensing::Choice(SensorChoice {
+                info_gain: vec![0.0; n],
+                min_info: problem.target().min_info,
+                eligible: vec![true; n],
+            }),
+            Radio {
+                amplifier_j_per_bit_m_beta: 0.0,
+                ..radio
+            },
+        )
+        .expect("the start problem with eps_rf = 0 and every UAV eligible is valid");
     let interval = build(&free, options);
     let index = &interval.index;
     let weight = radio.amplifier_j_per_bit_m_beta * radio.packet_bits;
     let mut amplifier = Vec::with_capacity(n * n);
     for i in 0..n {
-        for j in (0..=n).filter(|&j| j != i) {
-            let to = if j == n { Node::Base } else { Node::Uav(j) };
+        for j in (0..n + index.bases).filter(|&j| j != i) {
+            let to = index.node(j);
             if let Some(flow) = index.lam[index.link(i, j, 0)] {
                 amplifier.push(AmplifierTerm {
                     flow,
@@ -164,7 +164,7 @@ mod tests {
         for t in &m.amplifier {
             let cost = m.milp.vars()[t.flow.0].cost;
             let want = match t.to {
-                Node::Base => 45e-9 * l,
+                Node::Base(_) => 45e-9 * l,
                 Node::Uav(_) => (45e-9 + 135e-9) * l,
             };
             assert!((cost - want).abs() < 1e-18, "{cost} vs {want}");

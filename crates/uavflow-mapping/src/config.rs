@@ -127,8 +127,13 @@ pub struct MappingConfig {
     pub uavs: usize,
     /// The surveyed region (paper 3000 m x 3000 m).
     pub region: Region,
-    /// Base-station position, m (paper (1500, 1500), the middle of the region).
+    /// Base-station position, m (paper (1500, 1500), the middle of the region); ignored when
+    /// `bases_m` is given, which must then leave it at its default.
     pub base_m: [f64; 2],
+    /// Several base stations, m (exclusive with `base_m`; at least one): every stream ends at
+    /// some base, and the snapshots of the run list them as `bases`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bases_m: Option<Vec<[f64; 2]>>,
     /// Sensing range r_s, m (paper 100).
     pub sensing_range_m: f64,
     /// Overlap factor zeta in (0, 1] (paper 0.5 for the bandwidth runs); lanes are
@@ -163,6 +168,7 @@ impl Default for MappingConfig {
             uavs: 3,
             region: Region::default(),
             base_m: [1500.0, 1500.0],
+            bases_m: None,
             sensing_range_m: 100.0,
             overlap_factor: 0.5,
             speed_m_s: 10.0,
@@ -224,6 +230,30 @@ impl MappingConfig {
                     format!("base_m[{k}]"),
                     format!("must be a finite coordinate (m), got {v}"),
                 ));
+            }
+        }
+        if let Some(bases) = &self.bases_m {
+            if self.base_m != MappingConfig::default().base_m {
+                return Err(MappingError::invalid(
+                    "bases_m",
+                    "both `base_m` and `bases_m` are given: keep exactly one",
+                ));
+            }
+            if bases.is_empty() {
+                return Err(MappingError::invalid(
+                    "bases_m",
+                    "the list is empty: give at least one base station, such as [[1500.0, 1500.0]]",
+                ));
+            }
+            for (k, b) in bases.iter().enumerate() {
+                for (c, v) in b.iter().enumerate() {
+                    if !v.is_finite() {
+                        return Err(MappingError::invalid(
+                            format!("bases_m[{k}][{c}]"),
+                            format!("must be a finite coordinate (m), got {v}"),
+                        ));
+                    }
+                }
             }
         }
         positive("sensing_range_m", self.sensing_range_m, "m")?;
@@ -340,6 +370,26 @@ impl MappingConfig {
         Ok(())
     }
 
+    /// The base stations of the mission, m: `bases_m`, or the one `base_m`.
+    pub fn base_positions(&self) -> Vec<[f64; 2]> {
+        self.bases_m.clone().unwrap_or_else(|| vec![self.base_m])
+    }
+
+    /// The interval problem of these parts at the mission's bases (a `bases` list when the
+    /// configuration gives `bases_m`).
+    pub fn problem(
+        &self,
+        uavs: Vec<Uav>,
+        data_types: Vec<DataType>,
+        sensing: Sensing,
+    ) -> Result<Problem, uavflow_model::SnapshotError> {
+        let radio = self.radio.into();
+        match &self.bases_m {
+            Some(bases) => Problem::new_with_bases(uavs, bases.clone(), data_types, sensing, radio),
+            None => Problem::new(uavs, self.base_m, data_types, sensing, radio),
+        }
+    }
+
     /// The radio is validated by the model itself, on a one-UAV interval, so that its rules
     /// live in one place; the field names are the model's (`radio.bandwidth_bps`, ...).
     fn validate_radio(&self) -> Result<(), MappingError> {
@@ -392,6 +442,14 @@ mod tests {
             ("overlap_factor", |c| c.overlap_factor = 1.5),
             ("region.width_m", |c| c.region.width_m = f64::NAN),
             ("base_m[1]", |c| c.base_m[1] = f64::INFINITY),
+            ("bases_m", |c| c.bases_m = Some(Vec::new())),
+            ("bases_m", |c| {
+                c.base_m = [0.0, 0.0];
+                c.bases_m = Some(vec![[1.0, 1.0]]);
+            }),
+            ("bases_m[1][0]", |c| {
+                c.bases_m = Some(vec![[1.0, 1.0], [f64::NAN, 0.0]])
+            }),
             ("battery_j", |c| c.battery_j = Some(-1.0)),
             ("guidance.entry_angle_rad", |c| {
                 c.guidance.entry_angle_rad = 2.0

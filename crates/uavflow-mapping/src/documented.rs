@@ -33,8 +33,9 @@ impl MappingConfig {
             r#"[mapping]
 # Number of UAVs n [3].
 uavs = {uavs}
-# Base-station position (x, y), m [(1500, 1500), the middle of the region].
-base_m = [{bx}, {by}]
+# Base-station position (x, y), m [(1500, 1500), the middle of the region]; or several
+# stations, bases_m = [[x0, y0], [x1, y1], ...] (exactly one of base_m and bases_m).
+{base}
 # Sensing range r_s, m [100].
 sensing_range_m = {rs}
 # Overlap factor zeta in (0, 1] [0.5]: lanes are 2 zeta r_s apart, N_l = ceil(T / (2 zeta r_s)) + 1.
@@ -87,8 +88,17 @@ step_s = {step}
 
 {radio}"#,
             uavs = m.uavs,
-            bx = f(m.base_m[0]),
-            by = f(m.base_m[1]),
+            base = match &m.bases_m {
+                None => format!("base_m = [{}, {}]", f(m.base_m[0]), f(m.base_m[1])),
+                Some(bases) => format!(
+                    "bases_m = [{}]",
+                    bases
+                        .iter()
+                        .map(|b| format!("[{}, {}]", f(b[0]), f(b[1])))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            },
             rs = f(m.sensing_range_m),
             zeta = f(m.overlap_factor),
             speed = f(m.speed_m_s),

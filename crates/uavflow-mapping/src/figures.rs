@@ -168,11 +168,11 @@ const UAV_COLOURS: [RGBColor; 6] = [
 ];
 
 /// Writes the survey scene to `path` (SVG): the `region`, the lanes of `lanes` (dashed grey),
-/// the base at `base_m` and, for UAV i, the path through the positions `paths[i]` (all m).
+/// the bases at `bases_m` and, for UAV i, the path through the positions `paths[i]` (all m).
 pub fn scene_svg(
     path: &Path,
     region: &Region,
-    base_m: [f64; 2],
+    bases_m: &[[f64; 2]],
     lanes: &LanePlan,
     paths: &[Vec<[f64; 2]>],
 ) -> Result<(), MappingError> {
@@ -249,11 +249,11 @@ pub fn scene_svg(
         }
     }
     chart
-        .draw_series(std::iter::once(TriangleMarker::new(
-            (base_m[0], base_m[1]),
-            9,
-            BLACK.filled(),
-        )))
+        .draw_series(
+            bases_m
+                .iter()
+                .map(|b| TriangleMarker::new((b[0], b[1]), 9, BLACK.filled())),
+        )
         .map_err(&err)?
         .label("base")
         .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, BLACK.filled()));

@@ -82,7 +82,7 @@ impl Survey {
                     speed_m_s: config.speed_m_s,
                 },
                 _ => Unicycle {
-                    position: config.base_m,
+                    position: config.base_positions()[0],
                     heading_rad: 0.0,
                     speed_m_s: config.speed_m_s,
                 },
@@ -278,13 +278,7 @@ impl Survey {
                 interval: self.interval,
             });
         }
-        let problem = Problem::new(
-            uavs,
-            c.base_m,
-            vec![data_type; kept],
-            Sensing::Fixed(sensors),
-            c.radio.into(),
-        )?;
+        let problem = c.problem(uavs, vec![data_type; kept], Sensing::Fixed(sensors))?;
         Ok(Some(problem))
     }
 

@@ -1,4 +1,5 @@
-//! The paper's baseline: every sensor sends its own data straight to the base (single hop).
+//! The paper's baseline: every sensor sends its own data straight to its nearest base (single
+//! hop).
 
 use crate::plan::{Plan, Routing};
 use crate::scenario::{Node, Problem, Sensing};
@@ -16,13 +17,13 @@ pub fn baseline_sensors(problem: &Problem) -> Vec<Vec<usize>> {
     }
 }
 
-/// The single-hop plan in which `sensors` each send their own data straight to the base
-/// station, with no relaying and no aggregation.
+/// The single-hop plan in which `sensors` each send their own data straight to their nearest
+/// base station ([`Problem::nearest_base`]), with no relaying and no aggregation.
 pub fn direct_plan(problem: &Problem, sensors: Vec<Vec<usize>>) -> Plan {
     let mut routing = Routing::new(problem.n(), problem.m());
     for (i, types) in sensors.iter().enumerate() {
         for &z in types {
-            routing.set(i, z, Some(Node::Base));
+            routing.set(i, z, Some(Node::Base(problem.nearest_base(i))));
         }
     }
     Plan::from_routing(problem, sensors, &routing)

@@ -34,7 +34,7 @@ pub enum Constraint {
     InfoContribution,
     /// Every data type has a sensor (c1).
     C1Sensor,
-    /// Every data type has a link into the base station (c2).
+    /// Every data type has a link into some base station (c2).
     C2LinkToBase,
     /// At most one outgoing link per UAV and data type (c3).
     C3SingleOutLink,
@@ -218,7 +218,10 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
         }
     }
     for l in &plan.links {
-        let bad_to = matches!(l.to, Node::Uav(j) if j >= n);
+        let bad_to = match l.to {
+            Node::Uav(j) => j >= n,
+            Node::Base(k) => k >= problem.n_bases(),
+        };
         if l.from >= n || bad_to || l.data_type >= m || !l.packets.is_finite() || l.packets < 0.0 {
             v(
                 Constraint::PlanShape,
@@ -379,14 +382,14 @@ pub fn evaluate_with(problem: &Problem, plan: &Plan, options: &CheckOptions) -> 
         }
         let mut reported_cycle = vec![false; n];
         let cap = problem.max_sensors(z) as f64 * dt.sensing_rate;
-        if !parent.contains(&Some(Node::Base)) {
+        if !parent.iter().any(|p| matches!(p, Some(Node::Base(_)))) {
             v(
                 Constraint::C2LinkToBase,
                 None,
                 Some(z),
                 1.0,
                 "links",
-                "no UAV sends this data type to the base station".into(),
+                "no UAV sends this data type to a base station".into(),
             );
         }
         for i in 0..n {

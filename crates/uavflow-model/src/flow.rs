@@ -88,7 +88,11 @@ mod tests {
     #[test]
     fn chain_relays_without_reduction() {
         // 0 -> 1 -> base, only 0 senses: 1 relays 4 packets unchanged.
-        let f = TypeFlows::recompute(&[Some(Node::Uav(1)), Some(Node::Base)], &[true, false], &T);
+        let f = TypeFlows::recompute(
+            &[Some(Node::Uav(1)), Some(Node::Base(0))],
+            &[true, false],
+            &T,
+        );
         assert_eq!(f.outflow, vec![4.0, 4.0]);
         assert_eq!(f.inflow, vec![0.0, 4.0]);
         assert!(!f.aggregates(1));
@@ -97,7 +101,11 @@ mod tests {
     #[test]
     fn sensor_with_child_aggregates() {
         // 0 -> 1 -> base, both sense: 1 sends 0.5 * (4 + 4) = 4.
-        let f = TypeFlows::recompute(&[Some(Node::Uav(1)), Some(Node::Base)], &[true, true], &T);
+        let f = TypeFlows::recompute(
+            &[Some(Node::Uav(1)), Some(Node::Base(0))],
+            &[true, true],
+            &T,
+        );
         assert_eq!(f.outflow[1], 4.0);
         assert!(f.aggregates(1));
     }
@@ -105,7 +113,7 @@ mod tests {
     #[test]
     fn cycle_is_unresolved() {
         let f = TypeFlows::recompute(
-            &[Some(Node::Uav(1)), Some(Node::Uav(0)), Some(Node::Base)],
+            &[Some(Node::Uav(1)), Some(Node::Uav(0)), Some(Node::Base(0))],
             &[true, true, true],
             &T,
         );

@@ -282,6 +282,16 @@ impl MotionProblem {
                     .into(),
             });
         }
+        if start.n_bases() > 1 {
+            return Err(SnapshotError::Invalid {
+                field: "bases".into(),
+                problem: format!(
+                    "an interval that decides the UAVs' motion has one base station, the file \
+                     lists {}: give one base, or drop `motion` to plan at fixed positions",
+                    start.n_bases()
+                ),
+            });
+        }
         limits.validate()?;
         let start = start.with_target(target)?;
         Ok(MotionProblem {
@@ -336,14 +346,14 @@ impl MotionProblem {
             .zip(ends)
             .map(|(u, &p)| Uav { position: p, ..*u })
             .collect();
-        Problem::new(
-            uavs,
-            self.start.base(),
-            self.start.data_types().to_vec(),
-            Sensing::Choice(self.target.sensor_choice(ends)),
-            *self.start.radio(),
-        )
-        .map(|p| p.remembering(self.target))
+        self.start
+            .rebuilt(
+                uavs,
+                self.start.data_types().to_vec(),
+                Sensing::Choice(self.target.sensor_choice(ends)),
+                *self.start.radio(),
+            )
+            .map(|p| p.remembering(self.target))
     }
 }
 

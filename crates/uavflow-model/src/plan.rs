@@ -11,7 +11,7 @@ use crate::scenario::{Node, Problem};
 pub struct Link {
     /// Sending UAV i (0-based).
     pub from: usize,
-    /// Receiving UAV or the base station.
+    /// Receiving UAV or base station.
     pub to: Node,
     /// Data type z (0-based).
     pub data_type: usize,
@@ -183,7 +183,7 @@ impl fmt::Display for Node {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Node::Uav(i) => write!(f, "UAV {i}"),
-            Node::Base => f.write_str("base"),
+            Node::Base(k) => write!(f, "base {k}"),
         }
     }
 }

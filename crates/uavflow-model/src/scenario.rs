@@ -1,17 +1,19 @@
-//! The validated scenario of one decision interval: UAVs, base station, data types, sensing, radio.
+//! The validated scenario of one decision interval: UAVs, base stations, data types, sensing,
+//! radio.
 
 use crate::error::SnapshotError;
 use crate::motion::Target;
 use crate::radio::Radio;
 
-/// A node that can receive a link: another UAV (0-based index into the fleet) or the base station
-/// (the paper's node n+1).
+/// A node that can receive a link: another UAV (0-based index into the fleet) or a base station
+/// (0-based index into the bases; the paper's node n+1 when there is one).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Node {
     /// UAV with this 0-based index (the paper's node i + 1).
     Uav(usize),
-    /// The base station, the sink of every stream (the paper's node n+1).
-    Base,
+    /// The base station with this 0-based index, a sink of streams (0 in a single-base problem,
+    /// the paper's node n+1).
+    Base(usize),
 }
 
 /// One UAV at the start of the interval.
@@ -81,22 +83,36 @@ pub enum Sensing {
     Choice(SensorChoice),
 }
 
-/// A validated decision-interval problem: only constructible through [`Problem::new`] (and
-/// refined by [`Problem::with_target`] and [`Problem::with_distances`]), so every value in it
-/// has passed validation. Distances and per-bit transmit costs are precomputed.
+/// A validated decision-interval problem: only constructible through [`Problem::new`] (one
+/// base) or [`Problem::new_with_bases`] (a list of bases), refined by [`Problem::with_target`]
+/// and [`Problem::with_distances`], so every value in it has passed validation. Distances and
+/// per-bit transmit costs are precomputed.
+///
+/// Several bases reduce to one sink per sender: a link into base k costs the sender
+/// eps_t + eps_rf d_ik^beta and nothing else (a base receives for free, and (bw) and the shared
+/// channel count the bits sent whatever the receiver), so some optimal plan sends every base
+/// link to the sender's [`Problem::nearest_base`]. [`Problem::tx_row`] is that reduced view.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Problem {
     uavs: Vec<Uav>,
-    base: [f64; 2],
+    /// Base-station positions, m (at least one).
+    bases: Vec<[f64; 2]>,
+    /// Whether the bases were given as a list (`bases`) rather than one `base`.
+    listed_bases: bool,
     data_types: Vec<DataType>,
     sensing: Sensing,
     radio: Radio,
     /// The tracked target the sensor choice was computed from, if any.
     target: Option<Target>,
-    /// Row-major n x (n+1): distance d_ij in m, column n is the base station.
+    /// Row-major n x (n+K): distance d_ij in m, columns n..n+K are the bases.
     distance_m: Vec<f64>,
-    /// Row-major n x (n+1): eps_t + eps_rf * d_ij^beta in J/bit, column n is the base station.
+    /// Row-major n x (n+K): eps_t + eps_rf * d_ij^beta in J/bit, columns n..n+K are the bases.
     tx_j_per_bit: Vec<f64>,
+    /// Row-major n x (n+1): the UAV columns of `tx_j_per_bit` and, in column n, the cost to the
+    /// sender's nearest base, J/bit.
+    tx_reduced: Vec<f64>,
+    /// `nearest[i]`: the base with the cheapest transmit cost from UAV i (lowest index on ties).
+    nearest: Vec<usize>,
 }
 
 fn invalid(field: impl Into<String>, problem: impl Into<String>) -> SnapshotError {
@@ -169,11 +185,55 @@ fn validate_radio(r: &Radio) -> Result<(), SnapshotError> {
 }
 
 impl Problem {
-    /// Validates the parts of a decision interval and builds the problem; the error names the
-    /// offending field with the snapshot's spelling (for example `data_types[1].gamma`).
+    /// Validates the parts of a decision interval with one base station at `base` (m) and
+    /// builds the problem; the error names the offending field with the snapshot's spelling
+    /// (for example `data_types[1].gamma`).
     pub fn new(
         uavs: Vec<Uav>,
         base: [f64; 2],
+        data_types: Vec<DataType>,
+        sensing: Sensing,
+        radio: Radio,
+    ) -> Result<Problem, SnapshotError> {
+        Problem::build(uavs, vec![base], false, data_types, sensing, radio)
+    }
+
+    /// Validates the parts of a decision interval with the base stations `bases` (m, at least
+    /// one; a snapshot's `bases` list, so links name their base by index) and builds the
+    /// problem; errors name the field as [`Problem::new`] does.
+    pub fn new_with_bases(
+        uavs: Vec<Uav>,
+        bases: Vec<[f64; 2]>,
+        data_types: Vec<DataType>,
+        sensing: Sensing,
+        radio: Radio,
+    ) -> Result<Problem, SnapshotError> {
+        Problem::build(uavs, bases, true, data_types, sensing, radio)
+    }
+
+    /// A problem with these parts and this problem's bases, given the same way (`base` or
+    /// `bases`); the target and any distances set by [`Problem::with_distances`] are not kept.
+    pub fn rebuilt(
+        &self,
+        uavs: Vec<Uav>,
+        data_types: Vec<DataType>,
+        sensing: Sensing,
+        radio: Radio,
+    ) -> Result<Problem, SnapshotError> {
+        Problem::build(
+            uavs,
+            self.bases.clone(),
+            self.listed_bases,
+            data_types,
+            sensing,
+            radio,
+        )
+    }
+
+    fn build(
+        uavs: Vec<Uav>,
+        bases: Vec<[f64; 2]>,
+        listed_bases: bool,
         data_types: Vec<DataType>,
         sensing: Sensing,
         radio: Radio,
@@ -206,8 +266,23 @@ impl Problem {
                 ));
             }
         }
-        finite("base[0]", base[0])?;
-        finite("base[1]", base[1])?;
+        if bases.is_empty() {
+            return Err(invalid(
+                "bases",
+                "the list is empty: give at least one base station, such as [[0.0, 0.0]]",
+            ));
+        }
+        for (k, b) in bases.iter().enumerate() {
+            let field = |c: usize| {
+                if listed_bases {
+                    format!("bases[{k}][{c}]")
+                } else {
+                    format!("base[{c}]")
+                }
+            };
+            finite(&field(0), b[0])?;
+            finite(&field(1), b[1])?;
+        }
         for (z, t) in data_types.iter().enumerate() {
             let field = format!("data_types[{z}].gamma");
             finite(&field, t.gamma)?;
@@ -301,9 +376,10 @@ impl Problem {
                 Sensing::Choice(choice)
             }
         };
-        let mut distance_m = Vec::with_capacity(n * (n + 1));
+        let width = n + bases.len();
+        let mut distance_m = Vec::with_capacity(n * width);
         for a in &uavs {
-            for b in uavs.iter().map(|u| u.position).chain(std::iter::once(base)) {
+            for b in uavs.iter().map(|u| u.position).chain(bases.iter().copied()) {
                 distance_m.push((a.position[0] - b[0]).hypot(a.position[1] - b[1]));
             }
         }
@@ -315,7 +391,7 @@ impl Problem {
         if let Some(k) = (0..distance_m.len())
             .find(|&k| !distance_m[k].is_finite() || !tx_j_per_bit[k].is_finite())
         {
-            let i = k / (n + 1);
+            let i = k / width;
             return Err(invalid(
                 format!("uavs[{i}].position"),
                 format!(
@@ -325,16 +401,37 @@ impl Problem {
                 ),
             ));
         }
-        Ok(Problem {
+        let mut problem = Problem {
             uavs,
-            base,
+            bases,
+            listed_bases,
             data_types,
             sensing,
             radio,
             target: None,
             distance_m,
             tx_j_per_bit,
-        })
+            tx_reduced: Vec::new(),
+            nearest: Vec::new(),
+        };
+        problem.reduce();
+        Ok(problem)
+    }
+
+    /// Recomputes the nearest base of every UAV and the reduced cost rows from `tx_j_per_bit`.
+    fn reduce(&mut self) {
+        let (n, k) = (self.n(), self.bases.len());
+        let width = n + k;
+        self.nearest.clear();
+        self.tx_reduced.clear();
+        for i in 0..n {
+            let row = &self.tx_j_per_bit[i * width..(i + 1) * width];
+            // Strictly cheaper wins, so ties keep the lowest index.
+            let best = (1..k).fold(0, |b, c| if row[n + c] < row[n + b] { c } else { b });
+            self.nearest.push(best);
+            self.tx_reduced.extend_from_slice(&row[..n]);
+            self.tx_reduced.push(row[n + best]);
+        }
     }
 
     /// The same interval with its sensors chosen against `target` (a tracking interval at fixed
@@ -378,36 +475,39 @@ impl Problem {
     }
 
     /// The same interval with the distances d_ij replaced by `distance_m` (m; row-major
-    /// n x (n+1), column n the base station, d_ii = 0, symmetric between UAVs), and the per-bit
-    /// transmit costs recomputed from them. The positions stay as they were and no longer
-    /// determine the distances: such a problem is a relaxation or a what-if for the backends
-    /// (which read only distances and costs), not something a snapshot file can describe.
+    /// n x (n+K) for K bases, columns n..n+K the bases, so n x (n+1) with column n the base for
+    /// one; d_ii = 0, symmetric between UAVs), and the per-bit transmit costs and nearest bases
+    /// recomputed from them. The positions stay as they were and no longer determine the
+    /// distances: such a problem is a relaxation or a what-if for the backends (which read only
+    /// distances and costs), not something a snapshot file can describe.
     pub fn with_distances(mut self, distance_m: Vec<f64>) -> Result<Problem, SnapshotError> {
         let n = self.n();
-        if distance_m.len() != n * (n + 1) {
+        let width = n + self.n_bases();
+        if distance_m.len() != n * width {
             return Err(invalid(
                 "distance_m",
                 format!(
-                    "has {} entries, a fleet of {n} UAVs needs n (n + 1) = {}",
+                    "has {} entries, a fleet of {n} UAVs and {} bases needs n (n + K) = {}",
                     distance_m.len(),
-                    n * (n + 1)
+                    self.n_bases(),
+                    n * width
                 ),
             ));
         }
         for i in 0..n {
-            for j in 0..=n {
-                let d = distance_m[i * (n + 1) + j];
+            for j in 0..width {
+                let d = distance_m[i * width + j];
                 let field = format!("distance_m[{i}][{j}]");
                 non_negative(&field, d, "m")?;
                 if j == i && d != 0.0 {
                     return Err(invalid(field, format!("a UAV is 0 m from itself, got {d}")));
                 }
-                if j < n && d != distance_m[j * (n + 1) + i] {
+                if j < n && d != distance_m[j * width + i] {
                     return Err(invalid(
                         field,
                         format!(
                             "is {d} m but distance_m[{j}][{i}] is {} m: distances are symmetric",
-                            distance_m[j * (n + 1) + i]
+                            distance_m[j * width + i]
                         ),
                     ));
                 }
@@ -420,7 +520,7 @@ impl Problem {
             .collect();
         if let Some(k) = tx_j_per_bit.iter().position(|c| !c.is_finite()) {
             return Err(invalid(
-                format!("distance_m[{}][{}]", k / (n + 1), k % (n + 1)),
+                format!("distance_m[{}][{}]", k / width, k % width),
                 format!(
                     "eps_rf * d^beta overflows at {:e} m: give distances of a real mission area",
                     distance_m[k]
@@ -429,6 +529,7 @@ impl Problem {
         }
         self.distance_m = distance_m;
         self.tx_j_per_bit = tx_j_per_bit;
+        self.reduce();
         Ok(self)
     }
 
@@ -468,9 +569,26 @@ impl Problem {
             .sum()
     }
 
-    /// Base-station position, m.
-    pub fn base(&self) -> [f64; 2] {
-        self.base
+    /// Base-station positions, m, indexed as in [`Node::Base`] (at least one).
+    pub fn bases(&self) -> &[[f64; 2]] {
+        &self.bases
+    }
+
+    /// Number of base stations K (at least 1).
+    pub fn n_bases(&self) -> usize {
+        self.bases.len()
+    }
+
+    /// Whether the bases were given as a list (a snapshot's `bases`, links written
+    /// `{"base": k}`) rather than as one `base` (links written `"base"`).
+    pub fn lists_bases(&self) -> bool {
+        self.listed_bases
+    }
+
+    /// The base with the cheapest transmit cost eps_t + eps_rf d_ik^beta from UAV `i` (lowest
+    /// index on ties): where an optimal plan may send every base link of UAV `i`.
+    pub fn nearest_base(&self, i: usize) -> usize {
+        self.nearest[i]
     }
 
     /// The data types, indexed by 0-based type number.
@@ -493,27 +611,50 @@ impl Problem {
         self.target.as_ref()
     }
 
-    fn column(&self, to: Node) -> usize {
-        match to {
-            Node::Uav(j) => j,
-            Node::Base => self.n(),
-        }
+    /// Index into the n x (n+K) matrices; a node out of range is a caller's bug (the checker
+    /// reports such links before asking for their cost).
+    fn index(&self, from: usize, to: Node) -> usize {
+        let (n, k) = (self.n(), self.n_bases());
+        let column = match to {
+            Node::Uav(j) => {
+                assert!(j < n, "UAV {j} does not exist (the fleet has {n})");
+                j
+            }
+            Node::Base(b) => {
+                assert!(b < k, "base {b} does not exist (there are {k})");
+                n + b
+            }
+        };
+        assert!(from < n, "UAV {from} does not exist (the fleet has {n})");
+        from * (n + k) + column
     }
 
-    /// Distance d_ij from UAV `from` to node `to`, m.
+    /// Distance d_ij from UAV `from` to node `to` (a UAV or any base), m.
     pub fn distance_m(&self, from: usize, to: Node) -> f64 {
-        self.distance_m[from * (self.n() + 1) + self.column(to)]
+        self.distance_m[self.index(from, to)]
     }
 
-    /// Transmitting energy per bit from UAV `from` to node `to`, eps_t + eps_rf d^beta (J/bit).
+    /// Transmitting energy per bit from UAV `from` to node `to` (a UAV or any base),
+    /// eps_t + eps_rf d^beta (J/bit).
     pub fn tx_j_per_bit(&self, from: usize, to: Node) -> f64 {
-        self.tx_j_per_bit[from * (self.n() + 1) + self.column(to)]
+        self.tx_j_per_bit[self.index(from, to)]
     }
 
-    /// Row of per-bit transmit costs of UAV `from`: entries 0..n are UAVs, entry n the base (J/bit).
+    /// Row of per-bit transmit costs of UAV `from` as the backends see it: entries 0..n are
+    /// UAVs, entry n the cost to its [`Problem::nearest_base`] (J/bit).
     pub fn tx_row(&self, from: usize) -> &[f64] {
         let w = self.n() + 1;
-        &self.tx_j_per_bit[from * w..(from + 1) * w]
+        &self.tx_reduced[from * w..(from + 1) * w]
+    }
+
+    /// The node column `c` of [`Problem::tx_row`] stands for when UAV `from` sends on it: UAV
+    /// `c` for c < n, the sender's nearest base for c = n.
+    pub fn node_of_column(&self, from: usize, c: usize) -> Node {
+        if c == self.n() {
+            Node::Base(self.nearest_base(from))
+        } else {
+            Node::Uav(c)
+        }
     }
 
     /// Whether UAV `i` may sense data type `z`: fixed assignment, or eligibility in sensor choice.

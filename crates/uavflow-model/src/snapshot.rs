@@ -54,8 +54,12 @@ pub struct SensorChoiceSpec {
 pub struct Snapshot {
     /// The fleet.
     pub uavs: Vec<UavSpec>,
-    /// Base-station position (x, y), m.
-    pub base: [f64; 2],
+    /// Base-station position (x, y), m (exclusive with `bases`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<[f64; 2]>,
+    /// Several base stations (x, y), m, indexed from 0 (exclusive with `base`; at least one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bases: Option<Vec<[f64; 2]>>,
     /// Data types.
     pub data_types: Vec<DataTypeSpec>,
     /// Fixed sensing assignment: `sensors[i]` lists the types UAV i senses.
@@ -193,6 +197,7 @@ impl Snapshot {
         let Snapshot {
             uavs,
             base,
+            bases,
             data_types,
             sensors,
             sensor_choice,
@@ -203,6 +208,31 @@ impl Snapshot {
         let invalid = |field: &str, problem: &str| SnapshotError::Invalid {
             field: field.into(),
             problem: problem.into(),
+        };
+        let (bases, listed) = match (base, bases) {
+            (Some(b), None) => (vec![b], false),
+            (None, Some(list)) => (list, true),
+            (Some(_), Some(_)) => {
+                return Err(invalid(
+                    "bases",
+                    "both `base` and `bases` are given: keep exactly one (`base` for one \
+                     station, `bases` for a list)",
+                ))
+            }
+            (None, None) => {
+                return Err(invalid(
+                    "base",
+                    "neither `base` nor `bases` is given: add exactly one, such as \
+                     \"base\": [0.0, 0.0]",
+                ))
+            }
+        };
+        let problem_of = |uavs, data_types, sensing, radio| {
+            if listed {
+                Problem::new_with_bases(uavs, bases.clone(), data_types, sensing, radio)
+            } else {
+                Problem::new(uavs, bases[0], data_types, sensing, radio)
+            }
         };
         if motion.is_some() && target.is_none() {
             return Err(invalid(
@@ -253,7 +283,7 @@ impl Snapshot {
                 min_info: target.min_info,
                 eligible: vec![false; n],
             });
-            let problem = Problem::new(uavs, base, data_types, placeholder, radio)?;
+            let problem = problem_of(uavs, data_types, placeholder, radio)?;
             return match limits {
                 None => Ok(Interval::Fixed(problem.with_target(target)?)),
                 Some(limits) => Ok(Interval::Moving(MotionProblem::new(
@@ -281,7 +311,7 @@ impl Snapshot {
                 ))
             }
         };
-        Problem::new(uavs, base, data_types, sensing, radio).map(Interval::Fixed)
+        problem_of(uavs, data_types, sensing, radio).map(Interval::Fixed)
     }
 
     /// The snapshot that describes `problem` (inverse of [`Snapshot::into_problem`]): a problem
@@ -312,7 +342,8 @@ impl Snapshot {
                     energy_weight: Some(u.energy_weight).filter(|&w| w != 1.0),
                 })
                 .collect(),
-            base: problem.base(),
+            base: Some(problem.bases()[0]).filter(|_| !problem.lists_bases()),
+            bases: Some(problem.bases().to_vec()).filter(|_| problem.lists_bases()),
             data_types: problem
                 .data_types()
                 .iter()
@@ -382,7 +413,7 @@ mod tests {
         assert_eq!(p.uavs()[0].battery_j, Some(10.0));
         assert_eq!(p.uavs()[1].battery_j, None);
         // d(UAV 2, base) = sqrt(100^2 + 100^2) = 141.42 m.
-        assert!((p.distance_m(2, crate::Node::Base) - 20000f64.sqrt()).abs() < 1e-12);
+        assert!((p.distance_m(2, crate::Node::Base(0)) - 20000f64.sqrt()).abs() < 1e-12);
         let again = serde_json::to_string(&Snapshot::from_problem(&p)).unwrap();
         assert_eq!(Snapshot::parse_problem(&again).unwrap(), p);
     }

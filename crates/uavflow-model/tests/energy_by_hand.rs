@@ -67,7 +67,7 @@ fn single_uav_sending_directly() {
     let p = problem(&[[0.0, 100.0]], vec![vec![0]], 1, 7000.0);
     let plan = Plan {
         sensors: vec![vec![0]],
-        links: vec![link(0, Node::Base, 0, 5.0)],
+        links: vec![link(0, Node::Base(0), 0, 5.0)],
         aggregators: vec![vec![]],
     };
     let e = evaluate(&p, &plan);
@@ -92,7 +92,10 @@ fn relay_forwards_without_processing() {
     );
     let plan = Plan {
         sensors: vec![vec![0], vec![]],
-        links: vec![link(0, Node::Uav(1), 0, 5.0), link(1, Node::Base, 0, 5.0)],
+        links: vec![
+            link(0, Node::Uav(1), 0, 5.0),
+            link(1, Node::Base(0), 0, 5.0),
+        ],
         aggregators: vec![vec![], vec![]],
     };
     let e = evaluate(&p, &plan);
@@ -122,7 +125,7 @@ fn two_children(bw: f64) -> (Problem, Plan) {
         links: vec![
             link(0, Node::Uav(2), 0, 5.0),
             link(1, Node::Uav(2), 0, 5.0),
-            link(2, Node::Base, 0, 7.0),
+            link(2, Node::Base(0), 0, 7.0),
         ],
         aggregators: vec![vec![], vec![], vec![0]],
     };
@@ -175,9 +178,9 @@ fn paper_example() -> (Problem, Plan) {
             // lambda_351 = 0.7 * (5 + 5) = 7; lambda_352 = 0.7 * (5 + 5 + 5) = 10.5
             link(2, Node::Uav(4), 0, 7.0),
             link(2, Node::Uav(4), 1, 10.5),
-            link(4, Node::Base, 0, 7.0),
-            link(4, Node::Base, 1, 10.5),
-            link(4, Node::Base, 2, 5.0),
+            link(4, Node::Base(0), 0, 7.0),
+            link(4, Node::Base(0), 1, 10.5),
+            link(4, Node::Base(0), 2, 5.0),
         ],
         aggregators: vec![vec![], vec![], vec![0, 1], vec![], vec![]],
     };
@@ -267,7 +270,7 @@ fn cycle_example() -> (Problem, Plan) {
         links: vec![
             link(0, Node::Uav(1), 0, x),
             link(1, Node::Uav(0), 0, x),
-            link(2, Node::Base, 0, 5.0),
+            link(2, Node::Base(0), 0, 5.0),
         ],
         aggregators: vec![vec![0], vec![0], vec![]],
     };
@@ -324,7 +327,10 @@ fn weighted_objective_of_two_direct_senders() {
     );
     let plan = Plan {
         sensors: vec![vec![0], vec![0]],
-        links: vec![link(0, Node::Base, 0, 5.0), link(1, Node::Base, 0, 5.0)],
+        links: vec![
+            link(0, Node::Base(0), 0, 5.0),
+            link(1, Node::Base(0), 0, 5.0),
+        ],
         aggregators: vec![vec![], vec![]],
     };
     let plain = evaluate(&p, &plan);
@@ -334,7 +340,7 @@ fn weighted_objective_of_two_direct_senders() {
     uavs[1].energy_weight = 0.5;
     p = Problem::new(
         uavs,
-        p.base(),
+        p.bases()[0],
         p.data_types().to_vec(),
         p.sensing().clone(),
         *p.radio(),

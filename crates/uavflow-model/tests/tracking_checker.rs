@@ -247,7 +247,7 @@ fn given_distances_replace_the_positions_distances() {
     // The base 10 m away instead of 100 m: 5120 bit * (50e-9 + 45e-9 + 0.1e-9 * 10^2) J/bit
     // = 5120 * 105e-9 = 5.376e-4 J.
     let p = one_uav().with_distances(vec![0.0, 10.0]).unwrap();
-    assert_eq!(p.distance_m(0, uavflow_model::Node::Base), 10.0);
+    assert_eq!(p.distance_m(0, uavflow_model::Node::Base(0)), 10.0);
     let e = evaluate(&p, &direct_plan(&p, vec![vec![0]]));
     assert!((e.energy_j - 5.376e-4).abs() < 1e-16, "{}", e.energy_j);
 }

@@ -3,7 +3,8 @@
 //! A hop i -> j costs eps_t + eps_rf d_ij^beta per bit sent, plus eps_r per bit received when j
 //! is a UAV; the cheapest path of every UAV to the base is found by Dijkstra's algorithm from
 //! the base over the complete graph (O(n^2)), UAVs without energy left carrying no one else's
-//! data. Ties go to the lower index, the base first.
+//! data. Ties go to the lower index, the base first. With several bases a UAV's hop into "the
+//! base" goes to its nearest one ([`Problem::nearest_base`]), the cheapest base hop.
 
 use uavflow_model::{Node, Plan, Problem};
 
@@ -17,7 +18,7 @@ pub struct Mte;
 fn hop_j_per_bit(problem: &Problem, i: usize, to: Node) -> f64 {
     let receive = match to {
         Node::Uav(_) => problem.radio().receive_j_per_bit,
-        Node::Base => 0.0,
+        Node::Base(_) => 0.0,
     };
     problem.tx_j_per_bit(i, to) + receive
 }
@@ -26,9 +27,11 @@ fn hop_j_per_bit(problem: &Problem, i: usize, to: Node) -> f64 {
 pub fn cheapest_next_hops(problem: &Problem) -> Vec<Node> {
     let n = problem.n();
     let mut cost: Vec<f64> = (0..n)
-        .map(|i| hop_j_per_bit(problem, i, Node::Base))
+        .map(|i| hop_j_per_bit(problem, i, Node::Base(problem.nearest_base(i))))
         .collect();
-    let mut next = vec![Node::Base; n];
+    let mut next: Vec<Node> = (0..n)
+        .map(|i| Node::Base(problem.nearest_base(i)))
+        .collect();
     let mut done = vec![false; n];
     for _ in 0..n {
         let Some(j) = (0..n)

@@ -7,7 +7,8 @@
 //! again when a node dies). In round r the leader is the chain's UAV at position r mod (chain
 //! length); every UAV before it sends to its successor, every UAV after it to its predecessor,
 //! and the leader to the base. UAVs without energy left are not in the chain (their own data,
-//! if any, goes straight to the base).
+//! if any, goes straight to the base). With several bases "the base" of a UAV is its nearest
+//! one ([`Problem::nearest_base`]).
 
 use uavflow_model::{Node, Plan, Problem};
 
@@ -22,10 +23,8 @@ pub struct Pegasis;
 pub fn chain(problem: &Problem) -> Vec<usize> {
     let mut rest: Vec<usize> = (0..problem.n()).filter(|&i| alive(problem, i)).collect();
     let Some(first) = rest.iter().copied().max_by(|&a, &b| {
-        problem
-            .distance_m(a, Node::Base)
-            .total_cmp(&problem.distance_m(b, Node::Base))
-            .then(b.cmp(&a))
+        let base = |i: usize| problem.distance_m(i, Node::Base(problem.nearest_base(i)));
+        base(a).total_cmp(&base(b)).then(b.cmp(&a))
     }) else {
         return Vec::new();
     };
@@ -47,7 +46,9 @@ pub fn chain(problem: &Problem) -> Vec<usize> {
 /// Every UAV's next hop in round `round`.
 pub fn next_hops(problem: &Problem, round: usize) -> Vec<Node> {
     let chain = chain(problem);
-    let mut next = vec![Node::Base; problem.n()];
+    let mut next: Vec<Node> = (0..problem.n())
+        .map(|i| Node::Base(problem.nearest_base(i)))
+        .collect();
     if chain.is_empty() {
         return next;
     }
@@ -56,7 +57,7 @@ pub fn next_hops(problem: &Problem, round: usize) -> Vec<Node> {
         next[i] = match k.cmp(&leader) {
             std::cmp::Ordering::Less => Node::Uav(chain[k + 1]),
             std::cmp::Ordering::Greater => Node::Uav(chain[k - 1]),
-            std::cmp::Ordering::Equal => Node::Base,
+            std::cmp::Ordering::Equal => Node::Base(problem.nearest_base(i)),
         };
     }
     next

@@ -38,7 +38,7 @@ pub fn plan_along(problem: &Problem, next: &[Node]) -> Plan {
             let (mut at, mut hops) = (i, 0);
             loop {
                 match next[at] {
-                    Node::Base => break true,
+                    Node::Base(_) => break true,
                     Node::Uav(j) if hops < n && j != at => {
                         at = j;
                         hops += 1;
@@ -49,14 +49,14 @@ pub fn plan_along(problem: &Problem, next: &[Node]) -> Plan {
         };
         for &z in types {
             if !reaches {
-                routing.set(i, z, Some(Node::Base));
+                routing.set(i, z, Some(Node::Base(problem.nearest_base(i))));
                 continue;
             }
             let mut at = i;
             loop {
                 routing.set(at, z, Some(next[at]));
                 match next[at] {
-                    Node::Base => break,
+                    Node::Base(_) => break,
                     Node::Uav(j) => at = j,
                 }
             }
@@ -81,10 +81,11 @@ pub fn nearest(problem: &Problem, i: usize, heads: &[usize]) -> Option<usize> {
 pub fn clusters(problem: &Problem, heads: &[usize]) -> Vec<Node> {
     (0..problem.n())
         .map(|i| {
+            let base = Node::Base(problem.nearest_base(i));
             if heads.contains(&i) {
-                return Node::Base;
+                return base;
             }
-            nearest(problem, i, heads).map_or(Node::Base, Node::Uav)
+            nearest(problem, i, heads).map_or(base, Node::Uav)
         })
         .collect()
 }

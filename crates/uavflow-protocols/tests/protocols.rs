@@ -44,14 +44,14 @@ fn mte_relays_a_far_uav_through_a_near_one_when_the_hop_saves_energy() {
     // 2000^2 = 4.00045e-4 J/bit; via 1: (45e-9 + 1e-4 + 135e-9) + (45e-9 + 1e-4) =
     // 2.00225e-4 J/bit, cheaper. UAV 1 goes straight to the base.
     let p = line(&[2000.0, 1000.0], &[None; 2], 1e9);
-    assert_eq!(cheapest_next_hops(&p), vec![Node::Uav(1), Node::Base]);
+    assert_eq!(cheapest_next_hops(&p), vec![Node::Uav(1), Node::Base(0)]);
     // At 30 m and 20 m: direct from 0 costs 45e-9 + 1e-10 * 900 = 1.35e-7 J/bit; via 1:
     // (45e-9 + 1e-8 + 135e-9) + (45e-9 + 4e-8) = 2.75e-7 J/bit, dearer: both go direct.
     let p = line(&[30.0, 20.0], &[None; 2], 1e9);
-    assert_eq!(cheapest_next_hops(&p), vec![Node::Base, Node::Base]);
+    assert_eq!(cheapest_next_hops(&p), vec![Node::Base(0), Node::Base(0)]);
     // A UAV without energy left relays nothing: UAV 0 goes direct.
     let p = line(&[2000.0, 1000.0], &[None, Some(0.0)], 1e9);
-    assert_eq!(cheapest_next_hops(&p), vec![Node::Base, Node::Base]);
+    assert_eq!(cheapest_next_hops(&p), vec![Node::Base(0), Node::Base(0)]);
 }
 
 #[test]
@@ -66,13 +66,13 @@ fn pegasis_chains_from_the_farthest_uav_and_passes_data_to_the_leader() {
     assert!(r.fallback.is_none());
     assert_eq!(link_of(&r.plan, 1), Some(Node::Uav(2)));
     assert_eq!(link_of(&r.plan, 0), Some(Node::Uav(2)));
-    assert_eq!(link_of(&r.plan, 2), Some(Node::Base));
+    assert_eq!(link_of(&r.plan, 2), Some(Node::Base(0)));
     assert_eq!(r.plan.aggregators, vec![vec![], vec![], vec![0]]);
     // Round 3 wraps around to the chain's first UAV, 1: 0 -> 2 -> 1 -> base.
     let r = ruled.plan(3, &p);
     assert_eq!(link_of(&r.plan, 0), Some(Node::Uav(2)));
     assert_eq!(link_of(&r.plan, 2), Some(Node::Uav(1)));
-    assert_eq!(link_of(&r.plan, 1), Some(Node::Base));
+    assert_eq!(link_of(&r.plan, 1), Some(Node::Base(0)));
 }
 
 #[test]
@@ -145,7 +145,7 @@ fn a_uav_without_energy_left_neither_senses_nor_relays() {
     let r = ruled.plan(0, &p);
     assert!(r.fallback.is_none(), "{:?}", r.fallback);
     assert_eq!(r.plan.sensors, vec![vec![0], vec![]]);
-    assert_eq!(link_of(&r.plan, 0), Some(Node::Base));
+    assert_eq!(link_of(&r.plan, 0), Some(Node::Base(0)));
     assert_eq!(link_of(&r.plan, 1), None);
 }
 

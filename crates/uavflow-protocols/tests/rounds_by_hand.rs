@@ -86,7 +86,7 @@ fn direct_every_uav_sends_its_own_stream_to_the_base() {
     let plan = round(Strategy::Direct, 0, None, 0);
     assert_round(
         &plan,
-        [Node::Base; 4],
+        [Node::Base(0); 4],
         [5120.0; 4],
         &[],
         [0.1284864, 0.5124864, 1.1524864, 2.0484864],
@@ -111,7 +111,7 @@ fn mte_chains_every_uav_through_its_inner_neighbour() {
     let plan = round(Strategy::Mte, 0, None, 0);
     assert_round(
         &plan,
-        [Node::Base, Node::Uav(0), Node::Uav(1), Node::Uav(2)],
+        [Node::Base(0), Node::Uav(0), Node::Uav(1), Node::Uav(2)],
         [9605.12, 8601.6, 7168.0, 5120.0],
         &[0, 1, 2],
         [0.2421146624, 0.216773632, 0.18057216, 0.1284864],
@@ -131,7 +131,7 @@ fn leach_heads_are_the_uavs_whose_draw_is_below_the_threshold() {
     let plan = round(Strategy::Leach, 10, Some(0.25), 0);
     assert_round(
         &plan,
-        [Node::Base, Node::Uav(0), Node::Uav(3), Node::Base],
+        [Node::Base(0), Node::Uav(0), Node::Uav(3), Node::Base(0)],
         [7168.0, 5120.0, 5120.0, 7168.0],
         &[0, 3],
         [0.18057216, 0.1284864, 0.1284864, 2.86857216],
@@ -154,7 +154,7 @@ fn leach_c_heads_with_the_least_transmit_energy_among_the_uavs_at_the_average_en
     let plan = round(Strategy::LeachC, 0, Some(0.25), 0);
     assert_round(
         &plan,
-        [Node::Uav(1), Node::Base, Node::Uav(1), Node::Uav(1)],
+        [Node::Uav(1), Node::Base(0), Node::Uav(1), Node::Uav(1)],
         [5120.0, 14336.0, 5120.0, 5120.0],
         &[1],
         [0.1284864, 1.43677952, 0.1284864, 0.5124864],
@@ -175,7 +175,7 @@ fn pegasis_passes_data_along_the_greedy_chain_to_the_rounds_leader() {
     let plan = round(Strategy::Pegasis, 0, None, 1);
     assert_round(
         &plan,
-        [Node::Uav(1), Node::Uav(2), Node::Base, Node::Uav(2)],
+        [Node::Uav(1), Node::Uav(2), Node::Base(0), Node::Uav(2)],
         [5120.0, 7168.0, 12185.6, 5120.0],
         &[1, 2],
         [0.1284864, 0.18057216, 2.744397312, 0.1284864],

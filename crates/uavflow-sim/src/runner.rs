@@ -21,7 +21,7 @@ use std::sync::Arc;
 use uavflow_mission::{Mission, Step};
 use uavflow_model::{
     baseline_plan, evaluate, evaluate_decision, Decision, Evaluation, Interval, Link, Motion,
-    MotionProblem, Node, Plan, Problem, Uav, Violation,
+    MotionProblem, Plan, Problem, Uav, Violation,
 };
 use uavflow_solvers::{solve_interval, IntervalSolution, SolveOptions, Solver, Status};
 
@@ -29,7 +29,7 @@ use crate::record::{Depletion, Lifetime, Until};
 
 use crate::error::SimError;
 use crate::observer::Observer;
-use crate::record::{IntervalRecord, LinkTarget, RunInfo, StopReason, Summary, TraceRow};
+use crate::record::{IntervalRecord, RunInfo, StopReason, Summary, TraceRow};
 use crate::trace::first_difference;
 
 /// Settings of a run.
@@ -89,10 +89,7 @@ fn recorded_decision(row: &TraceRow) -> Decision {
             .iter()
             .map(|l| Link {
                 from: l.from,
-                to: match l.to {
-                    LinkTarget::Uav(j) => Node::Uav(j),
-                    LinkTarget::Base => Node::Base,
-                },
+                to: l.to.node(),
                 data_type: l.data_type,
                 packets: l.packets,
             })
@@ -211,14 +208,14 @@ fn without_batteries(interval: &Interval) -> Option<Interval> {
             ..*u
         })
         .collect();
-    let relaxed = Problem::new(
-        unlimited,
-        start.base(),
-        start.data_types().to_vec(),
-        start.sensing().clone(),
-        *start.radio(),
-    )
-    .ok()?;
+    let relaxed = start
+        .rebuilt(
+            unlimited,
+            start.data_types().to_vec(),
+            start.sensing().clone(),
+            *start.radio(),
+        )
+        .ok()?;
     Some(match interval {
         Interval::Fixed(_) => Interval::Fixed(relaxed),
         Interval::Moving(m) => {

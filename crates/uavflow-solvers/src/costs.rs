@@ -4,16 +4,14 @@
 
 use uavflow_model::{Node, PacketEnergy, Problem, UavEnergy, REL_TOL};
 
-/// Parent code of a UAV without an outgoing link (codes `0..n` are UAVs, `n` is the base).
+/// Parent code of a UAV without an outgoing link (codes `0..n` are UAVs, `n` is the sender's
+/// nearest base).
 pub(crate) const NO_LINK: u8 = u8::MAX;
 
-/// The node a parent code stands for (`None`: no link).
-pub(crate) fn code_to_node(code: u8, n: usize) -> Option<Node> {
-    match usize::from(code) {
-        _ if code == NO_LINK => None,
-        c if c == n => Some(Node::Base),
-        c => Some(Node::Uav(c)),
-    }
+/// The node parent code `code` of UAV `i` stands for (`None`: no link): code `n` is the
+/// sender's nearest base, where some optimal plan sends every base link (see [`Problem`]).
+pub(crate) fn code_to_node(problem: &Problem, i: usize, code: u8) -> Option<Node> {
+    (code != NO_LINK).then(|| problem.node_of_column(i, usize::from(code)))
 }
 
 /// Half of the checker's slack above `limit` (`REL_TOL * max(1, |limit|)`): the searches accept

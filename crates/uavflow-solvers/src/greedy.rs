@@ -34,16 +34,18 @@ pub(crate) fn greedy_plan(problem: &Problem) -> Option<Plan> {
     let mut placed = Vec::with_capacity(n);
     for z in 0..m {
         let mut order: Vec<usize> = (0..n).filter(|&i| sensors[i].contains(&z)).collect();
+        // Each sensor's own nearest base stands in for "the base" (see [`Problem`]).
+        let to_base = |i: usize| Node::Base(problem.nearest_base(i));
         order.sort_by(|&a, &b| {
             let (da, db) = (
-                problem.distance_m(a, Node::Base),
-                problem.distance_m(b, Node::Base),
+                problem.distance_m(a, to_base(a)),
+                problem.distance_m(b, to_base(b)),
             );
             da.total_cmp(&db).then(a.cmp(&b))
         });
         placed.clear();
         for &i in &order {
-            let mut best = (problem.tx_j_per_bit(i, Node::Base), Node::Base);
+            let mut best = (problem.tx_j_per_bit(i, to_base(i)), to_base(i));
             for &j in &placed {
                 let c = problem.tx_j_per_bit(i, Node::Uav(j));
                 if c < best.0 {

@@ -115,7 +115,11 @@ impl SolutionReport {
                         from: l.from,
                         to: match l.to {
                             Node::Uav(j) => serde_json::Value::from(j),
-                            Node::Base => serde_json::Value::from("base"),
+                            // The file's spelling: "base", or {"base": k} with `bases`.
+                            Node::Base(k) if problem.lists_bases() => {
+                                serde_json::json!({ "base": k })
+                            }
+                            Node::Base(_) => serde_json::Value::from("base"),
                         },
                         data_type: l.data_type,
                         packets: l.packets,

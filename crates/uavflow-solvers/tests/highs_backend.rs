@@ -37,7 +37,7 @@ fn delivering_optimum_of_the_cycle_example() {
         let r = s.plan().unwrap().plan().routing(3, 1);
         assert_eq!(r.get(1, 0), Some(Node::Uav(0)));
         assert_eq!(r.get(0, 0), Some(Node::Uav(2)));
-        assert_eq!(r.get(2, 0), Some(Node::Base));
+        assert_eq!(r.get(2, 0), Some(Node::Base(0)));
     }
 }
 

@@ -130,6 +130,30 @@ pub fn arb_shared_problem(size: Size) -> impl Strategy<Value = Problem> {
     })
 }
 
+/// The problems of `inner` with 2 or 3 base stations (a `bases` list) instead of their one:
+/// the first base stays where it was (the origin of [`arb_problem`]), the others are drawn
+/// within 400 m of it, so UAVs differ in which base is nearest.
+pub fn arb_bases<S: Strategy<Value = Problem>>(inner: S) -> impl Strategy<Value = Problem> {
+    (
+        inner,
+        prop::collection::vec(((-400.0..400.0f64), (-400.0..400.0f64)), 1..=2),
+    )
+        .prop_map(|(p, extra)| with_bases(&p, &extra))
+}
+
+/// `problem` with its bases given as a `bases` list: its own base or bases, then `extra` (m),
+/// everything else unchanged.
+pub fn with_bases(problem: &Problem, extra: &[(f64, f64)]) -> Problem {
+    let mut snapshot = Snapshot::from_problem(problem);
+    let mut bases = problem.bases().to_vec();
+    bases.extend(extra.iter().map(|&(x, y)| [x, y]));
+    snapshot.base = None;
+    snapshot.bases = Some(bases);
+    snapshot
+        .into_problem()
+        .expect("a valid problem with more finite bases is valid")
+}
+
 /// The problems of `inner` with random energy weights w_i: each UAV's weight is 1 with
 /// probability 0.3, otherwise drawn from [0.2, 5] (so weights below and above 1 both occur).
 pub fn arb_weighted<S: Strategy<Value = Problem>>(inner: S) -> impl Strategy<Value = Problem> {
@@ -157,11 +181,11 @@ pub fn with_weights(problem: &Problem, weights: &[f64]) -> Problem {
 
 /// Interprets `choices` (any length, reused cyclically) as a sensor set and a delivering
 /// routing of `problem`: per type, a random order of the UAVs in which each UAV may link only to
-/// the base or to a UAV earlier in the order (so no cycles), then, from the last UAV to the
+/// a base (drawn too when there are several) or to a UAV earlier in the order (so no cycles), then, from the last UAV to the
 /// first, holders without a link send to the base and UAVs holding nothing drop their link.
 /// Every delivering forest has such an order, so every one can be drawn.
 pub fn routing_from_choices(problem: &Problem, choices: &[u32]) -> (Vec<Vec<usize>>, Routing) {
-    let (n, m) = (problem.n(), problem.m());
+    let (n, m, nb) = (problem.n(), problem.m(), problem.n_bases());
     let mut next = choices.iter().cycle();
     let mut draw = move || *next.next().unwrap_or(&0) as usize;
     let sensors: Vec<Vec<usize>> = match problem.sensing() {
@@ -188,7 +212,7 @@ pub fn routing_from_choices(problem: &Problem, choices: &[u32]) -> (Vec<Vec<usiz
             // None, the base, or one of the `pos` UAVs earlier in the order.
             parent[i] = match draw() % (pos + 2) {
                 0 => None,
-                1 => Some(Node::Base),
+                1 => Some(Node::Base(if nb > 1 { draw() % nb } else { 0 })),
                 e => Some(Node::Uav(order[e - 2])),
             };
         }
@@ -198,7 +222,7 @@ pub fn routing_from_choices(problem: &Problem, choices: &[u32]) -> (Vec<Vec<usiz
             if !holds {
                 parent[i] = None;
             } else if parent[i].is_none() {
-                parent[i] = Some(Node::Base);
+                parent[i] = Some(Node::Base(if nb > 1 { draw() % nb } else { 0 }));
             }
             if let Some(Node::Uav(j)) = parent[i] {
                 children[j] += 1;

@@ -65,8 +65,14 @@ pub enum ProcessNoise {
 pub struct TrackingConfig {
     /// Start positions of the UAVs, m \[(0, 100), (100, 0), (100, 100)\].
     pub uavs_m: Vec<[f64; 2]>,
-    /// Base-station position, m \[(0, 0)\].
+    /// Base-station position, m \[(0, 0)\]; ignored when `bases_m` is given, which must then
+    /// leave it at its default.
     pub base_m: [f64; 2],
+    /// The base stations as a list, m (exclusive with `base_m`): the snapshots of the run then
+    /// write `bases`. A tracking interval decides the UAVs' motion, which the motion search
+    /// solves for one base, so the list holds exactly one station.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bases_m: Option<Vec<[f64; 2]>>,
     /// Initial energy e_i(0) of every UAV, J \[10\]; absent: no battery limit.
     pub battery_j: Option<f64>,
     /// Number of decision intervals flown at most \[60\]; the run stops earlier when an interval
@@ -116,6 +122,7 @@ impl Default for TrackingConfig {
         TrackingConfig {
             uavs_m: vec![[0.0, 100.0], [100.0, 0.0], [100.0, 100.0]],
             base_m: [0.0, 0.0],
+            bases_m: None,
             battery_j: Some(10.0),
             intervals: 60,
             strategy: Strategy::Optimal,
@@ -174,6 +181,16 @@ fn paper_radio_with<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Radio, D::
     })
 }
 
+impl TrackingConfig {
+    /// The mission's base station, m: the one entry of `bases_m`, or `base_m`.
+    pub fn base_position(&self) -> [f64; 2] {
+        self.bases_m
+            .as_ref()
+            .and_then(|b| b.first().copied())
+            .unwrap_or(self.base_m)
+    }
+}
+
 fn invalid(field: &str, problem: impl Into<String>) -> TrackingError {
     TrackingError::Config {
         field: field.to_string(),
@@ -209,6 +226,27 @@ impl TrackingConfig {
                     &format!("uavs_m[{i}]"),
                     "must be finite numbers, m",
                 ));
+            }
+        }
+        if let Some(bases) = &self.bases_m {
+            if self.base_m != TrackingConfig::default().base_m {
+                return Err(invalid(
+                    "bases_m",
+                    "both `base_m` and `bases_m` are given: keep exactly one",
+                ));
+            }
+            if bases.len() != 1 {
+                return Err(invalid(
+                    "bases_m",
+                    format!(
+                        "lists {} base stations: a tracking interval decides the UAVs' motion, \
+                         which is solved for exactly one base; give one station",
+                        bases.len()
+                    ),
+                ));
+            }
+            if !bases[0].iter().all(|c| c.is_finite()) {
+                return Err(invalid("bases_m[0]", "must be finite numbers, m"));
             }
         }
         if self.intervals == 0 {

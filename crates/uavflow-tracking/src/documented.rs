@@ -42,8 +42,9 @@ impl TrackingConfig {
             r#"[tracking]
 # Start positions of the UAVs (x, y), m [(0, 100), (100, 0), (100, 100)].
 uavs_m = [{uavs}]
-# Base-station position, m [(0, 0)].
-base_m = {base}
+# Base-station position, m [(0, 0)]; or bases_m = [[x, y]] (one station, exactly one of the
+# two fields): the snapshots then list `bases`.
+{base}
 # Initial energy e_i(0) of every UAV, J [10]; absent: no battery limit.
 {battery}
 # Decision intervals flown at most [60]; the run stops earlier when an interval cannot be flown.
@@ -87,7 +88,13 @@ gamma = {gamma}
 sensing_rate_packets = {rate}
 
 {radio}"#,
-            base = list(&c.base_m),
+            base = match &c.bases_m {
+                None => format!("base_m = {}", list(&c.base_m)),
+                Some(b) => format!(
+                    "bases_m = [{}]",
+                    b.iter().map(|p| list(p)).collect::<Vec<_>>().join(", ")
+                ),
+            },
             intervals = c.intervals,
             strategy = c.strategy.name(),
             head_probability = match c.head_probability {

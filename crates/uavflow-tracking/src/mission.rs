@@ -87,7 +87,7 @@ impl Tracker {
         };
         let truth = TargetTruth::new(State::from(config.target_start), noise)?;
         let history = History::new(
-            config.base_m,
+            config.base_position(),
             config.uavs_m.clone(),
             vec![config.battery_j; config.uavs_m.len()],
             h,
@@ -179,16 +179,17 @@ impl Tracker {
                 }
             })
             .collect();
-        let start = Problem::new(
-            uavs,
-            c.base_m,
-            vec![uavflow_model::DataType {
-                gamma: c.gamma,
-                sensing_rate: c.sensing_rate_packets,
-            }],
-            Sensing::Choice(target.sensor_choice(&self.positions)),
-            c.radio,
-        )?
+        let data_types = vec![uavflow_model::DataType {
+            gamma: c.gamma,
+            sensing_rate: c.sensing_rate_packets,
+        }];
+        let sensing = Sensing::Choice(target.sensor_choice(&self.positions));
+        let start = match &c.bases_m {
+            Some(bases) => {
+                Problem::new_with_bases(uavs, bases.clone(), data_types, sensing, c.radio)?
+            }
+            None => Problem::new(uavs, c.base_m, data_types, sensing, c.radio)?,
+        }
         .with_target(target)?;
         Ok(MotionProblem::new(start, target, self.limits())?)
     }

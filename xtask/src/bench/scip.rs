@@ -270,7 +270,7 @@ fn motion_json(problem: &MotionProblem) -> Value {
         .map(|t| {
             let to = match t.to {
                 Node::Uav(j) => j as i64,
-                Node::Base => -1,
+                Node::Base(_) => -1,
             };
             json!([t.flow.0, t.from, to, t.weight, t.objective_weight])
         })
@@ -292,7 +292,7 @@ fn motion_json(problem: &MotionProblem) -> Value {
         "safety_m": limits.safety_m,
         "comm_range_m": limits.comm_range_m,
         "starts": start.uavs().iter().map(|u| u.position).collect::<Vec<_>>(),
-        "base": start.base(),
+        "base": start.bases()[0],
         "target": problem.target().position,
         "sensing_range_m": problem.target().sensing_range_m,
     })

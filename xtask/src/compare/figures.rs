@@ -7,7 +7,6 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use uavflow_sim::figures::{lines_svg, Axes, Corner, Series};
-use uavflow_sim::record::LinkTarget;
 
 use super::Flown;
 
@@ -35,7 +34,7 @@ fn curves(f: &Flown) -> Curves {
         bits += r
             .links
             .iter()
-            .filter(|l| l.to == LinkTarget::Base)
+            .filter(|l| l.to.is_base())
             .map(|l| l.packets * f.packet_bits)
             .sum::<f64>();
         c.time_s.push((r.interval + 1) as f64 * f.interval_s);

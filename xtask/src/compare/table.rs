@@ -5,7 +5,6 @@
 
 use std::fmt::Write as _;
 
-use uavflow_sim::record::LinkTarget;
 use uavflow_sim::{Outcome, StopReason};
 
 use super::Flown;
@@ -62,7 +61,7 @@ pub fn delivered_before(outcome: &Outcome, packet_bits: f64, k: Option<usize>) -
         .iter()
         .filter(|r| k.is_none_or(|k| r.interval < k))
     {
-        for l in r.links.iter().filter(|l| l.to == LinkTarget::Base) {
+        for l in r.links.iter().filter(|l| l.to.is_base()) {
             if bits.len() <= l.data_type {
                 bits.resize(l.data_type + 1, 0.0);
             }

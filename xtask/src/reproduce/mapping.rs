@@ -31,7 +31,13 @@ struct Case {
     /// One channel shared by the fleet (`bandwidth_scope = "shared"`) instead of the paper's
     /// per-UAV (bw).
     shared: bool,
+    /// A second base station at [`SECOND_BASE_M`] beside the paper's (`bases_m`).
+    two_bases: bool,
 }
+
+/// The second base of the two-base runs, m: the corner where the first lanes start (the
+/// survey's launch point), the farthest part of the region from the paper's central base.
+const SECOND_BASE_M: [f64; 2] = [0.0, 0.0];
 
 impl Case {
     const fn new(uavs: usize, bandwidth_mbps: f64, zeta: f64, gamma: GammaRule) -> Case {
@@ -42,6 +48,7 @@ impl Case {
             gamma,
             types: TypeRule::PaperStipulated,
             shared: false,
+            two_bases: false,
         }
     }
 
@@ -58,7 +65,7 @@ impl Case {
             self.zeta,
             self.gamma.name(),
             if self.shared { ".shared" } else { "" }
-        )
+        ) + if self.two_bases { ".bases2" } else { "" }
     }
 
     /// The paper's statement for this case (section "Area Mapping").
@@ -66,6 +73,8 @@ impl Case {
         let b = self.bandwidth_mbps;
         let half = self.zeta == 0.5;
         match self.uavs {
+            10 if self.two_bases => "not in the paper: a second base",
+            10 => "not in the paper: the two-base run's reference",
             3 if half && b < 6.0 => "direct links only below 6 Mbit/s",
             3 if half && b == 6.0 => "saving about 20 %",
             3 if half && b == 10.0 => "saving about 35 %",
@@ -87,6 +96,9 @@ impl Case {
         config.radio.bandwidth_bps = self.bandwidth_mbps * 1e6;
         if self.shared {
             config.radio.bandwidth_scope = BandwidthScope::Shared;
+        }
+        if self.two_bases {
+            config.bases_m = Some(vec![config.base_m, SECOND_BASE_M]);
         }
         config
     }
@@ -145,6 +157,13 @@ fn cases() -> Vec<Case> {
             ..Case::new(3, b, 0.5, EqualsZeta)
         });
     }
+    // Beyond the paper: 10 UAVs at the paper's 10 Mbit/s, one base and two.
+    for two_bases in [false, true] {
+        cases.push(Case {
+            two_bases,
+            ..Case::new(10, 10.0, 0.5, EqualsZeta)
+        });
+    }
     cases
 }
 
@@ -197,7 +216,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         "best"
     );
     let mut csv = String::from(
-        "revision,solver,uavs,bandwidth_bps,bandwidth_scope,zeta,gamma_rule,gamma,data_types,intervals,stop,energy_j,baseline_j,normalised,best_interval_normalised,paper\n",
+        "revision,solver,uavs,bandwidth_bps,bandwidth_scope,zeta,gamma_rule,gamma,data_types,intervals,stop,energy_j,baseline_j,normalised,best_interval_normalised,paper,bases\n",
     );
     for f in &flown {
         let case = &f.case;
@@ -248,7 +267,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         );
         let _ = writeln!(
             csv,
-            "{rev},{backend},{},{},{},{},{},{gamma},{},{},\"{}\",{},{},{},{},{}",
+            "{rev},{backend},{},{},{},{},{},{gamma},{},{},\"{}\",{},{},{},{},{},{}",
             case.uavs,
             case.bandwidth_mbps * 1e6,
             case.scope(),
@@ -269,7 +288,8 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
             } else {
                 String::new()
             },
-            case.paper()
+            case.paper(),
+            if case.two_bases { 2 } else { 1 }
         );
         let key = case.key();
         q.value(format!("{key}.intervals"), s.intervals as f64);
@@ -354,8 +374,14 @@ fn figures(out_dir: &Path, flown: &[Flown]) -> Result<()> {
     }
     std::fs::write(dir.join("mapping_scene.csv"), csv).context("writing mapping_scene.csv")?;
     let path = dir.join("mapping_scene.svg");
-    scene_svg(&path, &config.region, config.base_m, survey.lanes(), &paths)
-        .with_context(|| format!("drawing {}", path.display()))?;
+    scene_svg(
+        &path,
+        &config.region,
+        &config.base_positions(),
+        survey.lanes(),
+        &paths,
+    )
+    .with_context(|| format!("drawing {}", path.display()))?;
     println!("wrote {} and .csv", path.display());
 
     // "vectorfield": the desired course on a grid around the paper's path.

@@ -7,7 +7,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use super::row::{LinkTarget, TraceRow};
+use super::row::TraceRow;
 
 /// When a run with finite batteries ends.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -110,7 +110,7 @@ impl Lifetime {
         let mut sum = 0.0;
         cumulative.push(0.0);
         for r in rows {
-            for l in r.links.iter().filter(|l| l.to == LinkTarget::Base) {
+            for l in r.links.iter().filter(|l| l.to.is_base()) {
                 if delivered_bits.len() <= l.data_type {
                     delivered_bits.resize(l.data_type + 1, 0.0);
                 }

@@ -7,14 +7,76 @@ use uavflow_solvers::Solution;
 
 use super::lifetime::Depletion;
 
-/// Where a link goes: another UAV or the base station.
+/// Where a link goes: another UAV or a base station, written as the snapshot writes it
+/// (`{"uav": j}`, `"base"` for the one `base`, `{"base": k}` for base k of a `bases` list).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(try_from = "LinkTargetText", into = "LinkTargetText")]
 pub enum LinkTarget {
     /// UAV with this 0-based index.
     Uav(usize),
-    /// The base station (node n+1).
+    /// The base station of a problem with one `base` (node n+1).
     Base,
+    /// Base station k (0-based) of a problem with a `bases` list.
+    ListedBase(usize),
+}
+
+impl LinkTarget {
+    /// Whether the link goes into a base station (data delivered).
+    pub fn is_base(self) -> bool {
+        !matches!(self, LinkTarget::Uav(_))
+    }
+
+    /// The target of a link to `to` in `problem`, with the problem's spelling of bases.
+    pub fn of(problem: &Problem, to: Node) -> LinkTarget {
+        match to {
+            Node::Uav(j) => LinkTarget::Uav(j),
+            Node::Base(k) if problem.lists_bases() => LinkTarget::ListedBase(k),
+            Node::Base(_) => LinkTarget::Base,
+        }
+    }
+
+    /// The model's node of this target.
+    pub fn node(self) -> Node {
+        match self {
+            LinkTarget::Uav(j) => Node::Uav(j),
+            LinkTarget::Base => Node::Base(0),
+            LinkTarget::ListedBase(k) => Node::Base(k),
+        }
+    }
+}
+
+/// The JSON shapes of a [`LinkTarget`].
+#[derive(Serialize, Deserialize)]
+#[serde(untagged)]
+enum LinkTargetText {
+    Word(String),
+    Uav { uav: usize },
+    Base { base: usize },
+}
+
+impl From<LinkTarget> for LinkTargetText {
+    fn from(t: LinkTarget) -> LinkTargetText {
+        match t {
+            LinkTarget::Uav(uav) => LinkTargetText::Uav { uav },
+            LinkTarget::Base => LinkTargetText::Word("base".into()),
+            LinkTarget::ListedBase(base) => LinkTargetText::Base { base },
+        }
+    }
+}
+
+impl TryFrom<LinkTargetText> for LinkTarget {
+    type Error = String;
+
+    fn try_from(t: LinkTargetText) -> Result<LinkTarget, String> {
+        match t {
+            LinkTargetText::Word(w) if w == "base" => Ok(LinkTarget::Base),
+            LinkTargetText::Word(w) => Err(format!(
+                "a link goes to \"base\", {{\"uav\": j}} or {{\"base\": k}}, not {w:?}"
+            )),
+            LinkTargetText::Uav { uav } => Ok(LinkTarget::Uav(uav)),
+            LinkTargetText::Base { base } => Ok(LinkTarget::ListedBase(base)),
+        }
+    }
 }
 
 /// One active link c_ijz = 1 of the applied plan.
@@ -183,10 +245,7 @@ impl TraceRow {
             .iter()
             .map(|l| LinkRow {
                 from: l.from,
-                to: match l.to {
-                    Node::Uav(j) => LinkTarget::Uav(j),
-                    Node::Base => LinkTarget::Base,
-                },
+                to: LinkTarget::of(r.problem, l.to),
                 data_type: l.data_type,
                 packets: l.packets,
             })

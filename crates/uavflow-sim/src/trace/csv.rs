@@ -2,8 +2,8 @@
 //! the interval's own, then every UAV's (prefixed `uav{i}_`; with its motion when the mission
 //! decides it), then the mission's own columns, then the links. Numbers are written in Rust's
 //! shortest round-trip form, so the CSV holds exactly the values of the JSON Lines trace; lists
-//! are space separated, links `FROM>TO:TYPE:PACKETS` joined by `;` (TO is a UAV index or
-//! `base`). A mission's text that holds a comma, a quote or a line break is quoted as RFC 4180
+//! are space separated, links `FROM>TO:TYPE:PACKETS` joined by `;` (TO is a UAV index, `base`,
+//! or `base{k}` for base k of a `bases` list). A mission's text that holds a comma, a quote or a line break is quoted as RFC 4180
 //! says.
 
 use serde_json::Value;
@@ -182,6 +182,7 @@ pub fn line(row: &TraceRow, info: &RunInfo) -> String {
             let to = match l.to {
                 LinkTarget::Uav(j) => j.to_string(),
                 LinkTarget::Base => "base".into(),
+                LinkTarget::ListedBase(k) => format!("base{k}"),
             };
             format!("{}>{to}:{}:{}", l.from, l.data_type, l.packets)
         })

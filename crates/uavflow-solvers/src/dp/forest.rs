@@ -1,15 +1,14 @@
 //! One data type's routing forest as parent codes, and its per-UAV load and energy computed with
 //! the checker's expressions (used to test the coupling of types and to rank heuristic plans).
 
-use uavflow_model::Routing;
+use uavflow_model::{Problem, Routing};
 
 use crate::costs::{code_to_node, Costs, NO_LINK};
 
-/// Writes the parent codes of type `z` into `routing`.
-pub(super) fn set_routing(routing: &mut Routing, z: usize, parent: &[u8]) {
-    let n = parent.len();
+/// Writes the parent codes of type `z` into `routing` (code n: the sender's nearest base).
+pub(super) fn set_routing(problem: &Problem, routing: &mut Routing, z: usize, parent: &[u8]) {
     for (i, &code) in parent.iter().enumerate() {
-        routing.set(i, z, code_to_node(code, n));
+        routing.set(i, z, code_to_node(problem, i, code));
     }
 }
 
@@ -222,7 +221,7 @@ mod tests {
                 let parent: Vec<u8> = (0..n)
                     .map(|i| match routing.get(i, z) {
                         None => NO_LINK,
-                        Some(Node::Base) => n as u8,
+                        Some(Node::Base(_)) => n as u8,
                         Some(Node::Uav(j)) => j as u8,
                     })
                     .collect();

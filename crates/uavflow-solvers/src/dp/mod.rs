@@ -170,7 +170,7 @@ fn fixed(
     let plan_of = |sols: &[TypeSolution]| {
         let mut routing = Routing::new(n, problem.m());
         for (z, s) in sols.iter().enumerate() {
-            set_routing(&mut routing, z, &s.parent);
+            set_routing(problem, &mut routing, z, &s.parent);
         }
         Plan::from_routing(problem, types.to_vec(), &routing)
     };
@@ -385,7 +385,7 @@ fn chosen(
     };
     let plan_of = |mask: u32, sol: &TypeSolution| {
         let mut routing = Routing::new(n, 1);
-        set_routing(&mut routing, 0, &sol.parent);
+        set_routing(problem, &mut routing, 0, &sol.parent);
         Plan::from_routing(problem, chosen_sensors(n, u64::from(mask)), &routing)
     };
     match outcome {

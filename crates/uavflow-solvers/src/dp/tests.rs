@@ -82,7 +82,7 @@ fn two_sensors_aggregate_at_the_nearer() {
     assert!((expected - 9.60512e-3).abs() < 1e-12);
     assert_optimal(&s, expected);
     assert_eq!(parent(&s, 1, 0), Some(Node::Uav(0)));
-    assert_eq!(parent(&s, 0, 0), Some(Node::Base));
+    assert_eq!(parent(&s, 0, 0), Some(Node::Base(0)));
 }
 
 /// Sensor 0 at 300 m, non-sensor 1 halfway, non-sensor 2 far off the path.
@@ -112,7 +112,7 @@ fn a_non_sensor_relays() {
     let s = solve(&relay_problem(1e6, 1));
     assert_optimal(&s, relayed());
     assert_eq!(parent(&s, 0, 0), Some(Node::Uav(1)));
-    assert_eq!(parent(&s, 1, 0), Some(Node::Base));
+    assert_eq!(parent(&s, 1, 0), Some(Node::Base(0)));
     assert_eq!(parent(&s, 2, 0), None);
 }
 
@@ -121,7 +121,7 @@ fn bandwidth_forbids_the_relay() {
     // The relay would send and receive 8 packets = 8192 bit; B*h = 8000 bit.
     let s = solve(&relay_problem(8000.0, 1));
     assert_optimal(&s, direct());
-    assert_eq!(parent(&s, 0, 0), Some(Node::Base));
+    assert_eq!(parent(&s, 0, 0), Some(Node::Base(0)));
 }
 
 #[test]

@@ -291,7 +291,7 @@ mod tests {
             let _ = forests.for_each(|f| {
                 let mut routing = Routing::new(n, 1);
                 for (i, &code) in f.parent.iter().enumerate() {
-                    routing.set(i, 0, code_to_node(code, n));
+                    routing.set(i, 0, code_to_node(&problem, i, code));
                 }
                 let plan = Plan::from_routing(&problem, sensors.clone(), &routing);
                 let eval = evaluate(&problem, &plan);

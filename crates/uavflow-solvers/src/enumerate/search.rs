@@ -97,7 +97,7 @@ impl<'a> Search<'a> {
         };
         let mut routing = Routing::new(n, 1);
         for (i, &code) in best.parent.iter().enumerate() {
-            routing.set(i, 0, code_to_node(code, n));
+            routing.set(i, 0, code_to_node(self.problem, i, code));
         }
         let plan = Plan::from_routing(self.problem, sensors, &routing);
         match bound_j {
@@ -266,7 +266,7 @@ impl<'a> Search<'a> {
         for (table, &k) in tables.iter().zip(&best) {
             energy_j += table.energy_of(k);
             for (i, &code) in table.parents(k).iter().enumerate() {
-                routing.set(i, table.data_type, code_to_node(code, n));
+                routing.set(i, table.data_type, code_to_node(self.problem, i, code));
             }
         }
         let plan = Plan::from_routing(self.problem, types.to_vec(), &routing);

@@ -86,7 +86,7 @@ fn relaying_beats_direct_by_the_square_law() {
     let s = solve(&relay_line(20_000.0));
     assert_optimal(&s, 0.011648);
     assert_eq!(parent(&s, 0, 0), Some(Node::Uav(1)));
-    assert_eq!(parent(&s, 1, 0), Some(Node::Base));
+    assert_eq!(parent(&s, 1, 0), Some(Node::Base(0)));
 }
 
 #[test]
@@ -94,7 +94,7 @@ fn tight_bandwidth_forces_the_direct_link() {
     // B*h = 10000 bit < 10240 bit of the relay: only the direct link is left, 20.9664 mJ.
     let s = solve(&relay_line(10_000.0));
     assert_optimal(&s, 0.0209664);
-    assert_eq!(parent(&s, 0, 0), Some(Node::Base));
+    assert_eq!(parent(&s, 0, 0), Some(Node::Base(0)));
     assert_eq!(parent(&s, 1, 0), None);
 }
 
@@ -181,11 +181,11 @@ fn the_cheap_cycle_is_never_returned() {
     let mut routing = Routing::new(3, 1);
     routing.set(0, 0, Some(Node::Uav(1)));
     routing.set(1, 0, Some(Node::Uav(0)));
-    routing.set(2, 0, Some(Node::Base));
+    routing.set(2, 0, Some(Node::Base(0)));
     let cyclic = Plan::from_routing(&p, vec![vec![0]; 3], &routing);
     let mut claimed = cyclic.clone();
     for link in &mut claimed.links {
-        if link.to != Node::Base {
+        if link.to != Node::Base(0) {
             link.packets = x;
         }
     }
@@ -210,7 +210,7 @@ fn the_cheap_cycle_is_never_returned() {
             hops += 1;
             assert!(hops <= 3, "UAV {i} is on a cycle");
         }
-        assert_eq!(r.get(k, 0), Some(Node::Base));
+        assert_eq!(r.get(k, 0), Some(Node::Base(0)));
     }
     assert!(evaluate(&p, plan).is_feasible());
     // At least 5 packets must leave the pair {0, 1} over at least 900 m:

@@ -88,21 +88,21 @@ pub(crate) fn relaxation(problem: &MotionProblem) -> Result<Problem, SolveError>
             distance_m[i * (n + 1) + j] = d;
             distance_m[j * (n + 1) + i] = d;
         }
-        distance_m[i * (n + 1) + n] = (dist(positions[i], start.base()) - reach).max(0.0);
+        distance_m[i * (n + 1) + n] = (dist(positions[i], start.bases()[0]) - reach).max(0.0);
     }
     let internal = |e: uavflow_model::SnapshotError| SolveError::Backend {
         solver: "motion",
         message: format!("the relaxation at the closest reachable positions is invalid: {e}"),
     };
-    Problem::new(
-        start.uavs().to_vec(),
-        start.base(),
-        start.data_types().to_vec(),
-        Sensing::Choice(choice),
-        *start.radio(),
-    )
-    .and_then(|p| p.with_distances(distance_m))
-    .map_err(internal)
+    start
+        .rebuilt(
+            start.uavs().to_vec(),
+            start.data_types().to_vec(),
+            Sensing::Choice(choice),
+            *start.radio(),
+        )
+        .and_then(|p| p.with_distances(distance_m))
+        .map_err(internal)
 }
 
 /// What the relaxation says about the motion interval.

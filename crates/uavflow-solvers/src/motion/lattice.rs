@@ -49,7 +49,7 @@ impl Lattice {
         speeds.dedup();
         let h = problem.interval_s();
         let t = problem.target().position;
-        let b = problem.start().base();
+        let b = problem.start().bases()[0];
         let per_uav = problem
             .start()
             .uavs()
@@ -86,7 +86,7 @@ pub(crate) fn starts(problem: &MotionProblem) -> [Vec<Motion>; 3] {
     let speeds = problem.limits().speed_mps;
     let h = problem.interval_s();
     let t = problem.target().position;
-    let b = problem.start().base();
+    let b = problem.start().bases()[0];
     let fleet = |aim: &dyn Fn([f64; 2]) -> (f64, f64)| -> Vec<Motion> {
         problem
             .start()

@@ -72,7 +72,7 @@ pub(crate) struct Scene {
     pub n: usize,
     /// Start positions q_i, m.
     pub q: Vec<[f64; 2]>,
-    /// Base station b, m.
+    /// Base station b, m (a motion interval has one, see `MotionProblem::new`).
     pub base: [f64; 2],
     /// The target (position t, sensing range r_s, information).
     pub target: Target,
@@ -103,7 +103,7 @@ impl Scene {
         Scene {
             n: problem.n(),
             q: problem.start().uavs().iter().map(|u| u.position).collect(),
-            base: problem.start().base(),
+            base: problem.start().bases()[0],
             target: *problem.target(),
             r_min,
             r_max,

@@ -55,9 +55,14 @@ impl Structure {
         self.sensors.count_ones() as usize
     }
 
-    /// The parent of UAV `i` in a fleet of `n` (`None`: no link).
+    /// The parent of UAV `i` in a fleet of `n` (`None`: no link; code n is the base, the
+    /// only one: a motion interval has one base station, see `MotionProblem::new`).
     pub fn parent_node(&self, i: usize, n: usize) -> Option<Node> {
-        crate::costs::code_to_node(self.parent[i], n)
+        match usize::from(self.parent[i]) {
+            _ if self.parent[i] == NO_LINK => None,
+            c if c == n => Some(Node::Base(0)),
+            c => Some(Node::Uav(c)),
+        }
     }
 
     /// The structure's sensor lists (`[0]` for a sensor) and routing, as a plan states them.
