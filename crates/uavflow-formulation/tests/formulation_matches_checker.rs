@@ -5,7 +5,9 @@
 use proptest::prelude::*;
 use uavflow_formulation::{build, decode, encode, Delivery, FormulationOptions};
 use uavflow_model::{evaluate, Plan, Problem, Snapshot};
-use uavflow_testkit::{arb_problem, arb_shared_problem, arb_weighted, plan_from_choices, Size};
+use uavflow_testkit::{
+    arb_bases, arb_problem, arb_shared_problem, arb_weighted, plan_from_choices, Size,
+};
 
 /// Absolute feasibility tolerance on MILP rows, in packets or J.
 const TOL: f64 = 1e-7;
@@ -65,6 +67,21 @@ proptest! {
         for d in &draws {
             let plan = plan_from_choices(&problem, d);
             agree(&problem, &plan, Delivery::Potentials)?;
+        }
+        agree(&problem, &uavflow_model::baseline_plan(&problem), Delivery::Potentials)?;
+    }
+
+    /// With two or three bases the random plans send to any base, nearest or not: the MILP
+    /// has a link per base and charges each its real cost, as the checker does.
+    #[test]
+    fn plans_into_several_bases_are_feasible_iff_the_checker_accepts_them(
+        problem in arb_weighted(arb_bases(arb_problem(Size { max_uavs: 5, max_types: 3 }))),
+        draws in prop::collection::vec(prop::collection::vec(any::<u32>(), 40), 20),
+    ) {
+        for d in &draws {
+            let plan = plan_from_choices(&problem, d);
+            agree(&problem, &plan, Delivery::Potentials)?;
+            agree(&problem, &plan, Delivery::SingleCommodityFlow)?;
         }
         agree(&problem, &uavflow_model::baseline_plan(&problem), Delivery::Potentials)?;
     }

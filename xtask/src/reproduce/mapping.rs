@@ -293,6 +293,10 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         );
         let key = case.key();
         q.value(format!("{key}.intervals"), s.intervals as f64);
+        if case.uavs == 10 {
+            q.value(format!("{key}.energy_j"), s.energy_j);
+            q.value(format!("{key}.baseline_j"), s.baseline_j);
+        }
         if flew {
             q.value(format!("{key}.normalised"), s.normalised);
             q.value(format!("{key}.saving_pct"), 100.0 * s.saving);
