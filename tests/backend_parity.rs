@@ -26,7 +26,7 @@ fn run(backend: Backend, problem: &Problem) -> Option<Solution> {
 }
 
 fn compare(problem: &Problem) -> Result<(), TestCaseError> {
-    let results: Vec<(Backend, Solution)> = Backend::compiled()
+    let results: Vec<(Backend, Solution)> = Backend::exact()
         .into_iter()
         .filter_map(|b| run(b, problem).map(|s| (b, s)))
         .collect();

@@ -51,7 +51,7 @@ fn parent_of(s: &Solution, uav: usize) -> Node {
 fn a_heavy_weight_makes_both_uavs_send_directly() {
     let weighted = Snapshot::parse_problem(FILE).unwrap();
     let plain = with_weights(&weighted, &[1.0, 1.0]);
-    for backend in Backend::compiled() {
+    for backend in Backend::exact() {
         let s = solve(backend, &plain);
         assert_eq!(s.status(), Status::Optimal, "{backend}");
         assert!(
@@ -104,7 +104,7 @@ fn weights_of_one_are_the_unweighted_answer_bit_for_bit() {
         assert!(json.contains("\"energy_weight\": 1.0"), "{json}");
         let ones = Snapshot::parse_problem(&json).unwrap();
         let doubled = with_weights(&plain, &[2.0; 5]);
-        for backend in Backend::compiled() {
+        for backend in Backend::exact() {
             let (a, b) = (solve(backend, &plain), solve(backend, &ones));
             assert_eq!(a.status(), b.status(), "{backend}");
             assert_eq!(

@@ -22,7 +22,7 @@ fn the_optimum_of_the_four_uav_round_is_the_aggregating_chain() {
     // UAV 0: 0.256e-3 + 1e-8 * 13721.6 + 1.35e-7 * 8601.6 + 9605.12 * 2.5045e-5 = 0.2421146624 J.
     let optimum_j: f64 = 0.1284864 + 0.18057216 + 0.216773632 + 0.2421146624;
     assert!((optimum_j - 0.7679468544).abs() < 1e-12);
-    for backend in Backend::compiled() {
+    for backend in Backend::exact() {
         let solution = backend
             .solver()
             .unwrap()

@@ -32,7 +32,7 @@ fn fleet(bandwidth_bps: f64, scope: BandwidthScope) -> Problem {
 
 /// Every compiled exact backend's answer (greedy is a heuristic: it may miss the optimum).
 fn answers(problem: &Problem) -> Vec<(Backend, uavflow::solvers::Solution)> {
-    Backend::compiled()
+    Backend::exact()
         .into_iter()
         .map(|b| {
             let s = b

@@ -9,8 +9,12 @@ use std::time::Duration;
 
 use anyhow::anyhow;
 use clap::{Args, ValueEnum};
+use uavflow_model::Interval;
+use uavflow_solvers::decomp::Decomp;
 use uavflow_solvers::report::SolutionReport;
-use uavflow_solvers::{solve_interval, Backend, SolveError, SolveOptions, Solver, Status};
+use uavflow_solvers::{
+    solve_interval, Backend, IntervalSolution, SolveError, SolveOptions, Solver, Status,
+};
 
 use crate::exit::{Code, Failure, EXIT_CODES_HELP};
 use crate::input::load_interval;
@@ -36,15 +40,15 @@ pub struct SolveArgs {
     #[arg(value_name = "FILE")]
     pub file: PathBuf,
 
-    /// Solver backend, by name.
+    /// Solver backend, by name. Without it: `dp`, and for a fixed-sensor fleet past its sizes
+    /// (more than 32 UAVs or 18 sensors of a type) `decomp`, which says so and prints the gap.
     #[arg(
         long,
         value_name = "NAME",
         value_parser = parse_backend,
-        default_value_t = Backend::default_backend(),
-        help = solver_help(),
+        help = solve_solver_help(),
     )]
-    pub solver: Backend,
+    pub solver: Option<Backend>,
 
     /// Wall-clock limit of the solve, in seconds (a positive number such as 0.5); no limit when
     /// absent. If it stops the search with a plan the status is `feasible` (with a lower bound),
@@ -71,6 +75,41 @@ pub(crate) fn solver_help() -> String {
         "Solver backend, by name; compiled into this build: {}",
         names.join(", ")
     )
+}
+
+/// The help line of `solve --solver`: the compiled backends and the default with its fallback.
+fn solve_solver_help() -> String {
+    format!(
+        "{}; default `{}`, and `decomp` (parts solved by `dp`, with a proven bound) when the \
+         fleet is past the exact backends' sizes",
+        solver_help(),
+        Backend::default_backend()
+    )
+}
+
+/// The line `solve` prints when it picked `decomp` by itself.
+fn decomposed_line(n: usize, parts: usize) -> String {
+    format!(
+        "fleet of {n} UAVs past the exact backends' sizes: decomposed into {parts} parts (decomp)"
+    )
+}
+
+/// Solves `interval` with `solver`; without a `--solver` (`chosen` false), a fixed interval
+/// the backend refuses as too large goes to `decomp`, with the line that says so.
+fn solve_or_decompose(
+    solver: &dyn Solver,
+    chosen: bool,
+    interval: &Interval,
+    options: &SolveOptions,
+) -> Result<(IntervalSolution, Option<String>), SolveError> {
+    match (solve_interval(solver, interval, options), interval) {
+        (Err(SolveError::TooLarge { .. }), Interval::Fixed(p)) if !chosen => {
+            let (solution, stats) = Decomp::default().solve_with_stats(p, options)?;
+            let line = decomposed_line(p.n(), stats.parts);
+            Ok((IntervalSolution::fixed(p.clone(), solution), Some(line)))
+        }
+        (answer, _) => answer.map(|a| (a, None)),
+    }
 }
 
 /// Parses `--solver`: a compiled backend, or an error that lists the compiled ones.
@@ -125,11 +164,12 @@ fn code_of(status: Status) -> Code {
 /// stdout, and returns the exit status. Nothing is printed on stdout when it fails.
 pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
     let interval = load_interval(&args.file)?;
-    let (solver, options) = solver_and_options(args.solver, args.time_limit)?;
+    let backend = args.solver.unwrap_or_else(Backend::default_backend);
+    let (solver, options) = solver_and_options(backend, args.time_limit)?;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        solve_interval(solver.as_ref(), &interval, &options)
+        solve_or_decompose(solver.as_ref(), args.solver.is_some(), &interval, &options)
     }));
-    let answer = match outcome {
+    let (answer, note) = match outcome {
         Ok(Ok(answer)) => answer,
         Ok(Err(e @ SolveError::InvalidOptions { .. })) => {
             return Err(Failure::new(Code::InvalidInput, e))
@@ -157,7 +197,13 @@ pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
             json.push('\n');
             json
         }
-        Format::Text => text::render_interval(&args.file, &interval, &answer),
+        Format::Text => {
+            let text = text::render_interval(&args.file, &interval, &answer);
+            match &note {
+                Some(line) => format!("{line}\n{text}"),
+                None => text,
+            }
+        }
     };
     let mut stdout = std::io::stdout().lock();
     stdout

@@ -44,7 +44,7 @@ fn backends(c: &mut Criterion) {
                 .sample_size(10)
                 .warm_up_time(Duration::from_millis(200))
                 .measurement_time(Duration::from_secs(1));
-            for backend in Backend::compiled() {
+            for backend in Backend::exact() {
                 let solver = match backend.solver() {
                     Ok(s) => s,
                     Err(e) => {

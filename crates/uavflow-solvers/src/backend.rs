@@ -14,6 +14,9 @@ pub enum Backend {
     /// Exact dynamic programming over sensor subsets ([`crate::dp::Dp`]); always compiled, the
     /// default.
     Dp,
+    /// Large fleets split into parts solved by `dp`, with a proven bound
+    /// ([`crate::decomp::Decomp`]); always compiled.
+    Decomp,
     /// The interval MILP solved by HiGHS (feature `highs`).
     Highs,
     /// The interval MILP solved by the pure-Rust branch and bound on Clarabel (feature
@@ -26,6 +29,7 @@ impl Backend {
     pub const ALL: &'static [Backend] = &[
         Backend::Enumerate,
         Backend::Dp,
+        Backend::Decomp,
         Backend::Highs,
         Backend::Bnb,
     ];
@@ -35,6 +39,7 @@ impl Backend {
         match self {
             Backend::Enumerate => "enumerate",
             Backend::Dp => "dp",
+            Backend::Decomp => "decomp",
             Backend::Highs => "highs",
             Backend::Bnb => "bnb",
         }
@@ -43,7 +48,7 @@ impl Backend {
     /// The cargo feature that compiles the backend in (`None`: always compiled).
     pub fn feature(self) -> Option<&'static str> {
         match self {
-            Backend::Enumerate | Backend::Dp => None,
+            Backend::Enumerate | Backend::Dp | Backend::Decomp => None,
             Backend::Highs => Some("highs"),
             Backend::Bnb => Some("clarabel"),
         }
@@ -52,7 +57,7 @@ impl Backend {
     /// Whether this build includes the backend.
     pub fn is_compiled(self) -> bool {
         match self {
-            Backend::Enumerate | Backend::Dp => true,
+            Backend::Enumerate | Backend::Dp | Backend::Decomp => true,
             Backend::Highs => cfg!(feature = "highs"),
             Backend::Bnb => cfg!(feature = "clarabel"),
         }
@@ -67,6 +72,20 @@ impl Backend {
             .collect()
     }
 
+    /// Whether the backend proves optima (every backend but `decomp`, which gives a plan and a
+    /// proven bound with a gap).
+    pub fn is_exact(self) -> bool {
+        self != Backend::Decomp
+    }
+
+    /// The exact backends this build includes (those the parity checks compare).
+    pub fn exact() -> Vec<Backend> {
+        Backend::compiled()
+            .into_iter()
+            .filter(|b| b.is_exact())
+            .collect()
+    }
+
     /// The default backend of the command line.
     pub fn default_backend() -> Backend {
         Backend::Dp
@@ -77,6 +96,7 @@ impl Backend {
         match self {
             Backend::Enumerate => Ok(Box::new(crate::enumerate::Enumerate::default())),
             Backend::Dp => Ok(Box::new(crate::dp::Dp::default())),
+            Backend::Decomp => Ok(Box::new(crate::decomp::Decomp::default())),
             #[cfg(feature = "highs")]
             Backend::Highs => Ok(Box::new(crate::highs::Highs::default())),
             #[cfg(not(feature = "highs"))]

@@ -34,6 +34,15 @@ pub enum SolveError {
         /// The size of the instance and the size the backend handles.
         message: String,
     },
+    /// The backend does not handle this kind of instance (for example sensor choice); says
+    /// why and which backend does.
+    #[error("backend `{solver}` does not handle this instance: {message}")]
+    Unsupported {
+        /// Backend name.
+        solver: &'static str,
+        /// What the instance has that the backend does not take, and what to use instead.
+        message: String,
+    },
     /// An option is out of range.
     #[error("option `{field}`: {problem}")]
     InvalidOptions {

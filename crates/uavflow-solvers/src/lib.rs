@@ -10,6 +10,7 @@ mod backend;
 pub mod bnb;
 mod budget;
 mod costs;
+pub mod decomp;
 pub mod dp;
 pub mod enumerate;
 mod error;

@@ -55,7 +55,7 @@ fn slow_mission_intervals_are_proven_and_agree_across_backends() {
     for (file, what, expected, budget) in CASES {
         let interval = interval(file);
         assert!(matches!(interval, Interval::Moving(_)), "{file}");
-        for backend in Backend::compiled() {
+        for backend in Backend::exact() {
             let solver = backend.solver().unwrap();
             let answer = solve_interval(solver.as_ref(), &interval, &SolveOptions::default())
                 .unwrap_or_else(|e| panic!("{file} ({what}), {backend}: {e}"));

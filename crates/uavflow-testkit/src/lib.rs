@@ -5,8 +5,11 @@
 //! a vector of random numbers into a sensor set and a routing, or `None` when the draw is not a
 //! delivering forest, so that a random search over valid plans is one `filter_map` away.
 
+mod clustered;
 mod motion;
 mod seeded;
+
+pub use clustered::{clustered_problem, ClusterFamily};
 
 pub use motion::{seeded_motion_problem, MotionFamily};
 pub use seeded::{seeded_problem, BandwidthRegime, Family, SplitMix64};

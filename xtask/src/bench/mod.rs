@@ -309,7 +309,7 @@ pub fn run(args: &[String]) -> Result<()> {
         }
         groups.retain(|g| wanted.iter().any(|w| g.id.starts_with(w.as_str())));
     }
-    let backends = Backend::compiled();
+    let backends = Backend::exact();
     let scip = if opts.quick {
         Err("not run in --quick (it checks the compiled backends only)".to_string())
     } else {

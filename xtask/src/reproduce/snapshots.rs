@@ -27,7 +27,7 @@ pub fn run(root: &Path, out_dir: &Path, q: &mut Quotes) -> Result<()> {
     if files.is_empty() {
         bail!("no snapshots in {}", dir.display());
     }
-    let backends = Backend::compiled();
+    let backends = Backend::exact();
     let rev = revision(root);
     println!(
         "uavflow reproduce: {} paper snapshots, backends: {} (revision {rev})\n",

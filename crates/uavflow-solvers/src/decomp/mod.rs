@@ -1,0 +1,488 @@
+//! The `decomp` backend: fleets past the exact backends' sizes, split into parts solved exactly
+//! by `dp`, with a proven lower bound from a relaxation of every part.
+//!
+//! 1. Parts (`parts.rs`): the UAVs grouped by nearest base, every group split by recursive
+//!    bisection along its wider coordinate into a tree whose leaves hold at most `leaf_size`
+//!    UAVs; every node of the tree is a candidate part, and any set of nodes that covers the
+//!    fleet once is a partition.
+//! 2. Upper bound: each part solved by `dp` as its own sub-problem (its UAVs, the sink column
+//!    the distance to the nearest base), two threads over the parts, a leaf's direct plan kept
+//!    when it is cheaper or `dp` found nothing. No link crosses parts and (bw) and batteries are
+//!    per UAV, so the union of the part plans is a plan of the whole; it is checked by the
+//!    model's evaluator on the full problem. While time remains, sibling parts are merged (up
+//!    one level of the tree) and solved again; a node keeps the cheaper of its own plan and its
+//!    children's.
+//! 3. Lower bound: the sum over a partition of LB_P, LB_P a lower bound of the relaxation R_P
+//!    of part P (`relax.rs`): every stream of type z carries at least f_z packets (f_z = o_z
+//!    when 2 gamma_z >= 1, else the least stream size of the recursion in
+//!    [`relax::least_stream`]); restricting an optimal plan of the whole to P (links to outside
+//!    UAVs sent to the sink, streams from outside replaced) gives a plan of R_P in which every
+//!    flow and every energy of P's UAVs is at most the original, where R_P has
+//!    (a) the sink column of UAV i the cheapest of its base and c(i->j) + (w_j / w_i) min_z
+//!        extra_z(j) over the UAVs j outside P (extra_z(j) = eps_r + eps_p if j senses z, eps_r
+//!        if it does not and gamma_z = 1, else 0: what j's own part never counts of a stream
+//!        from outside; no extra for a UAV with a battery, whose check in R_P would count it);
+//!    (b) the sensing rate of type z lowered to r_z = o'_z = min(o_z, gamma_z (o_z + f_z)) (what
+//!        a sensor that aggregates an outside stream still sends), the sensing energy
+//!        sum w_i eps_s L (o_z - r_z) added back as a constant;
+//!    (c) for every UAV of P that does not sense z, when gamma_z < 1, a virtual sensor of z
+//!        0 m from its host and from the sink and 1e9 m from the rest, standing for an outside
+//!        stream that makes the host an aggregator; its energy (the same in every plan that
+//!        sends nothing to it) is subtracted. It must not send more than any stream, so with a
+//!        virtual sensor of z in P (which needs gamma_z < 1) r_z is lowered further to f_z
+//!        (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with gamma_z < 1/2);
+//!    (d) (bw) per UAV and batteries as in the problem.
+//!    LB_P is `dp`'s proven bound on R_P plus (b) minus (c), 1e-9 relative off; a part whose
+//!    relaxation does not fit `dp` gets [`relax::weak_bound`]. A node keeps the larger of its
+//!    own bound and its children's sum, so the bound is the best over the partitions tried.
+//! 4. Time: 1 s when the caller gives no limit; the levels of the tree are solved bottom up
+//!    while time remains, each job given its share of what is left.
+//!
+//! `docs/decomp.md` has the derivation in full and the measured gaps.
+
+mod parts;
+mod relax;
+#[cfg(test)]
+mod tests;
+
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+use uavflow_model::{direct_plan, Node, Plan, Problem, Routing, Sensing};
+
+use crate::dp::Dp;
+use crate::{CheckedPlan, Solution, SolveError, SolveOptions, SolveStats, Solver, Status};
+use parts::Tree;
+
+const NAME: &str = "decomp";
+
+/// Time limit of a solve when the caller gives none, s.
+pub const DEFAULT_TIME_LIMIT_S: f64 = 1.0;
+
+/// Most UAVs `dp` takes in one sub-problem (its limit).
+const DP_MAX_UAVS: usize = crate::dp::MAX_UAVS;
+
+/// Most sensors per type `dp` takes in one sub-problem (its limit).
+const DP_MAX_SENSORS: usize = 18;
+
+/// Largest `dp` work estimate, sum_z (n + 1) 3^{s_z}, the backend hands to `dp` in one part.
+const MAX_PART_WORK: f64 = 4e7;
+
+/// What a solve did, beside its [`Solution`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DecompStats {
+    /// Parts of the finest partition (the leaves of the bisection tree).
+    pub parts: usize,
+    /// Merged parts (above the leaves) solved by `dp` for a plan or a bound.
+    pub merges: usize,
+    /// Levels of the tree solved (1: the leaves only).
+    pub levels: usize,
+    /// Parts whose bound is [`relax::weak_bound`] because their relaxation did not fit `dp`.
+    pub weak_parts: usize,
+    /// Sub-problems `dp` stopped at its time limit.
+    pub stopped: usize,
+}
+
+/// Large-fleet backend: bisection into parts, each solved exactly by `dp`, with a proven bound.
+#[derive(Debug, Clone)]
+pub struct Decomp {
+    /// Most UAVs of a leaf part (the finest partition).
+    pub leaf_size: usize,
+    /// Threads over the parts.
+    pub threads: usize,
+}
+
+impl Default for Decomp {
+    /// Leaves of at most 6 UAVs, two threads.
+    fn default() -> Self {
+        Decomp {
+            leaf_size: 6,
+            threads: 2,
+        }
+    }
+}
+
+impl Solver for Decomp {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+
+    fn solve(&self, problem: &Problem, options: &SolveOptions) -> Result<Solution, SolveError> {
+        self.solve_with_stats(problem, options).map(|(s, _)| s)
+    }
+}
+
+/// A part's plan: its objective (J) and its links (UAV, type, receiving node) in fleet indices.
+type PartPlan = (f64, Vec<(usize, usize, Node)>);
+
+/// One unit of work for a thread.
+#[derive(Debug, Clone, Copy)]
+enum Job {
+    /// The part's sub-problem, for a plan.
+    Upper(usize),
+    /// The part's relaxation, for a bound.
+    Lower(usize),
+}
+
+/// What a job found.
+#[derive(Debug)]
+enum Found {
+    Upper(usize, Option<PartPlan>, bool),
+    Lower(usize, Option<f64>, bool),
+}
+
+/// `dp`'s work estimate of a problem: sum_z (n + 1) 3^{s_z}, or `None` past its limits.
+fn dp_work(problem: &Problem) -> Option<f64> {
+    let n = problem.n();
+    if n > DP_MAX_UAVS {
+        return None;
+    }
+    let mut work = 0.0;
+    for z in 0..problem.m() {
+        let s = problem.max_sensors(z);
+        if s > DP_MAX_SENSORS {
+            return None;
+        }
+        work += (n + 1) as f64 * 3f64.powi(s as i32);
+    }
+    Some(work)
+}
+
+/// Refuses what the backend does not take, with the reason.
+fn check_scope(problem: &Problem) -> Result<(), SolveError> {
+    let unsupported = |message: &str| SolveError::Unsupported {
+        solver: NAME,
+        message: message.into(),
+    };
+    if !matches!(problem.sensing(), Sensing::Fixed(_)) {
+        return Err(unsupported(
+            "it takes fixed sensors only (`sensors`), not sensor choice (`sensor_choice`): \
+             use `dp` (up to 18 eligible UAVs) or a MILP backend",
+        ));
+    }
+    if problem.target().is_some() {
+        return Err(unsupported(
+            "it takes fixed sensors only, not a tracked `target`: use `dp` or a MILP backend",
+        ));
+    }
+    if problem.radio().shared_channel() {
+        return Err(unsupported(
+            "the shared channel (`radio.bandwidth_scope = \"shared\"`) couples every part of \
+             the fleet; this backend takes the per-UAV (bw) only: use `dp` for up to 32 UAVs",
+        ));
+    }
+    Ok(())
+}
+
+impl Decomp {
+    /// Solves `problem` and also says how: parts, merges, levels. The time limit is
+    /// `options`' or [`DEFAULT_TIME_LIMIT_S`]; the stop flag is honoured.
+    pub fn solve_with_stats(
+        &self,
+        problem: &Problem,
+        options: &SolveOptions,
+    ) -> Result<(Solution, DecompStats), SolveError> {
+        let start = Instant::now();
+        check_scope(problem)?;
+        let limit = options
+            .time_limit()
+            .unwrap_or(Duration::from_secs_f64(DEFAULT_TIME_LIMIT_S));
+        // Kept back for assembling and checking the plan of the whole.
+        let reserve = Duration::from_millis(5).min(limit / 20) + limit / 20;
+        let deadline = start + limit.saturating_sub(reserve);
+        let tree = Tree::build(problem, |i| relax::group_of(problem, i), self.leaf_size);
+        let least = relax::least_stream(problem);
+        let count = tree.parts.len();
+        let mut upper: Vec<Option<PartPlan>> = vec![None; count];
+        let mut lower: Vec<f64> = vec![0.0; count];
+        let mut stats = DecompStats {
+            parts: tree.leaves().count(),
+            ..DecompStats::default()
+        };
+        let mut nodes = 0u64;
+        // Leaves: the direct plan and the weak bound first, so every leaf has both.
+        for p in tree.leaves() {
+            let part = &tree.parts[p].uavs;
+            lower[p] = relax::weak_bound(problem, part, &least);
+            upper[p] = direct_part_plan(problem, part);
+        }
+        let top = tree.parts.iter().map(|p| p.height).max().unwrap_or(0);
+        for height in 0..=top {
+            if Instant::now() >= deadline || options.stop_requested() {
+                break;
+            }
+            let mut jobs = Vec::new();
+            for (p, part) in tree.parts.iter().enumerate() {
+                if part.height != height {
+                    continue;
+                }
+                let sub = relax::sub_problem(problem, &part.uavs);
+                let sub_work = sub.problem.as_ref().map_or(Some(0.0), dp_work);
+                // A part some child of which has no plan is tried at any size dp takes.
+                let needed = part
+                    .children
+                    .iter()
+                    .any(|&c| combine(&tree, c, &upper, &lower).0.is_none());
+                if sub_work.is_some_and(|w| w <= MAX_PART_WORK || needed) {
+                    jobs.push(Job::Upper(p));
+                }
+                if part.uavs.len() <= DP_MAX_SENSORS {
+                    jobs.push(Job::Lower(p));
+                }
+            }
+            if jobs.is_empty() {
+                break;
+            }
+            stats.levels = height + 1;
+            let found = self.run_jobs(problem, &tree, &least, jobs, deadline, options);
+            for f in found {
+                match f {
+                    Found::Upper(p, plan, stopped) => {
+                        stats.stopped += usize::from(stopped);
+                        stats.merges += usize::from(height > 0 && plan.is_some());
+                        if let Some(plan) = plan {
+                            if upper[p].as_ref().is_none_or(|u| plan.0 < u.0) {
+                                upper[p] = Some(plan);
+                            }
+                        }
+                    }
+                    Found::Lower(p, bound, stopped) => {
+                        stats.stopped += usize::from(stopped);
+                        nodes += 1;
+                        match bound {
+                            Some(b) => {
+                                stats.merges += usize::from(height > 0);
+                                lower[p] = lower[p].max(b);
+                            }
+                            None if height == 0 => stats.weak_parts += 1,
+                            None => {}
+                        }
+                    }
+                }
+            }
+            let (ub, lb) = combine(&tree, tree.root, &upper, &lower);
+            if let (Some(ub), Some(lb)) = (ub.as_ref().map(|u| u.0), lb) {
+                if options.gap_closed(ub, lb) {
+                    break;
+                }
+            }
+        }
+        let (best, bound) = combine(&tree, tree.root, &upper, &lower);
+        let bound = bound.unwrap_or(0.0);
+        let seconds = start.elapsed().as_secs_f64();
+        let solve_stats = SolveStats { seconds, nodes };
+        let Some((_, links)) = best else {
+            return Ok((
+                Solution::limit_reached(
+                    NAME,
+                    Some(bound),
+                    "no part plan of some part: neither `dp` within the time limit nor the \
+                     direct plan to the nearest base fits that part's (bw) and batteries"
+                        .into(),
+                    solve_stats,
+                ),
+                stats,
+            ));
+        };
+        let plan = whole_plan(problem, &links);
+        let checked = CheckedPlan::check(NAME, problem, plan)?;
+        let objective = checked.objective_j();
+        let solution = if options.gap_closed(objective, bound) {
+            Solution::optimal_checked(NAME, checked, solve_stats)
+        } else {
+            Solution::feasible_checked(NAME, checked, bound.min(objective), solve_stats)?
+        };
+        Ok((solution, stats))
+    }
+
+    /// Runs `jobs` on the backend's threads, each `dp` solve given its share of the time left
+    /// before `deadline`.
+    fn run_jobs(
+        &self,
+        problem: &Problem,
+        tree: &Tree,
+        least: &[f64],
+        jobs: Vec<Job>,
+        deadline: Instant,
+        options: &SolveOptions,
+    ) -> Vec<Found> {
+        let threads = self.threads.max(1).min(jobs.len());
+        let queue = Mutex::new(jobs);
+        let found = Mutex::new(Vec::new());
+        std::thread::scope(|scope| {
+            for _ in 0..threads {
+                scope.spawn(|| loop {
+                    let (job, left) = {
+                        let mut q = queue.lock().expect("no thread panics holding the queue");
+                        let left = q.len();
+                        match q.pop() {
+                            Some(j) => (j, left),
+                            None => break,
+                        }
+                    };
+                    let now = Instant::now();
+                    if now >= deadline || options.stop_requested() {
+                        continue;
+                    }
+                    let left_s = deadline - now;
+                    let share = left_s.mul_f64(threads as f64 / left as f64).min(left_s);
+                    let f = run_job(problem, tree, least, job, share, options);
+                    found
+                        .lock()
+                        .expect("no thread panics holding the results")
+                        .push(f);
+                });
+            }
+        });
+        found.into_inner().expect("threads joined")
+    }
+}
+
+/// Options of one `dp` solve: `limit`, the caller's stop flag and gaps.
+fn sub_options(limit: Duration, options: &SolveOptions) -> Option<SolveOptions> {
+    let mut o = SolveOptions::default()
+        .with_time_limit_s(limit.as_secs_f64().max(1e-3))
+        .ok()?;
+    if let Some(stop) = options.stop_flag() {
+        o = o.with_stop_flag(stop.clone());
+    }
+    Some(o)
+}
+
+/// Solves one job with `dp` within `limit`.
+fn run_job(
+    problem: &Problem,
+    tree: &Tree,
+    least: &[f64],
+    job: Job,
+    limit: Duration,
+    options: &SolveOptions,
+) -> Found {
+    let Some(o) = sub_options(limit, options) else {
+        return match job {
+            Job::Upper(p) => Found::Upper(p, None, true),
+            Job::Lower(p) => Found::Lower(p, None, true),
+        };
+    };
+    match job {
+        Job::Upper(p) => {
+            let part = &tree.parts[p].uavs;
+            let sub = relax::sub_problem(problem, part);
+            let Some(sub_problem) = &sub.problem else {
+                return Found::Upper(p, Some((0.0, Vec::new())), false);
+            };
+            match Dp::default().solve(sub_problem, &o) {
+                Ok(s) => {
+                    let stopped = matches!(s.status(), Status::Feasible | Status::LimitReached);
+                    let plan = s
+                        .plan()
+                        .map(|c| (c.objective_j(), part_links(problem, part, &sub, c)));
+                    Found::Upper(p, plan, stopped)
+                }
+                Err(_) => Found::Upper(p, None, false),
+            }
+        }
+        Job::Lower(p) => {
+            let part = &tree.parts[p].uavs;
+            let Some(r) = relax::relaxation(problem, part, least, DP_MAX_UAVS) else {
+                return Found::Lower(p, None, false);
+            };
+            match Dp::default().solve(&r.problem, &o) {
+                Ok(s) => {
+                    let stopped = matches!(s.status(), Status::Feasible | Status::LimitReached);
+                    // An infeasible relaxation would prove the whole infeasible; the backend
+                    // does not claim that and keeps the part's other bound.
+                    let b = match s.status() {
+                        Status::Infeasible => None,
+                        _ => s.bound_j(),
+                    };
+                    Found::Lower(p, b.map(|b| relax::part_bound(&r, b)), stopped)
+                }
+                Err(_) => Found::Lower(p, None, false),
+            }
+        }
+    }
+}
+
+/// The direct plan of a part (every sensor straight to its nearest base), if it passes the
+/// checker on the part's sub-problem.
+fn direct_part_plan(problem: &Problem, part: &[usize]) -> Option<PartPlan> {
+    let sub = relax::sub_problem(problem, part);
+    let Some(sub_problem) = &sub.problem else {
+        return Some((0.0, Vec::new()));
+    };
+    let Sensing::Fixed(types) = sub_problem.sensing() else {
+        unreachable!("the decomposition takes fixed sensing only")
+    };
+    let plan = direct_plan(sub_problem, types.clone());
+    let checked = CheckedPlan::check(NAME, sub_problem, plan).ok()?;
+    Some((
+        checked.objective_j(),
+        part_links(problem, part, &sub, &checked),
+    ))
+}
+
+/// The links of a part's checked plan in fleet indices (the part's sink is the nearest base).
+fn part_links(
+    problem: &Problem,
+    part: &[usize],
+    sub: &relax::SubProblem,
+    plan: &CheckedPlan,
+) -> Vec<(usize, usize, Node)> {
+    let routing = plan.plan().routing(part.len(), sub.types.len());
+    let mut links = Vec::new();
+    for (a, &i) in part.iter().enumerate() {
+        for (y, &z) in sub.types.iter().enumerate() {
+            match routing.get(a, y) {
+                Some(Node::Uav(b)) => links.push((i, z, Node::Uav(part[b]))),
+                Some(Node::Base) => links.push((i, z, relax::sink_of(problem, i))),
+                None => {}
+            }
+        }
+    }
+    links
+}
+
+/// The plan of the whole fleet from the union of the parts' links.
+fn whole_plan(problem: &Problem, links: &[(usize, usize, Node)]) -> Plan {
+    let Sensing::Fixed(types) = problem.sensing() else {
+        unreachable!("the decomposition takes fixed sensing only")
+    };
+    let mut routing = Routing::new(problem.n(), problem.m());
+    for &(i, z, to) in links {
+        routing.set(i, z, Some(to));
+    }
+    Plan::from_routing(problem, types.clone(), &routing)
+}
+
+/// The best plan and bound of node `p`: the cheaper of its own plan and its children's union,
+/// the larger of its own bound and its children's sum (`None` when some part has none).
+fn combine(
+    tree: &Tree,
+    p: usize,
+    upper: &[Option<PartPlan>],
+    lower: &[f64],
+) -> (Option<PartPlan>, Option<f64>) {
+    let part = &tree.parts[p];
+    if part.children.is_empty() {
+        return (upper[p].clone(), Some(lower[p]));
+    }
+    let mut plan: Option<PartPlan> = Some((0.0, Vec::new()));
+    let mut bound = 0.0;
+    for &c in &part.children {
+        let (u, l) = combine(tree, c, upper, lower);
+        plan = match (plan, u) {
+            (Some((e, mut links)), Some((ec, lc))) => {
+                links.extend(lc);
+                Some((e + ec, links))
+            }
+            _ => None,
+        };
+        bound += l.unwrap_or(0.0);
+    }
+    let plan = match (plan, &upper[p]) {
+        (Some(a), Some(b)) => Some(if b.0 < a.0 { b.clone() } else { a }),
+        (a, b) => a.or_else(|| b.clone()),
+    };
+    (plan, Some(bound.max(lower[p])))
+}

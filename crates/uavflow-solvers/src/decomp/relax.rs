@@ -1,0 +1,348 @@
+//! The problems the decomposition hands to `dp`: a part as its own sub-problem (its plans are
+//! plans of the whole), and the relaxation R_P of a part, whose optimum (less its constants) is
+//! a lower bound on what the part's UAVs spend in every plan of the whole.
+
+use uavflow_model::{DataType, Node, PacketEnergy, Problem, Sensing, Uav};
+
+/// Distance from a virtual sensor to every node but its host and the sink, m: far enough that
+/// no plan relays through it.
+const FAR_M: f64 = 1e9;
+
+/// Relative amount taken off the encoded sink distances and off the bound, against rounding.
+const SLACK: f64 = 1e-9;
+
+/// The sink of UAV `i` in the whole problem: its nearest base.
+pub(crate) fn sink_of(_problem: &Problem, _i: usize) -> Node {
+    Node::Base
+}
+
+/// Which base group UAV `i` belongs to (the index of its nearest base).
+pub(crate) fn group_of(_problem: &Problem, _i: usize) -> usize {
+    0
+}
+
+/// Per data type z: the least size f_z of any stream of z in any plan, packets per interval.
+/// f_z = o_z when 2 gamma_z >= 1; else min_k g(k) with g(1) = o_z, g(k) = min(gamma_z (o_z +
+/// g(k-1)), min_{a+b=k} gamma_z (g(a) + g(b))) over k up to the number of sensors of z (a
+/// stream holds the data of k >= 1 sensors; an aggregator has two or more inputs, or its own
+/// data and one input).
+pub(crate) fn least_stream(problem: &Problem) -> Vec<f64> {
+    problem
+        .data_types()
+        .iter()
+        .enumerate()
+        .map(|(z, t)| {
+            let o = t.sensing_rate;
+            if 2.0 * t.gamma >= 1.0 {
+                return o;
+            }
+            let s = problem.max_sensors(z).max(1);
+            let mut g = vec![f64::INFINITY; s + 1];
+            g[1] = o;
+            let mut least = o;
+            for k in 2..=s {
+                let mut v = t.gamma * (o + g[k - 1]);
+                for a in 1..k {
+                    v = v.min(t.gamma * (g[a] + g[k - a]));
+                }
+                g[k] = v;
+                least = least.min(v);
+            }
+            least
+        })
+        .collect()
+}
+
+/// A part as its own problem: `problem` over the part's UAVs and `types`, the data types
+/// (fleet indices) that have a sensor in the part, in order.
+#[derive(Debug, Clone)]
+pub(crate) struct SubProblem {
+    /// The part's problem; `None` when no UAV of the part senses anything (nothing to route).
+    pub problem: Option<Problem>,
+    /// Fleet index of each of its data types.
+    pub types: Vec<usize>,
+}
+
+/// The sub-problem of the UAVs `part` (fleet indices): their positions, batteries, weights and
+/// sensors of the types they sense, with the sink column the distance to each UAV's nearest
+/// base. A plan of it is a plan of the whole with the same per-UAV energies.
+pub(crate) fn sub_problem(problem: &Problem, part: &[usize]) -> SubProblem {
+    let Sensing::Fixed(types) = problem.sensing() else {
+        unreachable!("the decomposition takes fixed sensing only")
+    };
+    let kept: Vec<usize> = (0..problem.m())
+        .filter(|&z| part.iter().any(|&i| types[i].contains(&z)))
+        .collect();
+    if kept.is_empty() {
+        return SubProblem {
+            problem: None,
+            types: kept,
+        };
+    }
+    let uavs: Vec<Uav> = part.iter().map(|&i| problem.uavs()[i]).collect();
+    let sensors: Vec<Vec<usize>> = part
+        .iter()
+        .map(|&i| local_types(&types[i], &kept))
+        .collect();
+    let p = part.len();
+    let mut d = Vec::with_capacity(p * (p + 1));
+    for &i in part {
+        d.extend(part.iter().map(|&j| problem.distance_m(i, Node::Uav(j))));
+        d.push(problem.distance_m(i, sink_of(problem, i)));
+    }
+    let sub = Problem::new(
+        uavs,
+        problem.base(),
+        kept.iter().map(|&z| problem.data_types()[z]).collect(),
+        Sensing::Fixed(sensors),
+        *problem.radio(),
+    )
+    .and_then(|s| s.with_distances(d))
+    .expect("a part of a valid problem is valid");
+    SubProblem {
+        problem: Some(sub),
+        types: kept,
+    }
+}
+
+/// The local indices (positions in `kept`) of the fleet types `sensed`.
+fn local_types(sensed: &[usize], kept: &[usize]) -> Vec<usize> {
+    sensed
+        .iter()
+        .filter_map(|z| kept.iter().position(|k| k == z))
+        .collect()
+}
+
+/// The relaxation R_P of one part and the constants that turn its optimum into a bound.
+#[derive(Debug, Clone)]
+pub(crate) struct Relaxation {
+    /// R_P: the part's UAVs, then the virtual sensors.
+    pub problem: Problem,
+    /// Energy the virtual sensors spend in every plan of R_P, J (subtracted from its optimum).
+    pub virtual_j: f64,
+    /// Weighted sensing energy the reduced rates leave out, sum w_i eps_s L (o_z - r_z) over
+    /// the part's sensors, J (added to its optimum).
+    pub sensing_j: f64,
+}
+
+/// The lower bound of a part from a bound `r_bound_j` of its relaxation's objective: plus the
+/// sensing constant, minus the virtual sensors' energy, 1e-9 relative off, never below zero.
+pub(crate) fn part_bound(relax: &Relaxation, r_bound_j: f64) -> f64 {
+    ((r_bound_j + relax.sensing_j - relax.virtual_j) * (1.0 - SLACK)).max(0.0)
+}
+
+/// The relaxation R_P of the UAVs `part`, or `None` when it would not fit `max_uavs` UAVs.
+///
+/// - Sink column of UAV i: the cheapest of its nearest base and, for every UAV j outside the
+///   part, c(i->j) + (w_j / w_i) min_z extra_z(j) J/bit (extra_z(j) = eps_r + eps_p if j senses
+///   z, eps_r if it does not and gamma_z = 1, else 0; no extra for a UAV with a battery, whose
+///   check would count it), encoded as the distance ((c - eps_t) / eps_rf)^(1/beta) less 1e-9
+///   relative.
+/// - Sensing rate r_z of every type: o'_z = min(o_z, gamma_z (o_z + f_z)), lowered to f_z when
+///   the part has a non-sensor of z and gamma_z < 1 (the virtual sensors' rate must not exceed
+///   any stream's size).
+/// - A virtual sensor of z (weight 1, 0 m from its host and from the sink, 1e9 m from
+///   everything else) for every UAV of the part that does not sense z, when gamma_z < 1. Its
+///   battery is exactly what it spends sensing and sending its own packets, so nothing can be
+///   sent to it (distances are symmetric: its host is 0 m from it too).
+/// - Only the data types with a sensor (real or virtual) in the part.
+pub(crate) fn relaxation(
+    problem: &Problem,
+    part: &[usize],
+    least: &[f64],
+    max_uavs: usize,
+) -> Option<Relaxation> {
+    let Sensing::Fixed(types) = problem.sensing() else {
+        unreachable!("the decomposition takes fixed sensing only")
+    };
+    let radio = problem.radio();
+    let m = problem.m();
+    let p = part.len();
+    let inside = |j: usize| part.binary_search(&j).is_ok();
+    // Virtual sensors: (host local index, type).
+    let mut virtuals: Vec<(usize, usize)> = Vec::new();
+    for z in 0..m {
+        if problem.data_types()[z].gamma < 1.0 {
+            for (a, &i) in part.iter().enumerate() {
+                if !types[i].contains(&z) {
+                    virtuals.push((a, z));
+                }
+            }
+        }
+    }
+    let n = p + virtuals.len();
+    if n > max_uavs {
+        return None;
+    }
+    let rates: Vec<f64> = problem
+        .data_types()
+        .iter()
+        .enumerate()
+        .map(|(z, t)| {
+            let reduced = t.sensing_rate.min(t.gamma * (t.sensing_rate + least[z]));
+            if virtuals.iter().any(|&(_, y)| y == z) {
+                reduced.min(least[z])
+            } else {
+                reduced
+            }
+        })
+        .collect();
+    if rates.iter().any(|&r| !(r > 0.0)) {
+        return None;
+    }
+    // extra_z(j) minimised over z, J/bit.
+    let extra = |j: usize| {
+        (0..m)
+            .map(|z| {
+                if types[j].contains(&z) {
+                    radio.receive_j_per_bit + radio.process_j_per_bit
+                } else if problem.data_types()[z].gamma >= 1.0 {
+                    radio.receive_j_per_bit
+                } else {
+                    0.0
+                }
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let extras: Vec<f64> = (0..problem.n()).map(extra).collect();
+    let mut d = vec![FAR_M; n * (n + 1)];
+    let w = n + 1;
+    for (a, &i) in part.iter().enumerate() {
+        for (b, &j) in part.iter().enumerate() {
+            d[a * w + b] = problem.distance_m(i, Node::Uav(j));
+        }
+        d[a * w + n] = sink_distance(problem, i, &inside, &extras);
+    }
+    for (k, &(host, _)) in virtuals.iter().enumerate() {
+        let v = p + k;
+        d[v * w + v] = 0.0;
+        d[v * w + host] = 0.0;
+        d[host * w + v] = 0.0;
+        d[v * w + n] = 0.0;
+    }
+    let per_packet = PacketEnergy::new(radio);
+    let eps_t_pp = radio.transmit_j_per_bit_over(0.0) * per_packet.packet_bits;
+    let virtual_energy = |z: usize| {
+        let r = rates[z];
+        per_packet.type_energy(r, 0.0, r, eps_t_pp, false).energy_j
+    };
+    let kept: Vec<usize> = (0..m)
+        .filter(|&z| {
+            part.iter().any(|&i| types[i].contains(&z)) || virtuals.iter().any(|&(_, y)| y == z)
+        })
+        .collect();
+    if kept.is_empty() {
+        return None;
+    }
+    let mut uavs: Vec<Uav> = part.iter().map(|&i| problem.uavs()[i]).collect();
+    let mut sensors: Vec<Vec<usize>> = part
+        .iter()
+        .map(|&i| local_types(&types[i], &kept))
+        .collect();
+    for &(host, z) in &virtuals {
+        let mut v = Uav::new(problem.uavs()[part[host]].position, Some(virtual_energy(z)));
+        v.energy_weight = 1.0;
+        uavs.push(v);
+        sensors.push(local_types(&[z], &kept));
+    }
+    let data_types: Vec<DataType> = kept
+        .iter()
+        .map(|&z| DataType {
+            gamma: problem.data_types()[z].gamma,
+            sensing_rate: rates[z],
+        })
+        .collect();
+    let relaxed = Problem::new(
+        uavs,
+        problem.base(),
+        data_types,
+        Sensing::Fixed(sensors),
+        *radio,
+    )
+    .and_then(|s| s.with_distances(d))
+    .ok()?;
+    let virtual_j: f64 = virtuals.iter().map(|&(_, z)| virtual_energy(z)).sum();
+    let mut sensing_j = 0.0;
+    for &i in part {
+        for &z in &types[i] {
+            let o = problem.data_types()[z].sensing_rate;
+            let full = per_packet.type_energy(o, 0.0, 0.0, 0.0, false).sense_j;
+            let reduced = per_packet
+                .type_energy(rates[z], 0.0, 0.0, 0.0, false)
+                .sense_j;
+            sensing_j += problem.energy_weight(i) * (full - reduced);
+        }
+    }
+    Some(Relaxation {
+        problem: relaxed,
+        virtual_j,
+        sensing_j,
+    })
+}
+
+/// The relaxation's sink distance of UAV `i`: its nearest base, or the distance whose transmit
+/// cost is at most c(i->j) + (w_j / w_i) extra(j) J/bit for the cheapest UAV j outside the part.
+fn sink_distance(
+    problem: &Problem,
+    i: usize,
+    inside: &impl Fn(usize) -> bool,
+    extras: &[f64],
+) -> f64 {
+    let radio = problem.radio();
+    let base_d = problem.distance_m(i, sink_of(problem, i));
+    let base_c = problem.tx_j_per_bit(i, sink_of(problem, i));
+    let charged = problem.uavs()[i].battery_j.is_none() && radio.amplifier_j_per_bit_m_beta > 0.0;
+    let wi = problem.energy_weight(i);
+    let mut best = base_c;
+    for j in (0..problem.n()).filter(|&j| !inside(j)) {
+        let extra = if charged {
+            problem.energy_weight(j) / wi * extras[j]
+        } else {
+            0.0
+        };
+        best = best.min(problem.tx_j_per_bit(i, Node::Uav(j)) + extra);
+    }
+    if best >= base_c {
+        return base_d;
+    }
+    let eps_t = radio.transmit_j_per_bit;
+    let beta = radio.path_loss_exponent;
+    let mut d = ((best - eps_t).max(0.0) / radio.amplifier_j_per_bit_m_beta).powf(1.0 / beta)
+        * (1.0 - SLACK);
+    // Rounding must only lower the cost.
+    while d > 0.0 && radio.transmit_j_per_bit_over(d) > best {
+        d *= 1.0 - SLACK;
+    }
+    d
+}
+
+/// A bound valid for every part, for parts whose relaxation does not fit `dp`: every sensor of
+/// z spends eps_s L o_z sensing and sends at least min(o_z, gamma_z (o_z + f_z)) packets over
+/// its cheapest link (to any UAV or its base), weighted by w_i; J.
+pub(crate) fn weak_bound(problem: &Problem, part: &[usize], least: &[f64]) -> f64 {
+    let Sensing::Fixed(types) = problem.sensing() else {
+        unreachable!("the decomposition takes fixed sensing only")
+    };
+    let per_packet = PacketEnergy::new(problem.radio());
+    let mut total = 0.0;
+    for &i in part {
+        let row = problem.tx_row(i);
+        let cheapest = row
+            .iter()
+            .enumerate()
+            .filter(|&(k, _)| k != i)
+            .map(|(_, &c)| c)
+            .fold(f64::INFINITY, f64::min)
+            * per_packet.packet_bits;
+        for &z in &types[i] {
+            let t = problem.data_types()[z];
+            let o = t.sensing_rate;
+            let out = o.min(t.gamma * (o + least[z]));
+            let e = per_packet
+                .type_energy(o, 0.0, out, cheapest, false)
+                .energy_j;
+            total += problem.energy_weight(i) * e;
+        }
+    }
+    (total * (1.0 - SLACK)).max(0.0)
+}
