@@ -219,7 +219,8 @@ fn check_contract_shape(json: &Value, n: usize) {
             assert!(link.get(k).is_some(), "no `{k}` in link {link}");
         }
         let to = &link["to"];
-        assert!(to == "base" || to.is_u64(), "link target {to}");
+        let base_k = to.get("base").is_some_and(Value::is_u64);
+        assert!(to == "base" || to.is_u64() || base_k, "link target {to}");
     }
 }
 
@@ -568,4 +569,34 @@ fn energy_weights_add_the_objective_to_the_answer() {
     assert!(text.contains("objective:        161.1 mJ"), "{text}");
     let plain = solve_json(&snapshots().join("valid/contract_example.json"), 0);
     assert!(plain.get("objective").is_none(), "{plain}");
+}
+
+/// The 200-UAV, 8-base fixture (`clustered_problem`, seed 1) is past `dp`'s 32 UAVs: without
+/// `--solver` the CLI decomposes it, says so in one line and prints the gap; `--solver decomp`
+/// answers with a bound below its energy and an energy below the direct plan's.
+#[test]
+fn a_fleet_past_the_exact_sizes_is_decomposed() {
+    let path = snapshots().join("valid/fleet200.json");
+    let out = solve(&path, &["--time-limit", "1"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    let first = text.lines().next().unwrap_or("");
+    assert!(
+        first.starts_with("fleet of 200 UAVs past the exact backends' sizes: decomposed into ")
+            && first.ends_with(" parts (decomp)"),
+        "{text}"
+    );
+    assert!(text.contains("solver:      decomp"), "{text}");
+    assert!(text.contains("gap:"), "{text}");
+    let json = solve_json(&path, 0);
+    let named = solve(&path, &["--solver", "decomp", "--format", "json"]);
+    assert_eq!(named.status.code(), Some(0), "{}", stderr(&named));
+    let named: Value = serde_json::from_str(&stdout(&named)).unwrap();
+    for answer in [&json, &named] {
+        assert_eq!(answer["solver"], "decomp");
+        let e = as_f64(&answer["energy_j"], "energy_j");
+        let b = as_f64(&answer["bound_j"], "bound_j");
+        let direct = as_f64(&answer["baseline_energy_j"], "baseline_energy_j");
+        assert!(0.0 < b && b <= e && e <= direct, "{b} {e} {direct}");
+    }
 }

@@ -1,9 +1,9 @@
 //! Gaps of the `decomp` backend on seeded families: energy, proven bound, gap, time and the
 //! nearest-base direct plan's energy per instance.
 //! `cargo run -p uavflow-solvers --release --example decomp_gaps -- [LIMIT_S] [SIZES...]`;
-//! with `CLUSTERED=1` the clustered family (n / 25 clusters, at least 2); with
+//! with `CLUSTERED=1` the clustered family (n / 25 bases, at least 2); with
 //! `WRITE=FILE` only writes the 200-UAV snapshot of `tests/snapshots/valid/fleet200.json`
-//! (`clustered_problem`: 200 UAVs, 8 clusters, 2 types, loose bandwidth, free batteries, seed 1).
+//! (`clustered_problem`: 200 UAVs, 8 bases, 2 types, loose bandwidth, free batteries, seed 1).
 
 use uavflow_model::{baseline_plan, evaluate};
 use uavflow_solvers::decomp::Decomp;
@@ -14,7 +14,7 @@ fn main() {
     if let Ok(file) = std::env::var("WRITE") {
         let f = ClusterFamily {
             uavs: 200,
-            clusters: 8,
+            bases: 8,
             types: 2,
             tight_bandwidth: false,
             binding_batteries: false,
@@ -58,7 +58,7 @@ fn main() {
                             clustered_problem(
                                 ClusterFamily {
                                     uavs: n,
-                                    clusters: (n / 25).max(2),
+                                    bases: (n / 25).max(2),
                                     types,
                                     tight_bandwidth: bandwidth == BandwidthRegime::Tight,
                                     binding_batteries: bat,

@@ -19,18 +19,18 @@
 //!    UAVs sent to the sink, streams from outside replaced) gives a plan of R_P in which every
 //!    flow and every energy of P's UAVs is at most the original, where R_P has
 //!    (a) the sink column of UAV i the cheapest of its base and c(i->j) + (w_j / w_i) min_z
-//!        extra_z(j) over the UAVs j outside P (extra_z(j) = eps_r + eps_p if j senses z, eps_r
-//!        if it does not and gamma_z = 1, else 0: what j's own part never counts of a stream
-//!        from outside; no extra for a UAV with a battery, whose check in R_P would count it);
+//!    extra_z(j) over the UAVs j outside P (extra_z(j) = eps_r + eps_p if j senses z, eps_r
+//!    if it does not and gamma_z = 1, else 0: what j's own part never counts of a stream
+//!    from outside; no extra for a UAV with a battery, whose check in R_P would count it);
 //!    (b) the sensing rate of type z lowered to r_z = o'_z = min(o_z, gamma_z (o_z + f_z)) (what
-//!        a sensor that aggregates an outside stream still sends), the sensing energy
-//!        sum w_i eps_s L (o_z - r_z) added back as a constant;
+//!    a sensor that aggregates an outside stream still sends), the sensing energy
+//!    sum w_i eps_s L (o_z - r_z) added back as a constant;
 //!    (c) for every UAV of P that does not sense z, when gamma_z < 1, a virtual sensor of z
-//!        0 m from its host and from the sink and 1e9 m from the rest, standing for an outside
-//!        stream that makes the host an aggregator; its energy (the same in every plan that
-//!        sends nothing to it) is subtracted. It must not send more than any stream, so with a
-//!        virtual sensor of z in P (which needs gamma_z < 1) r_z is lowered further to f_z
-//!        (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with gamma_z < 1/2);
+//!    0 m from its host and from the sink and 1e9 m from the rest, standing for an outside
+//!    stream that makes the host an aggregator; its energy (the same in every plan that
+//!    sends nothing to it) is subtracted. It must not send more than any stream, so with a
+//!    virtual sensor of z in P (which needs gamma_z < 1) r_z is lowered further to f_z
+//!    (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with gamma_z < 1/2);
 //!    (d) (bw) per UAV and batteries as in the problem.
 //!    LB_P is `dp`'s proven bound on R_P plus (b) minus (c), 1e-9 relative off; a part whose
 //!    relaxation does not fit `dp` gets [`relax::weak_bound`]. A node keeps the larger of its
@@ -188,7 +188,7 @@ impl Decomp {
             .time_limit()
             .unwrap_or(Duration::from_secs_f64(DEFAULT_TIME_LIMIT_S));
         // Kept back for assembling and checking the plan of the whole.
-        let reserve = Duration::from_millis(5).min(limit / 20) + limit / 20;
+        let reserve = Duration::from_millis(5).min(limit / 20) + limit / 8;
         let deadline = start + limit.saturating_sub(reserve);
         let tree = Tree::build(problem, |i| relax::group_of(problem, i), self.leaf_size);
         let least = relax::least_stream(problem);
@@ -435,7 +435,7 @@ fn part_links(
         for (y, &z) in sub.types.iter().enumerate() {
             match routing.get(a, y) {
                 Some(Node::Uav(b)) => links.push((i, z, Node::Uav(part[b]))),
-                Some(Node::Base) => links.push((i, z, relax::sink_of(problem, i))),
+                Some(Node::Base(_)) => links.push((i, z, relax::sink_of(problem, i))),
                 None => {}
             }
         }

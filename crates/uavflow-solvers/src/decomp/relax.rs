@@ -11,14 +11,15 @@ const FAR_M: f64 = 1e9;
 /// Relative amount taken off the encoded sink distances and off the bound, against rounding.
 const SLACK: f64 = 1e-9;
 
-/// The sink of UAV `i` in the whole problem: its nearest base.
-pub(crate) fn sink_of(_problem: &Problem, _i: usize) -> Node {
-    Node::Base
+/// The sink of UAV `i` in the whole problem: its nearest base (a base receives for free and
+/// no constraint depends on which base, so every base link may go there).
+pub(crate) fn sink_of(problem: &Problem, i: usize) -> Node {
+    Node::Base(problem.nearest_base(i))
 }
 
 /// Which base group UAV `i` belongs to (the index of its nearest base).
-pub(crate) fn group_of(_problem: &Problem, _i: usize) -> usize {
-    0
+pub(crate) fn group_of(problem: &Problem, i: usize) -> usize {
+    problem.nearest_base(i)
 }
 
 /// Per data type z: the least size f_z of any stream of z in any plan, packets per interval.
@@ -92,7 +93,7 @@ pub(crate) fn sub_problem(problem: &Problem, part: &[usize]) -> SubProblem {
     }
     let sub = Problem::new(
         uavs,
-        problem.base(),
+        problem.bases()[0],
         kept.iter().map(|&z| problem.data_types()[z]).collect(),
         Sensing::Fixed(sensors),
         *problem.radio(),
@@ -187,7 +188,7 @@ pub(crate) fn relaxation(
             }
         })
         .collect();
-    if rates.iter().any(|&r| !(r > 0.0)) {
+    if rates.iter().any(|&r| r <= 0.0 || r.is_nan()) {
         return None;
     }
     // extra_z(j) minimised over z, J/bit.
@@ -254,7 +255,7 @@ pub(crate) fn relaxation(
         .collect();
     let relaxed = Problem::new(
         uavs,
-        problem.base(),
+        problem.bases()[0],
         data_types,
         Sensing::Fixed(sensors),
         *radio,

@@ -105,7 +105,7 @@ fn cross_part_relay_by_hand() {
     assert_eq!(routing.get(3, 0), Some(Node::Uav(2)));
     assert_eq!(routing.get(2, 0), Some(Node::Uav(1)));
     assert_eq!(routing.get(1, 0), Some(Node::Uav(0)));
-    assert_eq!(routing.get(0, 0), Some(Node::Base));
+    assert_eq!(routing.get(0, 0), Some(Node::Base(0)));
     assert!(evaluate(&p, plan).is_feasible());
 }
 
@@ -139,7 +139,7 @@ fn leaves_only_give_the_parts_plans_and_bound() {
     let (plan, bound) = combine(&tree, tree.root, &upper, &lower);
     let (e, links) = plan.unwrap();
     assert!((e - 10275e-9 * 1024.0).abs() <= 1e-12, "{e}");
-    assert!(links.contains(&(3, 0, Node::Uav(2))) && links.contains(&(2, 0, Node::Base)));
+    assert!(links.contains(&(3, 0, Node::Uav(2))) && links.contains(&(2, 0, Node::Base(0))));
     let b = bound.unwrap();
     assert!((b - 2410e-9 * 1024.0).abs() <= 1e-8 * b, "{b}");
 }
@@ -237,4 +237,63 @@ fn seeded_fleets_against_the_dp_optimum() {
         }
     }
     assert!(compared >= 6, "only {compared} instances compared");
+}
+
+/// Clustered fleets of 16-20 UAVs around 2-3 bases (every base group bisected) against `dp`'s
+/// proven optimum, with the same three checks; the plan's base links go to the nearest base.
+#[test]
+fn clustered_several_bases_against_the_dp_optimum() {
+    let mut compared = 0;
+    for (n, bases, types, tight, bat, seed) in [
+        (16, 2, 1, false, false, 1),
+        (18, 3, 1, true, true, 2),
+        (16, 2, 2, false, true, 3),
+        (20, 2, 1, false, false, 4),
+    ] {
+        let f = uavflow_testkit::ClusterFamily {
+            uavs: n,
+            bases,
+            types,
+            tight_bandwidth: tight,
+            binding_batteries: bat,
+        };
+        let p = uavflow_testkit::clustered_problem(f, seed);
+        let name = format!("{f:?} s{seed}");
+        let exact = Dp::default()
+            .solve(
+                &p,
+                &SolveOptions::default().with_time_limit_s(60.0).unwrap(),
+            )
+            .unwrap();
+        let options = SolveOptions::default().with_time_limit_s(3.0).unwrap();
+        let (s, stats) = Decomp::default().solve_with_stats(&p, &options).unwrap();
+        assert!(
+            stats.parts >= bases,
+            "{name}: every base group is a part at least"
+        );
+        if exact.status() != Status::Optimal {
+            continue;
+        }
+        let opt = exact.objective_j().unwrap();
+        let tol = 1e-9 * opt.max(1e-12);
+        let bound = s.bound_j().unwrap();
+        assert!(
+            bound <= opt + tol,
+            "{name}: bound {bound} above the optimum {opt}"
+        );
+        let e = s.objective_j().unwrap();
+        assert!(e >= opt - tol, "{name}: plan {e} below the optimum {opt}");
+        let direct = evaluate(&p, &baseline_plan(&p));
+        if direct.is_feasible() {
+            assert!(e <= direct.objective_j + tol, "{name}: {e} above direct");
+        }
+        let plan = s.plan().unwrap().plan();
+        for l in &plan.links {
+            if let Node::Base(b) = l.to {
+                assert_eq!(b, p.nearest_base(l.from), "{name}");
+            }
+        }
+        compared += 1;
+    }
+    assert!(compared >= 3, "only {compared} instances compared");
 }
