@@ -74,7 +74,12 @@ fn compare(problem: &Problem) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+    // 128 cases with HiGHS compiled in (CI's `--all-features` run), 48 without: the default
+    // run repeats the same draws against fewer backends.
+    #![proptest_config(ProptestConfig {
+        cases: if cfg!(feature = "highs") { 128 } else { 48 },
+        ..ProptestConfig::default()
+    })]
 
     /// Up to 5 UAVs with one type (fixed sensors or sensor choice).
     #[test]

@@ -73,8 +73,7 @@ impl Case {
         let b = self.bandwidth_mbps;
         let half = self.zeta == 0.5;
         match self.uavs {
-            10 if self.two_bases => "not in the paper: a second base",
-            10 => "not in the paper: the two-base run's reference",
+            _ if self.two_bases => "not in the paper: a second base",
             3 if half && b < 6.0 => "direct links only below 6 Mbit/s",
             3 if half && b == 6.0 => "saving about 20 %",
             3 if half && b == 10.0 => "saving about 35 %",
@@ -157,13 +156,12 @@ fn cases() -> Vec<Case> {
             ..Case::new(3, b, 0.5, EqualsZeta)
         });
     }
-    // Beyond the paper: 10 UAVs at the paper's 10 Mbit/s, one base and two.
-    for two_bases in [false, true] {
-        cases.push(Case {
-            two_bases,
-            ..Case::new(10, 10.0, 0.5, EqualsZeta)
-        });
-    }
+    // Beyond the paper: the 5-UAV survey at 20 Mbit/s with a second base (the one-base
+    // reference is the 5-UAV zeta sweep's case at zeta = 0.5).
+    cases.push(Case {
+        two_bases: true,
+        ..Case::new(5, 20.0, 0.5, EqualsZeta)
+    });
     cases
 }
 
@@ -293,10 +291,8 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         );
         let key = case.key();
         q.value(format!("{key}.intervals"), s.intervals as f64);
-        if case.uavs == 10 {
-            q.value(format!("{key}.energy_j"), s.energy_j);
-            q.value(format!("{key}.baseline_j"), s.baseline_j);
-        }
+        q.value(format!("{key}.energy_j"), s.energy_j);
+        q.value(format!("{key}.baseline_j"), s.baseline_j);
         if flew {
             q.value(format!("{key}.normalised"), s.normalised);
             q.value(format!("{key}.saving_pct"), 100.0 * s.saving);
