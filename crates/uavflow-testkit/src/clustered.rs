@@ -69,11 +69,8 @@ pub fn clustered_problem(family: ClusterFamily, seed: u64) -> Problem {
     let uavs = positions
         .iter()
         .map(|&p| {
-            let nearest = centres
-                .iter()
-                .map(|c| (p[0] - c[0]).hypot(p[1] - c[1]))
-                .fold(f64::INFINITY, f64::min);
-            let direct = stream * (radio.sense_j_per_bit + radio.transmit_j_per_bit_over(nearest));
+            let direct =
+                stream * (radio.sense_j_per_bit + radio.transmit_j_per_bit_over(p[0].hypot(p[1])));
             let battery_j = (family.binding_batteries && rng.uniform(0.0, 1.0) < 0.5)
                 .then(|| direct * rng.uniform(0.6, 0.95));
             Uav::new(p, battery_j)
