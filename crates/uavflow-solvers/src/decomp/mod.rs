@@ -15,7 +15,7 @@
 //! 3. Lower bound: the sum over a partition of LB_P, LB_P a lower bound of the relaxation R_P
 //!    of part P (`relax.rs`): every stream of type z carries at least f_z packets (f_z = o_z
 //!    when 2 gamma_z >= 1, else the least stream size of the recursion in
-//!    [`relax::least_stream`]); restricting an optimal plan of the whole to P (links to outside
+//!    `relax::least_stream`); restricting an optimal plan of the whole to P (links to outside
 //!    UAVs sent to the sink, streams from outside replaced) gives a plan of R_P in which every
 //!    flow and every energy of P's UAVs is at most the original, where R_P has
 //!    (a) the sink column of UAV i the cheapest of its base and c(i->j) + (w_j / w_i) min_z
@@ -33,7 +33,7 @@
 //!    (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with gamma_z < 1/2);
 //!    (d) (bw) per UAV and batteries as in the problem.
 //!    LB_P is `dp`'s proven bound on R_P plus (b) minus (c), 1e-9 relative off; a part whose
-//!    relaxation does not fit `dp` gets [`relax::weak_bound`]. A node keeps the larger of its
+//!    relaxation does not fit `dp` gets `relax::weak_bound`. A node keeps the larger of its
 //!    own bound and its children's sum, so the bound is the best over the partitions tried.
 //! 4. Time: 1 s when the caller gives no limit; the levels of the tree are solved bottom up
 //!    while time remains, each job given its share of what is left.
@@ -77,7 +77,7 @@ pub struct DecompStats {
     pub merges: usize,
     /// Levels of the tree solved (1: the leaves only).
     pub levels: usize,
-    /// Parts whose bound is [`relax::weak_bound`] because their relaxation did not fit `dp`.
+    /// Parts whose bound is `relax::weak_bound` because their relaxation did not fit `dp`.
     pub weak_parts: usize,
     /// Sub-problems `dp` stopped at its time limit.
     pub stopped: usize,
