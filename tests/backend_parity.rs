@@ -21,7 +21,10 @@ fn run(backend: Backend, problem: &Problem) -> Option<Solution> {
     {
         Ok(s) => Some(s),
         Err(SolveError::TooLarge { .. }) => None,
-        Err(e) => panic!("{backend}: {e}"),
+        Err(e) => panic!(
+            "{backend}: {e}\nthe problem as a snapshot: {}",
+            serde_json::to_string(&Snapshot::from_problem(problem)).unwrap_or_default()
+        ),
     }
 }
 

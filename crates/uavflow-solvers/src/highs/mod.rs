@@ -123,13 +123,78 @@ fn to_highs(milp: &Milp, scale: f64, relax: bool) -> highs::Model {
     pb.optimise(Sense::Minimise)
 }
 
+/// Feasibility tolerances (`mip_feasibility_tolerance` and `primal_feasibility_tolerance`) of
+/// the attempts on one model: HiGHS's defaults, then 1000 times tighter. HiGHS ends with an
+/// error, not an answer, when the optimum it found breaks a row of the original model by more
+/// than its tolerance after postsolve ("solver claims optimality, but with primal
+/// infeasibilities"), and advises a smaller tolerance; the second attempt follows that advice,
+/// the third also turns presolve off.
+const ATTEMPTS: [(Option<f64>, bool); 3] = [(None, true), (Some(1e-9), true), (Some(1e-9), false)];
+
+/// `milp` as a HiGHS model (see [`to_highs`]) with `options` and one attempt's settings of
+/// [`ATTEMPTS`]: a feasibility tolerance (HiGHS's default if `None`) and whether to presolve.
+fn attempt_model(
+    milp: &Milp,
+    scale: f64,
+    relax: bool,
+    options: &SolveOptions,
+    abs_gap_scaled: f64,
+    (tolerance, presolve): (Option<f64>, bool),
+) -> highs::Model {
+    let mut model = to_highs(milp, scale, relax);
+    configure(&mut model, options, abs_gap_scaled);
+    if let Some(t) = tolerance {
+        model.set_option("mip_feasibility_tolerance", t);
+        model.set_option("primal_feasibility_tolerance", t);
+    }
+    if !presolve {
+        model.set_option("presolve", "off");
+    }
+    model
+}
+
+/// Solves `milp` (objective times `scale`; binaries relaxed if `relax`) with HiGHS, retrying
+/// with the tighter settings of [`ATTEMPTS`] while HiGHS ends with an error and time remains
+/// before `options`' limit, counted from `start`; the last error if every attempt fails.
+fn run(
+    milp: &Milp,
+    scale: f64,
+    relax: bool,
+    options: &SolveOptions,
+    abs_gap_scaled: f64,
+    start: Instant,
+) -> Result<highs::SolvedModel, highs::HighsStatus> {
+    let mut last = highs::HighsStatus::Error;
+    for attempt in ATTEMPTS {
+        let mut model = attempt_model(milp, scale, relax, options, abs_gap_scaled, attempt);
+        if let Some(limit) = options.time_limit() {
+            let left = limit.saturating_sub(start.elapsed());
+            if left.is_zero() {
+                break;
+            }
+            model.set_option("time_limit", left.as_secs_f64());
+        }
+        match model.try_solve() {
+            Ok(solved) => return Ok(solved),
+            Err(e) => last = e,
+        }
+    }
+    Err(last)
+}
+
 /// Optimum of the linear relaxation of `milp` (binaries in [0, 1]), J: the root bound that a
 /// branch and bound starts from. `None` if HiGHS does not prove an optimum.
 pub fn solve_relaxation(milp: &Milp) -> Option<f64> {
     let scale = objective_scale(milp);
-    let mut model = to_highs(milp, scale, true);
-    configure(&mut model, &SolveOptions::default(), 0.0);
-    let solved = model.try_solve().ok()?;
+    let solved = run(
+        milp,
+        scale,
+        true,
+        &SolveOptions::default(),
+        0.0,
+        Instant::now(),
+    )
+    .ok()?;
     (solved.status() == HighsModelStatus::Optimal)
         .then(|| solved.objective_value() / scale + milp.objective_constant())
 }
@@ -143,11 +208,14 @@ impl Solver for Highs {
         let start = Instant::now();
         let f = build(problem, &self.settings.formulation);
         let scale = objective_scale(&f.milp);
-        let mut model = to_highs(&f.milp, scale, false);
-        configure(&mut model, options, options.absolute_gap_j() * scale);
-        let solved = model.try_solve().map_err(|e| SolveError::Backend {
-            solver: NAME,
-            message: format!("HiGHS refused the model: {e:?}"),
+        let abs_gap = options.absolute_gap_j() * scale;
+        let solved = run(&f.milp, scale, false, options, abs_gap, start).map_err(|e| {
+            SolveError::Backend {
+                solver: NAME,
+                message: format!(
+                    "HiGHS ended with an error ({e:?}) at every feasibility tolerance tried"
+                ),
+            }
         })?;
         let status = solved.status();
         let constant = f.milp.objective_constant();
@@ -195,6 +263,45 @@ impl Solver for Highs {
 mod tests {
     use super::*;
     use highs::HighsModelStatus as S;
+
+    /// Every attempt's settings are accepted by HiGHS and reach the optimum that `dp` (a
+    /// different method) proves, on seeded 4-UAV, 2-type intervals.
+    #[test]
+    fn every_attempt_reaches_dp_optimum() {
+        use crate::solver::Solver as _;
+        use uavflow_testkit::{seeded_problem, BandwidthRegime, Family};
+        let family = Family {
+            uavs: 4,
+            types: 2,
+            sensor_choice: false,
+            bandwidth: BandwidthRegime::Tight,
+            binding_batteries: true,
+        };
+        let mut feasible = 0;
+        for seed in 1..=3 {
+            let problem = seeded_problem(family, seed);
+            let reference = crate::dp::Dp::default()
+                .solve(&problem, &SolveOptions::default())
+                .unwrap();
+            let f = build(&problem, &FormulationOptions::default());
+            let scale = objective_scale(&f.milp);
+            for attempt in ATTEMPTS {
+                let options = SolveOptions::default();
+                let model = attempt_model(&f.milp, scale, false, &options, 0.0, attempt);
+                let solved = model.try_solve().unwrap();
+                match reference.objective_j() {
+                    Some(r) => {
+                        feasible += 1;
+                        assert_eq!(solved.status(), HighsModelStatus::Optimal, "seed {seed}");
+                        let e = solved.objective_value() / scale + f.milp.objective_constant();
+                        assert!((e - r).abs() <= 1e-6 * r, "seed {seed}: {e} J vs dp {r} J");
+                    }
+                    None => assert_ne!(solved.status(), HighsModelStatus::Optimal, "seed {seed}"),
+                }
+            }
+        }
+        assert!(feasible > 0, "no feasible draw: the test compares nothing");
+    }
 
     #[test]
     fn only_optimal_is_optimal() {
