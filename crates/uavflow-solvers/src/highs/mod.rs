@@ -5,6 +5,9 @@
 //! order one), and unscaled on the way back. Statuses map exhaustively and pessimistically:
 //! only `Optimal` is optimal; limits give a feasible plan with HiGHS's dual bound or no plan;
 //! "unbounded or infeasible" means infeasible because every variable of the MILP is bounded.
+//! When HiGHS ends with an error instead of an answer (an optimum that breaks a row by more
+//! than its tolerance after postsolve), the model is solved again with 1000 times tighter
+//! feasibility tolerances, then also without presolve, within the same time limit.
 
 mod file;
 
