@@ -30,7 +30,7 @@ use crate::provenance::root;
 use machine::Machine;
 use record::{Measurement, Outcome};
 use report::{Results, RunInfo};
-use suite::{suite, Group, Kind};
+use suite::{fleet_groups, suite, Group, Kind};
 
 pub use worker::run as run_worker;
 
@@ -47,8 +47,13 @@ const SKIP_ABOVE_UAVS: usize = 10;
 /// Default most runs per instance (full suite; `--quick` makes one).
 const DEFAULT_REPEATS: u32 = 5;
 
-/// The per-solve time limit of a group of `uavs` UAVs, s.
-fn limit_for(opts: &Options, uavs: usize) -> f64 {
+/// The per-solve time limit of group `g`, s: its own (the fleet groups'), else `--time-limit`,
+/// else the default for its size.
+fn limit_for(opts: &Options, g: &Group) -> f64 {
+    let uavs = g.uavs;
+    if let Some(s) = g.limit_s {
+        return s;
+    }
     match opts.time_limit_s {
         Some(s) => s,
         None if opts.quick => DEFAULT_QUICK_TIME_LIMIT_S,
@@ -63,7 +68,8 @@ fn limits_words(opts: &Options) -> String {
         Some(s) => format!("{s} s"),
         None if opts.quick => format!("{DEFAULT_QUICK_TIME_LIMIT_S} s"),
         None => format!(
-            "{DEFAULT_TIME_LIMIT_S} s up to 10 UAVs, {DEFAULT_LARGE_TIME_LIMIT_S} s at 15 and 20 UAVs"
+            "{DEFAULT_TIME_LIMIT_S} s up to 10 UAVs, {DEFAULT_LARGE_TIME_LIMIT_S} s at 15 and 20 UAVs \
+             (fleet groups: the limit in their id)"
         ),
     }
 }
@@ -297,6 +303,8 @@ pub fn run(args: &[String]) -> Result<()> {
         .unwrap_or(if opts.quick { 1 } else { DEFAULT_REPEATS });
     let mut groups = suite(opts.quick);
     if let Some(wanted) = &opts.groups {
+        // The fleet groups are opt-in by name.
+        groups.extend(fleet_groups());
         let known: Vec<String> = groups.iter().map(|g| g.id.clone()).collect();
         if let Some(bad) = wanted
             .iter()
@@ -309,7 +317,10 @@ pub fn run(args: &[String]) -> Result<()> {
         }
         groups.retain(|g| wanted.iter().any(|w| g.id.starts_with(w.as_str())));
     }
-    let backends = Backend::exact();
+    let mut backends = Backend::exact();
+    if groups.iter().any(|g| g.kind == Kind::Fleet) {
+        backends.push(Backend::Decomp);
+    }
     let scip = if opts.quick {
         Err("not run in --quick (it checks the compiled backends only)".to_string())
     } else {
@@ -428,7 +439,7 @@ pub fn run(args: &[String]) -> Result<()> {
     // (backend, kind) -> the group on whose every instance the backend reached the limit.
     let mut hopeless: HashMap<(String, Kind), String> = HashMap::new();
     'groups: for g in &groups {
-        let time_limit_s = limit_for(&opts, g.uavs);
+        let time_limit_s = limit_for(&opts, g);
         let silence = Duration::from_secs_f64(3.0 * time_limit_s + 60.0);
         let inst_names: Vec<String> = g.instances.iter().map(|i| i.name.clone()).collect();
         results.groups.push(g.clone());
@@ -455,6 +466,17 @@ pub fn run(args: &[String]) -> Result<()> {
         // kind are skipped, except the command line's default backend, whose limits and gaps the
         // report is for.
         let skip = |name: &str, hopeless: &HashMap<(String, Kind), String>| {
+            if g.kind == Kind::Fleet && name != Backend::Dp.name() && name != Backend::Decomp.name()
+            {
+                return Some("not run on the fleet groups (decomp and dp only)".to_string());
+            }
+            if g.kind == Kind::Fleet {
+                // decomp always stops at its limit: its gaps are what the fleet groups report.
+                return None;
+            }
+            if g.kind != Kind::Fleet && name == Backend::Decomp.name() {
+                return Some("run on the fleet groups only".to_string());
+            }
             if g.uavs <= SKIP_ABOVE_UAVS || name == Backend::default_backend().name() {
                 return None;
             }
@@ -567,9 +589,7 @@ pub fn run(args: &[String]) -> Result<()> {
         ..info
     };
     let disagreements = report::disagreements(&results);
-    let section = report::generated(&results, &info, &disagreements, |g| {
-        limit_for(&opts, g.uavs)
-    });
+    let section = report::generated(&results, &info, &disagreements, |g| limit_for(&opts, g));
     let md_path = out_dir.join(format!("{stem}.md"));
     std::fs::write(&md_path, report::merge(None, &section))
         .with_context(|| format!("writing {}", md_path.display()))?;

@@ -569,6 +569,9 @@ fn group_section(results: &Results, g: &Group, limit_s: f64) -> String {
             x.peak_kib.map_or("—".into(), fmt_mib),
         );
     }
+    if g.kind == Kind::Fleet {
+        s += &fleet_gaps(results, g);
+    }
     s += "\n<details><summary>per instance</summary>\n\n| instance |";
     for b in &results.backends {
         let _ = write!(s, " {b} |");
@@ -598,6 +601,42 @@ fn group_section(results: &Results, g: &Group, limit_s: f64) -> String {
         let _ = writeln!(s, " {opt} |");
     }
     s += "\n</details>\n\n";
+    s
+}
+
+/// The gap distribution of every backend over a fleet group: median, worst and best of
+/// (objective - bound) / objective over the instances with a plan (0 when proved), and the
+/// median and worst time of those instances.
+fn fleet_gaps(results: &Results, g: &Group) -> String {
+    let mut s = String::from("\n| backend | with a plan | gap median | gap worst | gap best | time median · worst |\n|---|---|---|---|---|---|\n");
+    for b in &results.backends {
+        let mut gaps = Vec::new();
+        let mut times = Vec::new();
+        for inst in &g.instances {
+            if let Some(m) = results.get(inst, b) {
+                if let Some(gap) = m.gap() {
+                    gaps.push(gap);
+                    times.push(m.median_s);
+                }
+            }
+        }
+        if gaps.is_empty() {
+            continue;
+        }
+        gaps.sort_by(f64::total_cmp);
+        let worst_t = times.iter().copied().fold(0.0, f64::max);
+        let _ = writeln!(
+            s,
+            "| {b} | {}/{} | {:.2}% | {:.2}% | {:.2}% | {} · {} |",
+            gaps.len(),
+            g.instances.len(),
+            100.0 * median(&gaps),
+            100.0 * gaps[gaps.len() - 1],
+            100.0 * gaps[0],
+            fmt_time(median(&times)),
+            fmt_time(worst_t)
+        );
+    }
     s
 }
 

@@ -7,7 +7,8 @@ use uavflow_model::{InfoBase, Interval, Snapshot};
 
 use crate::provenance::root;
 use uavflow_testkit::{
-    seeded_motion_problem, seeded_problem, BandwidthRegime, Family, MotionFamily,
+    clustered_problem, seeded_motion_problem, seeded_problem, BandwidthRegime, ClusterFamily,
+    Family, MotionFamily,
 };
 
 /// Fleet sizes of the full suite, UAVs.
@@ -37,6 +38,9 @@ pub enum Kind {
     /// Fixed sensors with this many data types on one channel shared by the fleet
     /// ([`BandwidthRegime::Shared`]).
     Shared(usize),
+    /// Large clustered fleets around several bases ([`clustered_problem`]), 1-3 data types,
+    /// for the `decomp` backend (and `dp` where it takes the size).
+    Fleet,
 }
 
 impl Kind {
@@ -51,6 +55,7 @@ impl Kind {
             Kind::Motion => "motion".into(),
             Kind::Mission => "mission".into(),
             Kind::Shared(m) => format!("t{m}shared"),
+            Kind::Fleet => "fleet".into(),
         }
     }
 
@@ -64,6 +69,7 @@ impl Kind {
             Kind::Mission => "the paper's tracking missions".into(),
             Kind::Shared(1) => "1 type, shared channel".into(),
             Kind::Shared(m) => format!("{m} types, shared channel"),
+            Kind::Fleet => "clustered fleet, 1-8 bases, 1-3 types".into(),
         }
     }
 
@@ -72,6 +78,8 @@ impl Kind {
         match self {
             Kind::Types(m) | Kind::Shared(m) => m,
             Kind::Choice | Kind::Motion | Kind::Mission => 1,
+            // The most of the group (its instances have 1-3).
+            Kind::Fleet => 3,
         }
     }
 }
@@ -85,6 +93,8 @@ pub enum Source {
     Motion(MotionFamily),
     /// A snapshot file under [`MISSION_DIR`], by file stem.
     File(&'static str),
+    /// A clustered fleet ([`clustered_problem`]).
+    Cluster(ClusterFamily),
 }
 
 /// Folder (from the repository root) of the mission intervals' snapshot files.
@@ -179,6 +189,7 @@ impl Instance {
     pub fn interval(&self) -> Result<Interval> {
         Ok(match self.source {
             Source::Fixed(f) => Interval::Fixed(seeded_problem(f, self.seed)),
+            Source::Cluster(f) => Interval::Fixed(clustered_problem(f, self.seed)),
             Source::Motion(f) => Interval::Moving(seeded_motion_problem(f, self.seed)),
             Source::File(stem) => {
                 let path = root().join(MISSION_DIR).join(format!("{stem}.json"));
@@ -203,6 +214,7 @@ impl Instance {
             .into(),
             Source::Motion(f) => format!("{} bit/s {}", f.bandwidth_bps, f.information.name()),
             Source::File(stem) => stem.split("-k").next().unwrap_or(stem).to_string(),
+            Source::Cluster(f) => if f.tight_bandwidth { "tight" } else { "loose" }.into(),
         }
     }
 
@@ -210,6 +222,7 @@ impl Instance {
     pub fn binding_batteries(&self) -> bool {
         match self.source {
             Source::Fixed(f) => f.binding_batteries,
+            Source::Cluster(f) => f.binding_batteries,
             Source::Motion(_) | Source::File(_) => false,
         }
     }
@@ -226,6 +239,9 @@ pub struct Group {
     pub kind: Kind,
     /// Its instances.
     pub instances: Vec<Instance>,
+    /// The group's own per-solve time limit, s (the fleet groups: in their id), which
+    /// `--time-limit` does not change.
+    pub limit_s: Option<f64>,
 }
 
 impl Group {
@@ -289,6 +305,7 @@ pub fn suite(quick: bool) -> Vec<Group> {
                 uavs,
                 kind,
                 instances,
+                limit_s: None,
             });
         }
         if SHARED_SIZES.contains(&uavs) || (quick && uavs == QUICK_SIZES[1]) {
@@ -315,6 +332,7 @@ pub fn suite(quick: bool) -> Vec<Group> {
                 seed: 0,
             })
             .collect(),
+        limit_s: None,
     });
     groups
 }
@@ -343,6 +361,7 @@ fn motion_group(uavs: usize, quick: bool) -> Group {
         uavs,
         kind: Kind::Motion,
         instances,
+        limit_s: None,
     }
 }
 
@@ -374,9 +393,81 @@ fn shared_groups(uavs: usize, quick: bool) -> Vec<Group> {
                 uavs,
                 kind,
                 instances,
+                limit_s: None,
             }
         })
         .collect()
+}
+
+/// Fleet sizes of the fleet groups, UAVs.
+pub const FLEET_SIZES: [usize; 4] = [20, 50, 100, 200];
+
+/// Per-solve time limits of the fleet groups, s (the id's suffix: `fleet050-5s`).
+pub const FLEET_LIMITS_S: [u32; 3] = [1, 5, 30];
+
+/// The fleet groups, opt-in by name (`--groups fleet050-1s`; `--groups fleet` is all twelve),
+/// never part of the default suite: [`clustered_problem`] with 1, 3 and 8 bases and 1-3 types,
+/// each with loose bandwidth and free batteries and with tight bandwidth and low batteries,
+/// seed 1 (18 instances); at 30 s only 3 and 8 bases with loose bandwidth and free batteries,
+/// 1 and 3 types (4 instances), so that a 30 s group takes minutes.
+pub fn fleet_groups() -> Vec<Group> {
+    let mut groups = Vec::new();
+    for uavs in FLEET_SIZES {
+        for limit in FLEET_LIMITS_S {
+            let long = limit >= 30;
+            let bases: &[usize] = if long { &[3, 8] } else { &[1, 3, 8] };
+            let types: &[usize] = if long { &[1, 3] } else { &[1, 2, 3] };
+            let regimes: &[(bool, bool)] = if long {
+                &[(false, false)]
+            } else {
+                &[(false, false), (true, true)]
+            };
+            let mut instances = Vec::new();
+            for &m in types {
+                for &b in bases {
+                    for &(tight_bandwidth, binding_batteries) in regimes {
+                        let family = ClusterFamily {
+                            uavs,
+                            bases: b,
+                            types: m,
+                            tight_bandwidth,
+                            binding_batteries,
+                        };
+                        let seed = 1;
+                        instances.push(Instance {
+                            name: format!(
+                                "f{uavs:03}-b{b}-t{m}-{}-{}-s{seed}-{limit}s",
+                                if tight_bandwidth {
+                                    "tightbw"
+                                } else {
+                                    "loosebw"
+                                },
+                                if binding_batteries { "lowbat" } else { "nobat" }
+                            ),
+                            source: Source::Cluster(family),
+                            seed,
+                        });
+                    }
+                }
+            }
+            groups.push(Group {
+                id: format!("fleet{uavs:03}-{limit}s"),
+                uavs,
+                kind: Kind::Fleet,
+                instances,
+                limit_s: Some(f64::from(limit)),
+            });
+        }
+    }
+    groups
+}
+
+/// The group `id` of the suite (full or `--quick`) or of the fleet groups.
+pub fn find_group(id: &str, quick: bool) -> Option<Group> {
+    suite(quick)
+        .into_iter()
+        .chain(fleet_groups())
+        .find(|g| g.id == id)
 }
 
 #[cfg(test)]
@@ -399,8 +490,30 @@ mod tests {
     }
 
     #[test]
+    fn fleet_groups_are_opt_in_with_their_limit_in_the_id() {
+        let fleet = fleet_groups();
+        assert_eq!(fleet.len(), FLEET_SIZES.len() * FLEET_LIMITS_S.len());
+        for g in &fleet {
+            let limit = g.limit_s.unwrap();
+            assert!(g.id.ends_with(&format!("-{limit}s")), "{}", g.id);
+            assert!(!suite(false).iter().any(|s| s.id == g.id));
+            assert_eq!(find_group(&g.id, false).as_ref(), Some(g));
+        }
+        let g = find_group("fleet050-1s", false).unwrap();
+        assert_eq!(g.instances.len(), 18);
+        let Source::Cluster(f) = g.instances[0].source else {
+            panic!("a fleet group holds clustered fleets");
+        };
+        assert_eq!((f.uavs, f.bases, f.types), (50, 1, 1));
+        assert_eq!(
+            find_group("fleet200-30s", false).unwrap().instances.len(),
+            4
+        );
+    }
+
+    #[test]
     fn names_are_unique_and_quick_is_a_subset() {
-        let full = suite(false);
+        let full: Vec<Group> = suite(false).into_iter().chain(fleet_groups()).collect();
         let mut names: Vec<&str> = full
             .iter()
             .flat_map(|g| g.instances.iter().map(|i| i.name.as_str()))

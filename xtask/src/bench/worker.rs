@@ -8,7 +8,7 @@ use anyhow::{bail, Context, Result};
 use uavflow_solvers::{solve_interval, Backend, SolveError, SolveOptions, Solver, Status};
 
 use super::record::{Measurement, Outcome};
-use super::suite::{suite, Instance};
+use super::suite::{find_group, Instance};
 use uavflow_sim::median;
 
 /// Everything a worker needs, passed on its command line.
@@ -188,9 +188,7 @@ pub fn run(args: &[String]) -> Result<()> {
     let options = SolveOptions::default()
         .with_threads(1)?
         .with_time_limit_s(w.time_limit_s)?;
-    let group = suite(w.quick)
-        .into_iter()
-        .find(|g| g.id == w.group)
+    let group = find_group(&w.group, w.quick)
         .with_context(|| format!("no group `{}` in the suite", w.group))?;
     for instance in group.instances.iter().skip(w.from) {
         let m = measure(solver.as_ref(), instance, &options, w.repeats);

@@ -239,7 +239,7 @@ fn seeded_fleets_against_the_dp_optimum() {
     assert!(compared >= 6, "only {compared} instances compared");
 }
 
-/// Clustered fleets of 16-20 UAVs around 2-3 bases (every base group bisected) against `dp`'s
+/// Clustered fleets of 16-24 UAVs around 2-3 bases (every base group bisected) against `dp`'s
 /// proven optimum, with the same three checks; the plan's base links go to the nearest base.
 #[test]
 fn clustered_several_bases_against_the_dp_optimum() {
@@ -249,6 +249,9 @@ fn clustered_several_bases_against_the_dp_optimum() {
         (18, 3, 1, true, true, 2),
         (16, 2, 2, false, true, 3),
         (20, 2, 1, false, false, 4),
+        // Two types: the per-type relaxations with their own extras.
+        (20, 2, 2, false, false, 6),
+        (24, 3, 1, false, false, 5),
     ] {
         let f = uavflow_testkit::ClusterFamily {
             uavs: n,
