@@ -124,10 +124,12 @@ enum Job {
     Lower(usize),
 }
 
-/// What a job found.
+/// What a job found: the part, a plan or a bound, and whether `dp` stopped at its limit. An
+/// upper job also carries `dp`'s proven bound on the part's own sub-problem, which bounds the
+/// whole only when the part is the whole fleet (the root).
 #[derive(Debug)]
 enum Found {
-    Upper(usize, Option<PartPlan>, bool),
+    Upper(usize, Option<PartPlan>, Option<f64>, bool),
     Lower(usize, Option<f64>, bool),
 }
 
@@ -223,7 +225,9 @@ impl Decomp {
                     .children
                     .iter()
                     .any(|&c| combine(&tree, c, &upper, &lower).0.is_none());
-                if sub_work.is_some_and(|w| w <= MAX_PART_WORK || needed) {
+                // The whole fleet, when dp takes it, is solved for a plan and a bound.
+                let whole = p == tree.root;
+                if sub_work.is_some_and(|w| w <= MAX_PART_WORK || needed || whole) {
                     jobs.push(Job::Upper(p));
                 }
                 if part.uavs.len() <= DP_MAX_SENSORS {
@@ -237,8 +241,14 @@ impl Decomp {
             let found = self.run_jobs(problem, &tree, &least, jobs, deadline, options);
             for f in found {
                 match f {
-                    Found::Upper(p, plan, stopped) => {
+                    Found::Upper(p, plan, bound, stopped) => {
                         stats.stopped += usize::from(stopped);
+                        // The root's sub-problem is the whole interval (links into the
+                        // nearest base: an exact reduction), so dp's bound on it bounds the
+                        // whole.
+                        if let Some(b) = bound.filter(|_| p == tree.root) {
+                            lower[p] = lower[p].max(b);
+                        }
                         stats.merges += usize::from(height > 0 && plan.is_some());
                         if let Some(plan) = plan {
                             if upper[p].as_ref().is_none_or(|u| plan.0 < u.0) {
@@ -360,7 +370,7 @@ fn run_job(
 ) -> Found {
     let Some(o) = sub_options(limit, options) else {
         return match job {
-            Job::Upper(p) => Found::Upper(p, None, true),
+            Job::Upper(p) => Found::Upper(p, None, None, true),
             Job::Lower(p) => Found::Lower(p, None, true),
         };
     };
@@ -369,7 +379,7 @@ fn run_job(
             let part = &tree.parts[p].uavs;
             let sub = relax::sub_problem(problem, part);
             let Some(sub_problem) = &sub.problem else {
-                return Found::Upper(p, Some((0.0, Vec::new())), false);
+                return Found::Upper(p, Some((0.0, Vec::new())), Some(0.0), false);
             };
             match Dp::default().solve(sub_problem, &o) {
                 Ok(s) => {
@@ -377,9 +387,13 @@ fn run_job(
                     let plan = s
                         .plan()
                         .map(|c| (c.objective_j(), part_links(problem, part, &sub, c)));
-                    Found::Upper(p, plan, stopped)
+                    let bound = match s.status() {
+                        Status::Infeasible => None,
+                        _ => s.bound_j(),
+                    };
+                    Found::Upper(p, plan, bound, stopped)
                 }
-                Err(_) => Found::Upper(p, None, false),
+                Err(_) => Found::Upper(p, None, None, false),
             }
         }
         Job::Lower(p) => {

@@ -14,8 +14,8 @@ pub(crate) struct Part {
     pub height: usize,
 }
 
-/// The bisection tree of a fleet: `parts[root]` holds every UAV; its children are the groups
-/// of UAVs with the same nearest base (one group per base, or the group itself with one base).
+/// The bisection tree of a fleet: `parts[root]` holds every UAV; below it the groups of UAVs
+/// with the same nearest base are joined pairwise by geometry, and every group is bisected.
 #[derive(Debug, Clone)]
 pub(crate) struct Tree {
     /// Every node, children before their parent.
@@ -46,12 +46,51 @@ impl Tree {
             .filter(|g| !g.is_empty())
             .map(|g| tree.bisect(problem, g, leaf_size))
             .collect();
-        tree.root = if tops.len() == 1 {
-            tops[0]
-        } else {
-            tree.push(tops)
-        };
+        tree.root = tree.join(problem, tops);
         tree
+    }
+
+    /// One node over the subtrees `tops`: the groups bisected like UAVs, at the
+    /// median of the wider coordinate of their centroids, so that neighbouring groups meet in
+    /// a part of their own below the root.
+    fn join(&mut self, problem: &Problem, tops: Vec<usize>) -> usize {
+        let mut placed: Vec<(usize, [f64; 2])> = tops
+            .into_iter()
+            .map(|p| {
+                let uavs = &self.parts[p].uavs;
+                let mean = |c: usize| {
+                    uavs.iter()
+                        .map(|&i| problem.uavs()[i].position[c])
+                        .sum::<f64>()
+                        / uavs.len() as f64
+                };
+                (p, [mean(0), mean(1)])
+            })
+            .collect();
+        self.join_placed(&mut placed)
+    }
+
+    /// [`Tree::join`] over subtrees with their centroids, m.
+    fn join_placed(&mut self, placed: &mut [(usize, [f64; 2])]) -> usize {
+        match placed {
+            [] => return self.push(Vec::new()),
+            [(only, _)] => return *only,
+            _ => {}
+        }
+        let extent = |c: usize| {
+            let (lo, hi) = placed
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (_, x)| {
+                    (l.min(x[c]), h.max(x[c]))
+                });
+            hi - lo
+        };
+        let axis = if extent(0) >= extent(1) { 0 } else { 1 };
+        placed.sort_by(|a, b| a.1[axis].total_cmp(&b.1[axis]).then(a.0.cmp(&b.0)));
+        let (lower, upper) = placed.split_at_mut(placed.len() / 2);
+        let a = self.join_placed(lower);
+        let b = self.join_placed(upper);
+        self.push(vec![a, b])
     }
 
     /// A node over the union of `children`'s UAVs.

@@ -126,7 +126,7 @@ fn leaves_only_give_the_parts_plans_and_bound() {
         let o = SolveOptions::default().with_time_limit_s(5.0).unwrap();
         for job in [Job::Upper(leaf), Job::Lower(leaf)] {
             match run_job(&p, &tree, &least, job, Duration::from_secs(5), &o) {
-                Found::Upper(q, Some(plan), _)
+                Found::Upper(q, Some(plan), _, _)
                     if upper[q].as_ref().is_none_or(|u| plan.0 < u.0) =>
                 {
                     upper[q] = Some(plan)
