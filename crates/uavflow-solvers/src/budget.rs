@@ -1,5 +1,6 @@
 //! The search budget of the combinatorial backends (`enumerate`, `dp`): wall-clock limit and
-//! stop flag, looked at every thousand units of work.
+//! stop flag, looked at every thousand units of work, and the memory budget a search reports
+//! its size to.
 
 use std::time::Instant;
 
@@ -16,6 +17,8 @@ pub(crate) struct Budget<'o> {
     deadline: Option<Instant>,
     countdown: u32,
     stopped: bool,
+    /// Whether the memory budget stopped the search.
+    memory_out: bool,
     /// J per unit of the searched objective (the `dp` backend's is in units of the lightest
     /// energy weight), so that the absolute gap stays one in J.
     unit_j: f64,
@@ -31,6 +34,7 @@ impl<'o> Budget<'o> {
             deadline: options.time_limit().and_then(|d| start.checked_add(d)),
             countdown: CHECK_EVERY,
             stopped: false,
+            memory_out: false,
             unit_j: 1.0,
         }
     }
@@ -59,6 +63,21 @@ impl<'o> Budget<'o> {
             || self.options.stop_requested()
             || self.deadline.is_some_and(|d| Instant::now() >= d);
         self.stopped
+    }
+
+    /// Reports that the search holds `bytes` bytes now: past the options' memory budget the
+    /// budget counts as run out (as at the time limit). True once it has run out.
+    pub fn hold_bytes(&mut self, bytes: usize) -> bool {
+        if bytes as u64 > self.options.memory_limit_bytes() {
+            self.memory_out = true;
+            self.stopped = true;
+        }
+        self.stopped
+    }
+
+    /// Whether the memory budget (rather than the clock or a stop request) ended the search.
+    pub fn memory_out(&self) -> bool {
+        self.memory_out
     }
 
     /// Whether the budget has run out (looks at the clock now).

@@ -34,6 +34,6 @@ mod test_support;
 pub use backend::Backend;
 pub use error::{BackendError, SolveError};
 pub use interval::{solve_interval, IntervalSolution};
-pub use options::SolveOptions;
+pub use options::{SolveOptions, DEFAULT_MEMORY_LIMIT_BYTES};
 pub use solution::{CheckedPlan, Solution, SolveStats, Status};
 pub use solver::Solver;

@@ -1,4 +1,4 @@
-//! Options shared by every backend: limits, gaps, threads and a stop flag.
+//! Options shared by every backend: limits (time, memory), gaps, threads and a stop flag.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -6,11 +6,16 @@ use std::time::Duration;
 
 use crate::error::SolveError;
 
+/// Default memory budget of one solve's search structures, bytes (2 GiB): see
+/// [`SolveOptions::with_memory_limit_bytes`].
+pub const DEFAULT_MEMORY_LIMIT_BYTES: u64 = 2 << 30;
+
 /// Limits and tolerances common to all backends. Build with [`SolveOptions::default`] and the
 /// `with_*` methods, which validate their argument.
 #[derive(Debug, Clone)]
 pub struct SolveOptions {
     time_limit: Option<Duration>,
+    memory_limit_bytes: u64,
     relative_gap: f64,
     absolute_gap_j: f64,
     threads: usize,
@@ -18,11 +23,13 @@ pub struct SolveOptions {
 }
 
 impl Default for SolveOptions {
-    /// No time limit, relative gap 1e-7, absolute gap 1e-12 J, one thread, no stop flag.
+    /// No time limit, a memory budget of [`DEFAULT_MEMORY_LIMIT_BYTES`], relative gap 1e-7,
+    /// absolute gap 1e-12 J, one thread, no stop flag.
     /// (1e-7 keeps every exact backend's optimum within the parity tests' 1e-6 of the others.)
     fn default() -> Self {
         SolveOptions {
             time_limit: None,
+            memory_limit_bytes: DEFAULT_MEMORY_LIMIT_BYTES,
             relative_gap: 1e-7,
             absolute_gap_j: 1e-12,
             threads: 1,
@@ -42,6 +49,22 @@ impl SolveOptions {
                 problem: format!("must be a positive, finite number of seconds, got {seconds}"),
             })?;
         self.time_limit = Some(limit);
+        Ok(self)
+    }
+
+    /// Sets the memory budget of one solve, bytes (at least 1 MiB): the `dp` backend counts
+    /// what its coupled search keeps (open nodes, known forests, memo) and stops like at the
+    /// time limit when that passes the budget, with its best plan and a proven bound (status
+    /// `feasible`, or `limit_reached` without a plan). Its per-type DP tables are not counted
+    /// (at most a few hundred MB at 18 tracked UAVs). Other backends ignore it.
+    pub fn with_memory_limit_bytes(mut self, bytes: u64) -> Result<Self, SolveError> {
+        if bytes < 1 << 20 {
+            return Err(SolveError::InvalidOptions {
+                field: "memory_limit_bytes",
+                problem: format!("must be at least 1 MiB (1048576 bytes), got {bytes}"),
+            });
+        }
+        self.memory_limit_bytes = bytes;
         Ok(self)
     }
 
@@ -91,6 +114,11 @@ impl SolveOptions {
     /// Wall-clock limit of one solve, if any.
     pub fn time_limit(&self) -> Option<Duration> {
         self.time_limit
+    }
+
+    /// Memory budget of one solve's search structures, bytes (honoured by `dp`).
+    pub fn memory_limit_bytes(&self) -> u64 {
+        self.memory_limit_bytes
     }
 
     /// Relative optimality gap (dimensionless).

@@ -62,6 +62,13 @@ impl Memo {
         }
     }
 
+    /// Bytes the entries hold (at most [`CAPACITY`] of them).
+    pub fn bytes(&self) -> usize {
+        // Every entry holds three vectors of one value per UAV.
+        let n = self.reference.0.len();
+        self.entries.len() * (size_of::<Entry>() + 3 * n * size_of::<f64>())
+    }
+
     /// The tight and floored masks of caps (`load`, `energy`) and `floor`.
     fn masks(&self, load: &[f64], energy: &[f64], floor: &[f64]) -> (u64, u32) {
         let (rl, re) = (&self.reference.0, &self.reference.1);

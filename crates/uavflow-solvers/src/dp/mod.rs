@@ -443,12 +443,16 @@ fn answer_at_limit(
 ) -> Result<Solution, SolveError> {
     let bound = Some(bound_j).filter(|b| b.is_finite());
     let Some(plan) = plan else {
-        return Ok(Solution::limit_reached(
-            NAME,
-            bound,
-            "the time limit or a stop request ended the search before it found a plan".into(),
-            stats,
-        ));
+        let why = if budget.memory_out() {
+            format!(
+                "the memory budget ({} MiB, SolveOptions::with_memory_limit_bytes) ended the \
+                 search before it found a plan",
+                budget.options().memory_limit_bytes() >> 20
+            )
+        } else {
+            "the time limit or a stop request ended the search before it found a plan".into()
+        };
+        return Ok(Solution::limit_reached(NAME, bound, why, stats));
     };
     let checked = crate::CheckedPlan::check(NAME, problem, plan)?;
     let objective = checked.objective_j();

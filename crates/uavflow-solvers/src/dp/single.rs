@@ -31,6 +31,18 @@ pub(super) struct TypeSolution {
     pub sent_bits: Vec<f64>,
 }
 
+impl TypeSolution {
+    /// Bytes the forest holds (its own size and its vectors' buffers).
+    pub fn bytes(&self) -> usize {
+        size_of::<TypeSolution>()
+            + self.parent.capacity()
+            + size_of::<f64>()
+                * (self.load_bits.capacity()
+                    + self.uav_energy_j.capacity()
+                    + self.sent_bits.capacity())
+    }
+}
+
 /// What the exact solve of one type found.
 #[derive(Debug)]
 pub(super) enum TypeOutcome {

@@ -17,6 +17,8 @@ impl Search<'_, '_, '_> {
         let k = self.pool[z].len();
         self.pool[z].push(sol.clone());
         self.index[z].insert(sol.parent.clone(), k);
+        // The pooled copy, and the index's key and value with about two words of table.
+        self.pool_bytes += sol.bytes() + sol.parent.len() + 5 * size_of::<usize>();
         (k, true)
     }
 

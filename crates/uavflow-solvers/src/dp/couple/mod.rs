@@ -69,6 +69,17 @@ struct Node {
     cols: Vec<(usize, usize)>,
 }
 
+impl Node {
+    /// Bytes the node holds (its own size and its vectors' buffers), for the memory budget.
+    fn bytes(&self) -> usize {
+        size_of::<Node>()
+            + self.floors.capacity() * size_of::<Floor>()
+            + self.splits.capacity() * size_of::<Split>()
+            + self.cols.capacity() * size_of::<(usize, usize)>()
+            + self.sols.iter().map(TypeSolution::bytes).sum::<usize>()
+    }
+}
+
 impl PartialEq for Node {
     fn eq(&self, other: &Self) -> bool {
         self.cmp(other) == Ordering::Equal
@@ -119,6 +130,8 @@ struct Search<'a, 'b, 'o> {
     index: Vec<HashMap<Vec<u8>, usize>>,
     /// The unpriced solves so far, per type.
     memo: Vec<Memo>,
+    /// Bytes held by the pool and its index.
+    pool_bytes: usize,
 }
 
 /// Why a node's evaluation ended early.
@@ -264,6 +277,7 @@ pub(super) fn solve(
         pool: vec![Vec::new(); solvers_len],
         index: vec![HashMap::new(); solvers_len],
         memo,
+        pool_bytes: 0,
     };
     // A quick incumbent before any exact work when that work may be long, and a bound that
     // holds before any DP finishes.
@@ -275,7 +289,7 @@ pub(super) fn solve(
         let _ = search.first_plans(None, true);
     }
     let mut heap = BinaryHeap::new();
-    heap.push(Node {
+    let root = Node {
         bound_j: search.solvers.iter().map(TypeSolver::forest_bound).sum(),
         id: 0,
         origin: None,
@@ -283,7 +297,9 @@ pub(super) fn solve(
         splits: Vec::new(),
         sols: Vec::new(),
         cols: Vec::new(),
-    });
+    };
+    let mut open_bytes = root.bytes();
+    heap.push(root);
     let mut next_id = 0u64;
     let mut pseudo = PseudoCosts::new(costs.n);
     // Least bound of the nodes that could not be evaluated (a type beyond the tracking limit).
@@ -297,6 +313,7 @@ pub(super) fn solve(
         dives += 1;
         heap.pop()
     }) {
+        open_bytes = open_bytes.saturating_sub(node.bytes());
         if node.bound_j >= search.target() {
             continue;
         }
@@ -393,12 +410,18 @@ pub(super) fn solve(
                 sols: plain.clone(),
                 cols: node.cols.clone(),
             };
+            open_bytes += child.bytes();
             if diving && k == first {
                 dive = Some(child);
             } else {
                 heap.push(child);
             }
         }
+        // Past the memory budget the search stops as at the time limit: the open nodes'
+        // least bound is still a bound on every plan not yet excluded.
+        let held =
+            open_bytes + search.pool_bytes + search.memo.iter().map(Memo::bytes).sum::<usize>();
+        search.budget.hold_bytes(held);
         if search.budget.exhausted() {
             let diving_j = dive.as_ref().map_or(f64::INFINITY, |d| d.bound_j);
             return stopped(search.best, &heap, unresolved.min(diving_j));
