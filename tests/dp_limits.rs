@@ -85,3 +85,38 @@ fn answers_at_a_time_limit_are_sound() {
     assert!(stopped > 0, "no search was stopped by a limit");
     eprintln!("{checked} answers checked, {stopped} stopped by the limit");
 }
+
+/// The 10-UAV survey's first interval with two bases at B = 10 Mbit/s (9 data types in a
+/// chain, each UAV sensing two): the coupled search holds hundreds of thousands of open nodes
+/// before it could close its gap, so a small memory budget stops it.
+const SURVEY_INTERVAL: &str = "tests/snapshots/limits/survey_n10_two_bases_b10_interval0.json";
+
+#[test]
+fn answers_at_the_memory_budget_are_sound() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(SURVEY_INTERVAL);
+    let problem = Snapshot::parse_problem(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let dp = Backend::Dp.solver().unwrap();
+    let small = SolveOptions::default()
+        .with_memory_limit_bytes(1 << 20)
+        .unwrap();
+    let s = dp.solve(&problem, &small).unwrap();
+    assert_eq!(s.status(), Status::Feasible, "{:?}", s.reason());
+    let plan = s.plan().unwrap();
+    assert!(evaluate(&problem, plan.plan()).is_feasible());
+    let (e, b) = (s.energy_j().unwrap(), s.bound_j().unwrap());
+    assert!(b <= e && b > 0.0, "bound {b} J, plan {e} J");
+    // Every plan costs at least the optimum, hence at least any valid bound: the plan found
+    // with four times the budget is one, and the first plan bounds the second run's bound.
+    let larger = SolveOptions::default()
+        .with_memory_limit_bytes(4 << 20)
+        .unwrap();
+    let l = dp.solve(&problem, &larger).unwrap();
+    let le = l.energy_j().unwrap();
+    assert!(b <= le * (1.0 + 1e-9), "bound {b} J above a plan of {le} J");
+    assert!(l.bound_j().unwrap() <= e * (1.0 + 1e-9));
+    // Below 1 MiB the option is refused, naming the field.
+    let err = SolveOptions::default()
+        .with_memory_limit_bytes(1000)
+        .unwrap_err();
+    assert!(err.to_string().contains("memory_limit_bytes"), "{err}");
+}
