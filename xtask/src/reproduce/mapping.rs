@@ -80,7 +80,8 @@ impl Case {
             3 if half => "no further gain over 10 Mbit/s",
             3 if self.zeta == 0.9 => "saving up to 60 %",
             3 => "saving grows with zeta",
-            _ => "5 UAVs: saving grows with zeta",
+            5 => "5 UAVs: saving grows with zeta",
+            _ => "not in the paper: more than 5 UAVs",
         }
     }
 
@@ -157,10 +158,16 @@ fn cases() -> Vec<Case> {
         });
     }
     // Beyond the paper: the 5-UAV survey at 20 Mbit/s with a second base (the one-base
-    // reference is the 5-UAV zeta sweep's case at zeta = 0.5).
+    // reference is the 5-UAV zeta sweep's case at zeta = 0.5), and the 10-UAV survey with one
+    // and with two bases.
     cases.push(Case {
         two_bases: true,
         ..Case::new(5, 20.0, 0.5, EqualsZeta)
+    });
+    cases.push(Case::new(10, 20.0, 0.5, EqualsZeta));
+    cases.push(Case {
+        two_bases: true,
+        ..Case::new(10, 20.0, 0.5, EqualsZeta)
     });
     cases
 }
