@@ -150,12 +150,25 @@ impl Channel<'_> {
         sum.pairs[z] >> i & 1 == 1
     }
 
-    /// Per-pair caps of a node: for each sum holding the pair, its limit less the other
-    /// pairs' reserves; the least of those.
+    /// Whether `sum` holds every pair of type z (all its UAVs).
+    fn whole(&self, sum: &SumLimit, z: usize) -> bool {
+        sum.pairs[z] == self.all()
+    }
+
+    /// The mask of every UAV.
+    fn all(&self) -> u32 {
+        ((1u64 << self.n) - 1) as u32
+    }
+
+    /// Caps of a node: per pair (`z * n + i`), for each sum holding the pair, its limit less
+    /// the other pairs' reserves, the least of those; then per type (`n * m + z`) on its total,
+    /// for each sum holding the whole type, its limit less the reserves of its pairs of other
+    /// types, the least of those (infinite when no sum holds the whole type). The DP imposes
+    /// both kinds exactly.
     fn caps(&self, sums: &[SumLimit], caps: &mut Vec<f64>) {
         let (n, m) = (self.n, self.m);
         caps.clear();
-        caps.resize(n * m, f64::INFINITY);
+        caps.resize(n * m + m, f64::INFINITY);
         for sum in sums {
             let mut reserved = 0.0;
             for z in 0..m {
@@ -171,6 +184,11 @@ impl Channel<'_> {
                         let k = z * n + i;
                         caps[k] = caps[k].min(sum.cap - (reserved - self.reserve_bits[k]));
                     }
+                }
+                if self.whole(sum, z) {
+                    let own: f64 = self.reserve_bits[z * n..(z + 1) * n].iter().sum();
+                    let k = n * m + z;
+                    caps[k] = caps[k].min(sum.cap - (reserved - own));
                 }
             }
         }
@@ -194,9 +212,40 @@ impl Channel<'_> {
     }
 
     /// The children of a node whose relaxation sends `sent` and breaks sum `k` (using `used`).
+    /// A sum of whole types (two or more) is split between its largest type and the others,
+    /// which the DP imposes exactly on both sides; any other sum at its largest pair.
     fn split(&self, sums: &[SumLimit], k: usize, used: f64, sent: &[f64]) -> [Vec<SumLimit>; 2] {
         let n = self.n;
         let sum = &sums[k];
+        let types = (0..self.m).filter(|&z| sum.pairs[z] != 0).count();
+        if types >= 2 && (0..self.m).all(|z| sum.pairs[z] == 0 || self.whole(sum, z)) {
+            let total = |z: usize| sent[z * n..(z + 1) * n].iter().sum::<f64>();
+            let mut z_max = 0;
+            let mut s_z = f64::NEG_INFINITY;
+            for z in (0..self.m).filter(|&z| sum.pairs[z] != 0) {
+                if total(z) > s_z {
+                    (z_max, s_z) = (z, total(z));
+                }
+            }
+            // As below with type z_max for the pair: it sends s_z > c - r, the others r.
+            let least = sum.cap - (used - s_z);
+            let t = (least + SPLIT_AT * (s_z - least)).max(0.0);
+            let mut alone = vec![0u32; self.m];
+            alone[z_max] = self.all();
+            let mut rest = sum.pairs.clone();
+            rest[z_max] = 0;
+            let mut capped = sums.to_vec();
+            capped.push(SumLimit {
+                pairs: alone,
+                cap: t,
+            });
+            let mut others = sums.to_vec();
+            others.push(SumLimit {
+                pairs: rest,
+                cap: sum.cap - t,
+            });
+            return [capped, others];
+        }
         let mut p = (0, 0);
         let mut s_p = f64::NEG_INFINITY;
         for z in 0..self.m {

@@ -1,6 +1,7 @@
 //! Pareto fronts: of the candidate summaries of one state, keep those that no other candidate
 //! beats in every coordinate. Every cost and every limit seen later is increasing in each
-//! coordinate (energy, flow), so a dominated candidate can never be part of a better plan.
+//! coordinate (energy, flow, and under the shared channel the bits sent), so a dominated
+//! candidate can never be part of a better plan.
 
 /// A candidate with a cost and a flow, both "smaller is better".
 pub(super) trait Point {
@@ -12,6 +13,11 @@ pub(super) trait Point {
     fn extra(&self) -> f64 {
         0.0
     }
+    /// Packets sent over the links of the subtree (a coordinate only under the shared
+    /// channel's total cap; 0 otherwise).
+    fn sent(&self) -> f64 {
+        0.0
+    }
     /// Tie-break among equal points: the lowest rank is kept.
     fn rank(&self) -> u32 {
         0
@@ -19,15 +25,17 @@ pub(super) trait Point {
 }
 
 /// Sorts `items` by flow, then cost, and keeps the Pareto-optimal ones in place (in increasing
-/// flow, strictly decreasing cost); returns how many are kept. With `use_extra`, a candidate is
-/// also kept when its third coordinate is below that of every kept candidate that beats it on
-/// cost and flow. Ties keep one representative: the one of lowest rank.
-pub(super) fn pareto<T: Point + Copy>(items: &mut [T], use_extra: bool) -> usize {
+/// flow, strictly decreasing cost); returns how many are kept. With `use_extra` (and
+/// `use_sent`), a candidate is also kept when no kept candidate is at most it in cost, flow and
+/// the third coordinate (and the sent packets). Ties keep one representative: the one of
+/// lowest rank.
+pub(super) fn pareto<T: Point + Copy>(items: &mut [T], use_extra: bool, use_sent: bool) -> usize {
     items.sort_unstable_by(|a, b| {
         a.flow()
             .total_cmp(&b.flow())
             .then(a.cost().total_cmp(&b.cost()))
             .then(a.extra().total_cmp(&b.extra()))
+            .then(a.sent().total_cmp(&b.sent()))
             .then(a.rank().cmp(&b.rank()))
     });
     let mut kept = 0;
@@ -36,12 +44,15 @@ pub(super) fn pareto<T: Point + Copy>(items: &mut [T], use_extra: bool) -> usize
         let c = items[k];
         let keep = if c.cost() < best_cost {
             true
-        } else if use_extra {
-            // Dominated in (flow, cost) by some kept item; kept only if every such item has a
-            // larger third coordinate.
-            !items[..kept]
-                .iter()
-                .any(|d| d.cost() <= c.cost() && d.extra() <= c.extra())
+        } else if use_extra || use_sent {
+            // Dominated in (flow, cost) by some kept item; kept only if every such item is
+            // larger in a further coordinate. (Kept items come first in the order, so none of
+            // them has a larger flow.)
+            !items[..kept].iter().any(|d| {
+                d.cost() <= c.cost()
+                    && (!use_extra || d.extra() <= c.extra())
+                    && (!use_sent || d.sent() <= c.sent())
+            })
         } else {
             false
         };
@@ -84,6 +95,36 @@ pub(super) fn insert<T: Point + Copy>(front: &mut Vec<T>, c: T) -> bool {
     true
 }
 
+/// Inserts `c` into `front` (increasing flow) unless an entry is at most it in cost, flow and
+/// sent packets; removes the entries it is at most in all three. Returns whether it went in.
+/// Equal candidates keep the one inserted first. The front of three coordinates under the
+/// shared channel's total cap, where [`insert`]'s staircase does not apply.
+pub(super) fn insert_sent<T: Point + Copy>(front: &mut Vec<T>, c: T) -> bool {
+    let (flow, cost, sent) = (c.flow(), c.cost(), c.sent());
+    // Entries before `i` have a flow at most c's: the only ones that can beat it.
+    let i = front.partition_point(|e| e.flow() <= flow);
+    if front[..i]
+        .iter()
+        .any(|e| e.cost() <= cost && e.sent() <= sent)
+    {
+        return false;
+    }
+    // Entries from `j` on have a flow at least c's: the only ones it can beat.
+    let j = front.partition_point(|e| e.flow() < flow);
+    let mut kept = j;
+    for k in j..front.len() {
+        let e = front[k];
+        if !(e.cost() >= cost && e.sent() >= sent) {
+            front[kept] = e;
+            kept += 1;
+        }
+    }
+    front.truncate(kept);
+    let at = front.partition_point(|e| e.flow() <= flow);
+    front.insert(at, c);
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,7 +154,7 @@ mod tests {
             P(3.0, 2.0, 0.0), // duplicate
             P(6.0, 1.0, 0.0), // beaten by (5, 1)
         ];
-        let k = pareto(&mut v, false);
+        let k = pareto(&mut v, false, false);
         assert_eq!(
             &v[..k],
             &[P(5.0, 1.0, 0.0), P(3.0, 2.0, 0.0), P(1.0, 4.0, 0.0)]
@@ -123,10 +164,10 @@ mod tests {
     #[test]
     fn third_coordinate_keeps_otherwise_dominated_points() {
         let mut v = vec![P(1.0, 1.0, 5.0), P(2.0, 2.0, 1.0), P(3.0, 3.0, 2.0)];
-        let k = pareto(&mut v, true);
+        let k = pareto(&mut v, true, false);
         // (2, 2, 1) survives through its third coordinate; (3, 3, 2) is beaten by it.
         assert_eq!(&v[..k], &[P(1.0, 1.0, 5.0), P(2.0, 2.0, 1.0)]);
-        let k = pareto(&mut v[..2], false);
+        let k = pareto(&mut v[..2], false, false);
         assert_eq!(k, 1);
     }
 
@@ -146,7 +187,7 @@ mod tests {
             assert!(front.windows(2).all(|w| w[0].1 < w[1].1 && w[0].0 > w[1].0));
         }
         let mut sorted = pts.clone();
-        let k = pareto(&mut sorted, false);
+        let k = pareto(&mut sorted, false, false);
         assert_eq!(front, sorted[..k].to_vec());
     }
 
@@ -159,11 +200,66 @@ mod tests {
         assert_eq!(front, vec![P(1.0, 1.0, 0.0)]);
     }
 
+    /// (cost, flow, sent).
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    struct S(f64, f64, f64);
+
+    impl Point for S {
+        fn cost(&self) -> f64 {
+            self.0
+        }
+        fn flow(&self) -> f64 {
+            self.1
+        }
+        fn sent(&self) -> f64 {
+            self.2
+        }
+    }
+
+    #[test]
+    fn insertion_with_sent_keeps_exactly_the_undominated_points() {
+        let pts: Vec<S> = (0..300u32)
+            .map(|k| {
+                let a = (k * 37 + 11) % 17;
+                let b = (k * 53 + 7) % 13;
+                let c = (k * 29 + 3) % 11;
+                S(f64::from(a), f64::from(b), f64::from(c))
+            })
+            .collect();
+        let mut front = Vec::new();
+        for &p in &pts {
+            insert_sent(&mut front, p);
+            assert!(front.windows(2).all(|w| w[0].1 <= w[1].1));
+        }
+        // Brute force: the distinct points that no other point is at most in all three.
+        let at_most = |d: &S, c: &S| d.0 <= c.0 && d.1 <= c.1 && d.2 <= c.2;
+        let mut expected: Vec<S> = Vec::new();
+        for p in &pts {
+            if !pts.iter().any(|d| at_most(d, p) && d != p) && !expected.contains(p) {
+                expected.push(*p);
+            }
+        }
+        assert_eq!(front.len(), expected.len());
+        assert!(expected.iter().all(|p| front.contains(p)));
+    }
+
+    #[test]
+    fn insertion_with_sent_keeps_a_dearer_point_that_sends_less() {
+        let mut front = vec![S(1.0, 2.0, 5.0)];
+        // Dearer and more flow, but fewer bits: kept beside.
+        assert!(insert_sent(&mut front, S(2.0, 3.0, 4.0)));
+        // Beaten by the first in all three.
+        assert!(!insert_sent(&mut front, S(1.0, 2.0, 6.0)));
+        // Beats both.
+        assert!(insert_sent(&mut front, S(1.0, 1.0, 4.0)));
+        assert_eq!(front, vec![S(1.0, 1.0, 4.0)]);
+    }
+
     #[test]
     fn empty_and_single() {
         let mut v: Vec<P> = Vec::new();
-        assert_eq!(pareto(&mut v, false), 0);
+        assert_eq!(pareto(&mut v, false, false), 0);
         let mut v = vec![P(1.0, 1.0, 0.0)];
-        assert_eq!(pareto(&mut v, true), 1);
+        assert_eq!(pareto(&mut v, true, false), 1);
     }
 }

@@ -42,6 +42,10 @@ fn score(
                 .max(f64::MIN_POSITIVE);
         }
     }
+    let sent = eval.sent_bits.iter().sum::<f64>() - caps.sent_total_bits;
+    if sent > 0.0 {
+        over += sent / costs.capacity_bits;
+    }
     eval.total_j * (1.0 + 100.0 * over)
 }
 
@@ -137,7 +141,7 @@ pub(super) fn plan(costs: &Costs, t: &TypeData, caps: &Caps<'_>) -> Option<TypeS
         eval.load_bits[i] <= caps.load_bits[i]
             && eval.energy_j[i] <= caps.energy_j[i]
             && eval.sent_bits[i] <= caps.sent_bits[i]
-    });
+    }) && eval.sent_bits.iter().sum::<f64>() <= caps.sent_total_bits;
     fits.then(|| TypeSolution {
         energy_j: eval.total_j,
         value: eval.total_j,

@@ -240,6 +240,7 @@ fn shared_fixed(
         let mut solvers = solvers.borrow_mut();
         for (z, s) in solvers.iter_mut().enumerate() {
             s.sent_cap.copy_from_slice(&caps[z * n..(z + 1) * n]);
+            s.sent_total_cap = caps[n * m + z];
         }
         let mut nodes = counted.get() + 1;
         let outcome = couple::solve(costs, &mut solvers, budget, &mut nodes);
@@ -253,7 +254,7 @@ fn shared_fixed(
                         value: sol.energy_j,
                         ..sol.clone()
                     };
-                    memo.borrow_mut().store(0, caps, &zero, &sol);
+                    memo.borrow_mut().store(0, &caps[..n], caps[n], &zero, &sol);
                 }
                 let (e, sent, sols) = with_sent(sols);
                 channel::Relaxed::Optimal(e, sent, sols)
@@ -277,7 +278,8 @@ fn shared_fixed(
         let mut memo = memo.borrow_mut();
         for (z, s) in solvers.iter_mut().enumerate() {
             let (sent_caps, sent_prices) = (&caps[z * n..(z + 1) * n], &prices[z * n..(z + 1) * n]);
-            if let Some(sol) = memo.recall(z, sent_caps, sent_prices) {
+            let total = caps[n * m + z];
+            if let Some(sol) = memo.recall(z, sent_caps, total, sent_prices) {
                 value += sol.value;
                 sols.push(sol);
                 continue;
@@ -290,10 +292,11 @@ fn shared_fixed(
                 load_price: &no_price,
                 sent_bits: sent_caps,
                 sent_price: sent_prices,
+                sent_total_bits: total,
             };
             match s.solve(costs, type_caps, f64::INFINITY, budget) {
                 single::TypeOutcome::Solved(sol) => {
-                    memo.store(z, sent_caps, sent_prices, &sol);
+                    memo.store(z, sent_caps, total, sent_prices, &sol);
                     value += sol.value;
                     sols.push(sol);
                 }
@@ -339,6 +342,7 @@ fn chosen(
         load_price: &price,
         sent_bits: &sent,
         sent_price: &price,
+        sent_total_bits: f64::INFINITY,
     };
     let (mut nodes, mut entries) = (0, 0);
     let mut search = |caps: Caps<'_>, budget: &mut Budget<'_>| {
@@ -364,9 +368,11 @@ fn chosen(
         };
         let with_sent =
             |(mask, sol): (u32, TypeSolution)| (sol.energy_j, sol.sent_bits.clone(), (mask, sol));
+        // The channel's caps: per UAV, then the total.
         let relax = |sent: &[f64], budget: &mut Budget<'_>| match search(
             Caps {
-                sent_bits: sent,
+                sent_bits: &sent[..n],
+                sent_total_bits: sent[n],
                 ..caps
             },
             budget,

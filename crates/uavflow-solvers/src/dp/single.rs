@@ -52,6 +52,9 @@ pub(super) struct TypeSolver {
     /// Most bits each UAV may send in this type (infinite: no limit), applied in every solve;
     /// set by the shared channel's search.
     pub sent_cap: Vec<f64>,
+    /// Most bits all UAVs together may send in this type (infinite: no limit), applied in
+    /// every solve; set by the shared channel's search.
+    pub sent_total_cap: f64,
     dp: SubsetDp,
     eval: ForestCost,
     parent: Vec<u8>,
@@ -65,6 +68,7 @@ impl TypeSolver {
         TypeSolver {
             data,
             sent_cap: vec![f64::INFINITY; costs.n],
+            sent_total_cap: f64::INFINITY,
             dp,
             eval: ForestCost::new(costs.n),
             parent: vec![0; costs.n],

@@ -57,6 +57,8 @@ struct TreeEntry {
     out: f64,
     /// The root's energy so far (sensing, processing, receiving), J.
     local: f64,
+    /// Packets sent over the links of the subtree, its root's outflow included.
+    sent: f64,
     /// The root's children: a hang entry, `SINGLE | attach` for one child, [`NONE`] for a leaf.
     from: u32,
 }
@@ -71,6 +73,9 @@ impl Point for TreeEntry {
     fn extra(&self) -> f64 {
         self.local
     }
+    fn sent(&self) -> f64 {
+        self.sent
+    }
 }
 
 /// A subtree hung under a known parent, its root's transmission included.
@@ -78,6 +83,8 @@ impl Point for TreeEntry {
 struct AttachEntry {
     cost: f64,
     out: f64,
+    /// Packets sent over the links of the subtree (its tree's).
+    sent: f64,
     tree: u32,
     root: u8,
 }
@@ -89,6 +96,9 @@ impl Point for HangEntry {
     fn flow(&self) -> f64 {
         self.inflow
     }
+    fn sent(&self) -> f64 {
+        self.sent
+    }
 }
 
 impl Point for AttachEntry {
@@ -98,6 +108,23 @@ impl Point for AttachEntry {
     fn flow(&self) -> f64 {
         self.out
     }
+    fn sent(&self) -> f64 {
+        self.sent
+    }
+}
+
+/// An entry ordered by its sent packets instead of its flow: the fronts of (cost, sent) under
+/// the base, where every inflow is 0, under the shared channel's total cap.
+#[derive(Debug, Clone, Copy)]
+struct BySent<T>(T);
+
+impl<T: Point> Point for BySent<T> {
+    fn cost(&self) -> f64 {
+        self.0.cost()
+    }
+    fn flow(&self) -> f64 {
+        self.0.sent()
+    }
 }
 
 /// The subtrees hung under one parent on a set, before the parent's own costs.
@@ -105,6 +132,8 @@ impl Point for AttachEntry {
 struct HangEntry {
     cost: f64,
     inflow: f64,
+    /// Packets sent over the links of the parts.
+    sent: f64,
     /// 0: sensor or base parent (or the empty set); 1: one child; 2: several children.
     class: u8,
     attach: u32,
@@ -149,6 +178,10 @@ pub(super) struct Caps<'a> {
     /// Price of one bit UAV i sends in this type, J/bit (at least 0): the shared channel's
     /// Lagrangian price lambda on its bits.
     pub sent_price: &'a [f64],
+    /// Most bits all UAVs together may send in this type (infinite: no limit); under the
+    /// shared channel the DP then carries each subtree's sent packets as a further coordinate
+    /// of its fronts and imposes the cap exactly.
+    pub sent_total_bits: f64,
 }
 
 /// What a run found.
@@ -171,6 +204,10 @@ struct Run<'a> {
     thr: f64,
     /// Bits of the sensors.
     sensor_bits: u32,
+    /// Most packets the structure may send over all its links (`Caps::sent_total_bits` / L).
+    total_packets: f64,
+    /// Whether the sent packets are a coordinate of the fronts (a finite total cap).
+    by_sent: bool,
     /// 2^(tracked bits).
     full: usize,
 }
@@ -264,6 +301,14 @@ pub(super) struct SubsetDp {
     /// attach entry and the hang entry, as (cost J, entry index); infinite when there is none.
     base_attach: Vec<(f64, u32)>,
     base_hang: Vec<(f64, u32)>,
+    /// Under a total cap on the sent packets the base's states are fronts of (cost, sent):
+    /// per set, the range of its attach (in `attach`) and hang (in `hang`) entries.
+    base_attach_front: Vec<Range>,
+    base_hang_front: Vec<Range>,
+    /// Scratch of the fronts by sent packets (the base's) and of attach fronts.
+    sent_attach: Vec<BySent<AttachEntry>>,
+    sent_hang: Vec<BySent<HangEntry>>,
+    attach_front: Vec<AttachEntry>,
     best: Option<(f64, u32)>,
     uses: Vec<u8>,
     /// Entries created over all runs (the search-node count reported in the statistics).
@@ -351,6 +396,7 @@ impl SubsetDp {
         self.hang.push(HangEntry {
             cost: 0.0,
             inflow: 0.0,
+            sent: 0.0,
             class: 0,
             attach: NONE,
             prev: NONE,
@@ -364,6 +410,19 @@ impl SubsetDp {
         self.base_hang.clear();
         self.base_hang.resize(full, (f64::INFINITY, NONE));
         self.base_hang[0] = (0.0, EMPTY);
+        let total_packets = caps.sent_total_bits / costs.per_packet.packet_bits;
+        let by_sent = total_packets.is_finite();
+        if by_sent {
+            let none = Range { start: 0, len: 0 };
+            self.base_attach_front.clear();
+            self.base_attach_front.resize(full, none);
+            self.base_hang_front.clear();
+            self.base_hang_front.resize(full, none);
+            self.base_hang_front[0] = Range {
+                start: EMPTY,
+                len: 1,
+            };
+        }
         for p in 0..n {
             self.hang_slot[p * full] = 0;
             self.touched_hang.push((p * full) as u32);
@@ -375,6 +434,8 @@ impl SubsetDp {
             // Slack so that a structure whose bound is rounded differently is never lost.
             thr: threshold + 1e-12 * threshold.abs(),
             sensor_bits,
+            total_packets,
+            by_sent,
             full,
         };
         self.intake.clear();
@@ -483,6 +544,7 @@ impl SubsetDp {
             if o > 0.0
                 && load <= caps.load_bits[s]
                 && o * costs.per_packet.packet_bits <= caps.sent_bits[s]
+                && o <= run.total_packets
                 && load > caps.load_floor_bits[s]
                 && local <= caps.energy_j[s]
                 && cost + o * self.bounds.reach[s] + self.rest(set) <= run.thr
@@ -492,6 +554,7 @@ impl SubsetDp {
                     cost,
                     out: o,
                     local,
+                    sent: o,
                     from: NONE,
                 });
                 self.set_trees.push((s as u8, Range { start, len: 1 }));
@@ -540,7 +603,7 @@ impl SubsetDp {
         // come by increasing inflow, so by increasing outflow: without a third coordinate
         // the front is built as they come (as in `attach_set`), otherwise sorted after.
         let extra = !sensor && ecap.is_finite();
-        let in_order = !extra && (sensor || self.uav_bit[v] == NO_BIT);
+        let in_order = !extra && !run.by_sent && (sensor || self.uav_bit[v] == NO_BIT);
         let start = self.trees.len();
         let mut last_cost = f64::INFINITY;
         self.tree_cands.clear();
@@ -552,8 +615,10 @@ impl SubsetDp {
             let local = costs.per_packet.local_j(o, x, agg);
             let load = costs.per_packet.load_bits(x, out);
             let cost = he.cost + weight * local + price * load + sent_price * out;
+            let sent = he.sent + out;
             if load > lcap
                 || out * bits > scap
+                || sent > run.total_packets
                 || load <= lfloor
                 || local > ecap
                 || cost + out * reach + rest > run.thr
@@ -564,6 +629,7 @@ impl SubsetDp {
                 cost,
                 out,
                 local,
+                sent,
                 from: h,
             };
             if !in_order {
@@ -580,7 +646,7 @@ impl SubsetDp {
             self.trees.push(entry);
         }
         if !in_order {
-            let kept = super::front::pareto(&mut self.tree_cands, extra);
+            let kept = super::front::pareto(&mut self.tree_cands, extra, run.by_sent);
             self.trees.extend_from_slice(&self.tree_cands[..kept]);
         }
         let kept = self.trees.len() - start;

@@ -267,6 +267,7 @@ fn a_floor_forces_the_sensor_to_receive() {
             load_price: &price,
             sent_bits: &[f64::INFINITY; 2],
             sent_price: &[0.0; 2],
+            sent_total_bits: f64::INFINITY,
         };
         match solver.solve(&costs, caps, f64::INFINITY, &mut budget) {
             single::TypeOutcome::Solved(sol) => sol,
@@ -316,6 +317,7 @@ fn a_price_on_sent_bits_turns_the_relay_into_a_direct_link() {
             load_price: &price,
             sent_bits: &sent_cap,
             sent_price: &sent_price,
+            sent_total_bits: f64::INFINITY,
         };
         match solver.solve(&costs, caps, f64::INFINITY, &mut budget) {
             single::TypeOutcome::Solved(sol) => sol,
@@ -342,4 +344,46 @@ fn a_price_on_sent_bits_turns_the_relay_into_a_direct_link() {
         "{}",
         high.value
     );
+}
+
+#[test]
+fn a_cap_on_the_total_sent_bits_turns_the_relay_into_a_direct_link() {
+    // relay_problem: relayed, 19.5584 mJ with 8192 bit sent (4096 by each of UAVs 0 and 1);
+    // direct, 37.25312 mJ with 4096 bit sent. Within a total of 8192 bit the relay fits; one
+    // bit less leaves the direct link only; below 4096 bit nothing fits.
+    let p = relay_problem(1e6, 1);
+    let costs = Costs::new(&p);
+    let mut solver = TypeSolver::new(&costs, TypeData::new(3, 0b001, 4.0, 1.0));
+    let options = SolveOptions::default();
+    let mut budget = Budget::new(&options, std::time::Instant::now());
+    let (load, energy) = (vec![1e6; 3], vec![f64::INFINITY; 3]);
+    let (weight, price, floor) = (vec![1.0; 3], vec![0.0; 3], vec![f64::NEG_INFINITY; 3]);
+    let sent_cap = vec![f64::INFINITY; 3];
+    let mut solve_within = |total: f64| {
+        let caps = Caps {
+            load_bits: &load,
+            load_floor_bits: &floor,
+            energy_j: &energy,
+            energy_weight: &weight,
+            load_price: &price,
+            sent_bits: &sent_cap,
+            sent_price: &price,
+            sent_total_bits: total,
+        };
+        solver.solve(&costs, caps, f64::INFINITY, &mut budget)
+    };
+    let single::TypeOutcome::Solved(relay) = solve_within(8192.0) else {
+        panic!("the relay fits 8192 bit");
+    };
+    assert_eq!(relay.parent, vec![1, 3, NO_LINK]);
+    assert!((relay.energy_j - relayed()).abs() < 1e-12, "{}", relay.energy_j);
+    let single::TypeOutcome::Solved(alone) = solve_within(8191.0) else {
+        panic!("the direct link fits 8191 bit");
+    };
+    assert_eq!(alone.parent, vec![3, NO_LINK, NO_LINK]);
+    assert!((alone.energy_j - direct()).abs() < 1e-12, "{}", alone.energy_j);
+    assert!(matches!(
+        solve_within(4095.0),
+        single::TypeOutcome::NoneBelow
+    ));
 }

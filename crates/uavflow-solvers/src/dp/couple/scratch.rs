@@ -26,6 +26,8 @@ pub(super) struct Scratch {
     pub(super) price: Vec<f64>,
     /// Per type, most bits each UAV may send (the solvers' `sent_cap`, fixed for the search).
     sent: Vec<Vec<f64>>,
+    /// Per type, most bits all UAVs may send together (the solvers' `sent_total_cap`).
+    sent_total: Vec<f64>,
     /// Zero per UAV: the coupled search does not price sent bits.
     no_sent_price: Vec<f64>,
     /// The type whose caps were set last.
@@ -71,6 +73,7 @@ impl Scratch {
             weight: vec![1.0; n],
             price: vec![0.0; n],
             sent: solvers.iter().map(|s| s.sent_cap.clone()).collect(),
+            sent_total: solvers.iter().map(|s| s.sent_total_cap).collect(),
             no_sent_price: vec![0.0; n],
             current: 0,
         }
@@ -85,6 +88,7 @@ impl Scratch {
             load_price: &self.price,
             sent_bits: &self.sent[self.current],
             sent_price: &self.no_sent_price,
+            sent_total_bits: self.sent_total[self.current],
         }
     }
 

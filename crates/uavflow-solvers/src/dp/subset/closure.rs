@@ -2,8 +2,8 @@
 //! on the same set, so those trees depend on each other and are found by rounds of relaxation)
 //! and then the attach states of the set under every parent.
 
-use super::{AttachEntry, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
-use crate::dp::front::{pareto, Point};
+use super::{AttachEntry, BySent, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
+use crate::dp::front::{insert, insert_sent, pareto, Point};
 
 /// A candidate tree of an untracked root: an existing entry, or a relay of a source entry.
 #[derive(Debug, Clone, Copy)]
@@ -14,7 +14,7 @@ struct RelayCand {
     /// Root of the relayed source (unused for an existing entry).
     src_root: u8,
     /// Energy of the source with its transmission to the relay, J (the attach entry's cost).
-    sent: f64,
+    source_cost: f64,
     existing: bool,
 }
 
@@ -27,6 +27,9 @@ impl Point for RelayCand {
     }
     fn extra(&self) -> f64 {
         self.entry.local
+    }
+    fn sent(&self) -> f64 {
+        self.entry.sent
     }
     fn rank(&self) -> u32 {
         u32::from(!self.existing)
@@ -104,7 +107,7 @@ impl SubsetDp {
                         entry: self.trees[ti as usize],
                         tree: ti,
                         src_root: 0,
-                        sent: 0.0,
+                        source_cost: 0.0,
                         existing: true,
                     });
                 }
@@ -115,18 +118,20 @@ impl SubsetDp {
                     }
                     let e = self.trees[ti as usize];
                     let send = costs.tx(r, w) * e.out;
-                    let sent = e.cost + caps.energy_weight[r] * send;
+                    let source_cost = e.cost + caps.energy_weight[r] * send;
                     let x = e.out;
+                    let sent_packets = e.sent + x;
                     // A relay: senses nothing, receives x and sends x.
                     let local = costs.per_packet.local_j(0.0, x, false);
                     let load = costs.per_packet.load_bits(x, x);
-                    let cost = sent
+                    let cost = source_cost
                         + weight * local
                         + price * load
                         + caps.sent_price[w] * x * costs.per_packet.packet_bits;
                     if e.local + send > caps.energy_j[r]
                         || load > lcap
                         || x * costs.per_packet.packet_bits > caps.sent_bits[w]
+                        || sent_packets > run.total_packets
                         || local > ecap
                         || cost + x * reach + rest > run.thr
                     {
@@ -137,15 +142,16 @@ impl SubsetDp {
                             cost,
                             out: x,
                             local,
+                            sent: sent_packets,
                             from: NONE,
                         },
                         tree: ti,
                         src_root: r as u8,
-                        sent,
+                        source_cost,
                         existing: false,
                     });
                 }
-                let kept = pareto(&mut s.cands, ecap.is_finite());
+                let kept = pareto(&mut s.cands, ecap.is_finite(), run.by_sent);
                 s.front[wi].clear();
                 for c in &s.cands[..kept] {
                     if c.existing {
@@ -154,8 +160,9 @@ impl SubsetDp {
                     }
                     let a = self.attach.len() as u32;
                     self.attach.push(AttachEntry {
-                        cost: c.sent,
+                        cost: c.source_cost,
                         out: c.entry.out,
+                        sent: self.trees[c.tree as usize].sent,
                         tree: c.tree,
                         root: c.src_root,
                     });
@@ -193,6 +200,10 @@ impl SubsetDp {
     /// The attach state of `set` under the base: its states all have inflow 0, so only the
     /// cheapest tree with its transmission counts (`base_attach`, read by `build_base_hang`).
     fn attach_base(&mut self, run: &Run<'_>, set: u32, s: &Scratch) {
+        if run.by_sent {
+            self.attach_base_by_sent(run, set, s);
+            return;
+        }
         let (costs, caps) = (run.costs, run.caps);
         let n = costs.n;
         let fixed = self.rest(set);
@@ -211,6 +222,7 @@ impl SubsetDp {
             best = Some(AttachEntry {
                 cost,
                 out: e.out,
+                sent: e.sent,
                 tree: ti,
                 root: u as u8,
             });
@@ -219,6 +231,43 @@ impl SubsetDp {
             self.base_attach[set as usize] = (b.cost, self.attach.len() as u32);
             self.attach.push(b);
         }
+    }
+
+    /// The attach state of `set` under the base under a total cap on the sent packets: every
+    /// inflow there is 0, so the front of (cost, sent packets) over its trees
+    /// (`base_attach_front`, read by `build_base_hang`).
+    fn attach_base_by_sent(&mut self, run: &Run<'_>, set: u32, s: &Scratch) {
+        let (costs, caps) = (run.costs, run.caps);
+        let n = costs.n;
+        let fixed = self.rest(set);
+        let mut front = std::mem::take(&mut self.sent_attach);
+        front.clear();
+        for &(u, ti) in &s.entries {
+            let u = usize::from(u);
+            let e = self.trees[ti as usize];
+            let send = costs.tx(u, n) * e.out;
+            let cost = e.cost + caps.energy_weight[u] * send;
+            if e.local + send > caps.energy_j[u] || cost + fixed > run.thr {
+                continue;
+            }
+            let entry = AttachEntry {
+                cost,
+                out: e.out,
+                sent: e.sent,
+                tree: ti,
+                root: u as u8,
+            };
+            insert(&mut front, BySent(entry));
+        }
+        if !front.is_empty() {
+            let start = self.attach.len() as u32;
+            self.attach.extend(front.iter().map(|b| b.0));
+            self.base_attach_front[set as usize] = Range {
+                start,
+                len: front.len() as u32,
+            };
+        }
+        self.sent_attach = front;
     }
 
     /// The attach states of `set` under every parent, from `closure.entries`.
@@ -249,6 +298,9 @@ impl SubsetDp {
             // by it, one with the same outflow and a lower cost replaces it.
             let start = self.attach.len();
             let mut last_cost = f64::INFINITY;
+            // Under a total cap on the sent packets the front has three coordinates, built by
+            // insertion (by increasing outflow too, as the loops over it expect).
+            self.attach_front.clear();
             for &(u, ti) in &s.entries {
                 let u = usize::from(u);
                 if u == p {
@@ -261,23 +313,30 @@ impl SubsetDp {
                 }
                 let send = costs.tx(u, p) * e.out;
                 let cost = e.cost + caps.energy_weight[u] * send;
-                if cost >= last_cost
+                if (cost >= last_cost && !run.by_sent)
                     || e.local + send > caps.energy_j[u]
                     || cost + e.out * per_packet + fixed > run.thr
                 {
+                    continue;
+                }
+                let entry = AttachEntry {
+                    cost,
+                    out: e.out,
+                    sent: e.sent,
+                    tree: ti,
+                    root: u as u8,
+                };
+                if run.by_sent {
+                    insert_sent(&mut self.attach_front, entry);
                     continue;
                 }
                 if self.attach.len() > start && self.attach[self.attach.len() - 1].out == e.out {
                     self.attach.pop();
                 }
                 last_cost = cost;
-                self.attach.push(AttachEntry {
-                    cost,
-                    out: e.out,
-                    tree: ti,
-                    root: u as u8,
-                });
+                self.attach.push(entry);
             }
+            self.attach.extend_from_slice(&self.attach_front);
             let kept = self.attach.len() - start;
             if kept == 0 {
                 continue;

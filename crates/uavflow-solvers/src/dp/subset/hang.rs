@@ -2,8 +2,8 @@
 //! part with the set's lowest bit) plus the hang state of the rest; and the answers, the hang
 //! states of the base that cover every sensor.
 
-use super::{HangEntry, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
-use crate::dp::front::insert;
+use super::{BySent, HangEntry, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
+use crate::dp::front::{insert, insert_sent};
 
 impl SubsetDp {
     /// Builds the hang state of `set` under UAV `p` (the base's are `build_base_hang`'s), which
@@ -71,11 +71,15 @@ impl SubsetDp {
                         break; // every later entry sends more
                     }
                     // Returns false when the parent refuses the inflow.
-                    let mut push = |cost: f64, inflow: f64, prev_class: u8, prev: u32| {
+                    let mut push = |cost: f64, inflow: f64, sent: f64, prev_class: u8, prev: u32| {
                         let cost = ae.cost + cost;
                         let inflow = ae.out + inflow;
                         if intake.refuses(inflow) {
                             return false;
+                        }
+                        let sent = ae.sent + sent;
+                        if sent > run.total_packets {
+                            return true;
                         }
                         let class = if sensor {
                             0
@@ -86,16 +90,20 @@ impl SubsetDp {
                         };
                         let per = if class == 1 { per_one } else { per_many };
                         if cost + inflow * per + fixed <= run.thr {
-                            insert(
-                                &mut fronts[usize::from(class)],
-                                HangEntry {
-                                    cost,
-                                    inflow,
-                                    class,
-                                    attach: a,
-                                    prev,
-                                },
-                            );
+                            let entry = HangEntry {
+                                cost,
+                                inflow,
+                                sent,
+                                class,
+                                attach: a,
+                                prev,
+                            };
+                            let front = &mut fronts[usize::from(class)];
+                            if run.by_sent {
+                                insert_sent(front, entry);
+                            } else {
+                                insert(front, entry);
+                            }
                         }
                         true
                     };
@@ -104,7 +112,7 @@ impl SubsetDp {
                         // first refused ends them.
                         for h in self.ranges[h_slot as usize].indices() {
                             let he = self.hang[h as usize];
-                            if !push(he.cost, he.inflow, he.class, h) && sensor {
+                            if !push(he.cost, he.inflow, he.sent, he.class, h) && sensor {
                                 break;
                             }
                         }
@@ -112,7 +120,7 @@ impl SubsetDp {
                     if single != NONE {
                         for s in self.ranges[single as usize].indices() {
                             let se = self.attach[s as usize];
-                            if !push(se.cost, se.out, 1, SINGLE | s) {
+                            if !push(se.cost, se.out, se.sent, 1, SINGLE | s) {
                                 break; // attach entries come by increasing outflow
                             }
                         }
@@ -133,6 +141,10 @@ impl SubsetDp {
     /// the set's lowest bit (its cheapest attach entry) and the rest (its hang entry), a
     /// min-plus product over the dense per-set values.
     pub(super) fn build_base_hang(&mut self, run: &Run<'_>, set: u32) {
+        if run.by_sent {
+            self.build_base_hang_by_sent(run, set);
+            return;
+        }
         let low = set & set.wrapping_neg();
         let others = set ^ low;
         let (attach, hang) = (&self.base_attach, &self.base_hang);
@@ -154,12 +166,17 @@ impl SubsetDp {
         if best == f64::INFINITY || best + self.rest(set) > run.thr {
             return;
         }
+        let (a, h) = (
+            attach[(low | best_sub) as usize].1,
+            hang[(others & !best_sub) as usize].1,
+        );
         let entry = HangEntry {
             cost: best,
             inflow: 0.0,
+            sent: self.attach[a as usize].sent + self.hang[h as usize].sent,
             class: 0,
-            attach: attach[(low | best_sub) as usize].1,
-            prev: hang[(others & !best_sub) as usize].1,
+            attach: a,
+            prev: h,
         };
         let start = self.hang.len() as u32;
         self.hang.push(entry);
@@ -172,6 +189,66 @@ impl SubsetDp {
         } else {
             self.base_hang[set as usize] = (best, start);
         }
+    }
+
+    /// The hang state of `set` under the base under a total cap on the sent packets: the front
+    /// of (cost, sent packets) over the splits into the part with the set's lowest bit (its
+    /// attach front) and the rest (its hang front), entries above the cap dropped (the sent
+    /// packets only grow as parts join). At the set of every sensor the cheapest entry is the
+    /// answer.
+    fn build_base_hang_by_sent(&mut self, run: &Run<'_>, set: u32) {
+        let low = set & set.wrapping_neg();
+        let others = set ^ low;
+        let rest_bound = self.rest(set);
+        let mut front = std::mem::take(&mut self.sent_hang);
+        front.clear();
+        let mut sub = others;
+        loop {
+            let part = self.base_attach_front[(low | sub) as usize];
+            let rest = self.base_hang_front[(others & !sub) as usize];
+            for a in part.indices() {
+                let ae = self.attach[a as usize];
+                for h in rest.indices() {
+                    let he = self.hang[h as usize];
+                    let (cost, sent) = (ae.cost + he.cost, ae.sent + he.sent);
+                    if sent > run.total_packets || cost + rest_bound > run.thr {
+                        continue;
+                    }
+                    let entry = HangEntry {
+                        cost,
+                        inflow: 0.0,
+                        sent,
+                        class: 0,
+                        attach: a,
+                        prev: h,
+                    };
+                    insert(&mut front, BySent(entry));
+                }
+            }
+            if sub == 0 {
+                break;
+            }
+            sub = (sub - 1) & others;
+        }
+        if !front.is_empty() {
+            let start = self.hang.len() as u32;
+            self.hang.extend(front.iter().map(|b| b.0));
+            if set & run.sensor_bits == run.sensor_bits {
+                // A complete forest (see `build_base_hang`): the front's last entry, the most
+                // packets and the least cost, is the answer.
+                let last = start + front.len() as u32 - 1;
+                let cost = self.hang[last as usize].cost;
+                if self.best.is_none_or(|(b, _)| cost < b) {
+                    self.best = Some((cost, last));
+                }
+            } else {
+                self.base_hang_front[set as usize] = Range {
+                    start,
+                    len: front.len() as u32,
+                };
+            }
+        }
+        self.sent_hang = front;
     }
 
     /// Stores the fronts of each class as the hang state of (p, set).
