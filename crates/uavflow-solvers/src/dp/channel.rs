@@ -5,17 +5,23 @@
 //! A node is a list of *sum limits* "the pairs (type, UAV) in P together send at most c bits";
 //! the root has one, every pair and c = B*h. Its relaxation keeps only what the DP imposes
 //! exactly: a cap on every pair's sent bits, the least of c minus the other pairs' reserves
-//! (the bits they send in every forest) over the sums that hold the pair, and it is solved
-//! exactly by the per-UAV search (`couple`, or the sensor-set search) with those caps. Its
-//! optimum is a lower bound of the node (every plan of the node respects the caps). When it
-//! also respects every sum it is the node's optimum. Otherwise the most violated sum (P, c) is
-//! split at its largest sender p, which sends s_p while the rest of P sends r > c - s_p, at
-//! t = (c - r) + 0.7 (s_p - (c - r)) (at least 0): "p sends at most t" or "P without p sends at
-//! most c - t". Every plan of the node lies in one child (if p sends more than t the rest sends
-//! less than c - t), and the relaxation's optimum lies in neither, so the plans of a node
-//! shrink strictly along every path and the search ends (there are finitely many forests). A
-//! child whose caps are those of its parent inherits the parent's optimum instead of solving.
-//! Best bound first; until there is an incumbent the search dives into the child that caps p.
+//! (the bits they send in every forest) over the sums that hold the pair, and a cap on every
+//! type's total, the least of c minus the reserves of the other types' pairs over the sums that
+//! hold every pair of the type (the DP carries a subtree's sent bits as a coordinate of its
+//! fronts). It is solved exactly by the per-UAV search (`couple`, or the sensor-set search)
+//! with those caps. Its optimum is a lower bound of the node (every plan of the node respects
+//! the caps). When it also respects every sum it is the node's optimum: with one type the root
+//! always is. Otherwise the violated sum (P, c) with the fewest pairs is split. A sum of whole
+//! types is split between its largest type z, which sends s_z while the others send
+//! r > c - s_z, and the others, at t = (c - r) + 0.7 (s_z - (c - r)) (at least 0): "z sends at
+//! most t" or "the other types of P send at most c - t", both sums of whole types again. Any
+//! other sum is split the same way at its largest sender p: "p sends at most t" or "P without
+//! p sends at most c - t". Every plan of the node lies in one child (if z or p sends more than
+//! t the rest sends less than c - t), and the relaxation's optimum lies in neither, so the
+//! plans of a node shrink strictly along every path and the search ends (there are finitely
+//! many forests). A child whose caps are those of its parent inherits the parent's optimum
+//! instead of solving. Best bound first; until there is an incumbent the search dives into the
+//! child that caps z or p.
 //! At every node a Lagrangian price per sum on its pairs' bits (`dual`, warm-started from the
 //! parent's prices) raises the bound and offers the priced minima that fit as incumbents; the
 //! node is then split on the priced minimum at its best prices when that breaks a sum (and
@@ -27,7 +33,7 @@ use std::collections::BinaryHeap;
 
 use super::Budget;
 
-/// What the relaxation of a node (per-pair caps only) gave.
+/// What the relaxation of a node (per-pair and per-type caps only) gave.
 pub(super) enum Relaxed<S> {
     /// Its optimum: energy (J), bits sent per pair (`z * n + i`), the solution.
     Optimal(f64, Vec<f64>, S),
@@ -508,8 +514,9 @@ fn dual<S>(
 }
 
 /// Searches the plans within the shared channel; `relax` solves a node's relaxation exactly
-/// under per-pair caps (bits, `z * n + i`), and `price`, when given, the least energy plus
-/// priced sent bits under per-pair caps and per-pair prices (J/bit) for the nodes' duals.
+/// under per-pair caps (bits, `z * n + i`) and per-type caps on the total (bits, `n * m + z`),
+/// and `price`, when given, the least energy plus priced sent bits under those caps and
+/// per-pair prices (J/bit, `z * n + i`) for the nodes' duals.
 pub(super) fn search<S: Clone, P>(
     channel: &Channel<'_>,
     budget: &mut Budget<'_>,

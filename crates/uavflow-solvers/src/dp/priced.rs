@@ -51,7 +51,10 @@ impl PricedMemo {
             .find(|e| {
                 let sent = &e.solution.sent_bits;
                 e.prices == prices
-                    && e.caps.iter().zip(caps.iter().chain([&total])).all(|(a, b)| a >= b)
+                    && e.caps
+                        .iter()
+                        .zip(caps.iter().chain([&total]))
+                        .all(|(a, b)| a >= b)
                     && sent.iter().zip(caps).all(|(s, c)| s <= c)
                     && sent.iter().sum::<f64>() <= total
             })
@@ -101,7 +104,13 @@ mod tests {
     #[test]
     fn recalls_within_tighter_caps_only_when_the_forest_fits() {
         let mut memo = PricedMemo::new(1);
-        memo.store(0, &[10.0, 10.0], 20.0, &[1.0, 1.0], &forest(&[4.0, 6.0], 2.0));
+        memo.store(
+            0,
+            &[10.0, 10.0],
+            20.0,
+            &[1.0, 1.0],
+            &forest(&[4.0, 6.0], 2.0),
+        );
         // Tighter caps that the forest keeps: the same minimum.
         let hit = memo.recall(0, &[5.0, 6.0], 10.0, &[1.0, 1.0]);
         assert_eq!(hit.map(|s| s.energy_j), Some(2.0));

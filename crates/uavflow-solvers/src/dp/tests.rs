@@ -376,12 +376,20 @@ fn a_cap_on_the_total_sent_bits_turns_the_relay_into_a_direct_link() {
         panic!("the relay fits 8192 bit");
     };
     assert_eq!(relay.parent, vec![1, 3, NO_LINK]);
-    assert!((relay.energy_j - relayed()).abs() < 1e-12, "{}", relay.energy_j);
+    assert!(
+        (relay.energy_j - relayed()).abs() < 1e-12,
+        "{}",
+        relay.energy_j
+    );
     let single::TypeOutcome::Solved(alone) = solve_within(8191.0) else {
         panic!("the direct link fits 8191 bit");
     };
     assert_eq!(alone.parent, vec![3, NO_LINK, NO_LINK]);
-    assert!((alone.energy_j - direct()).abs() < 1e-12, "{}", alone.energy_j);
+    assert!(
+        (alone.energy_j - direct()).abs() < 1e-12,
+        "{}",
+        alone.energy_j
+    );
     assert!(matches!(
         solve_within(4095.0),
         single::TypeOutcome::NoneBelow

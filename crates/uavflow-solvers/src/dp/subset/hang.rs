@@ -71,42 +71,43 @@ impl SubsetDp {
                         break; // every later entry sends more
                     }
                     // Returns false when the parent refuses the inflow.
-                    let mut push = |cost: f64, inflow: f64, sent: f64, prev_class: u8, prev: u32| {
-                        let cost = ae.cost + cost;
-                        let inflow = ae.out + inflow;
-                        if intake.refuses(inflow) {
-                            return false;
-                        }
-                        let sent = ae.sent + sent;
-                        if sent > run.total_packets {
-                            return true;
-                        }
-                        let class = if sensor {
-                            0
-                        } else if prev_class == 0 {
-                            1
-                        } else {
-                            2
-                        };
-                        let per = if class == 1 { per_one } else { per_many };
-                        if cost + inflow * per + fixed <= run.thr {
-                            let entry = HangEntry {
-                                cost,
-                                inflow,
-                                sent,
-                                class,
-                                attach: a,
-                                prev,
-                            };
-                            let front = &mut fronts[usize::from(class)];
-                            if run.by_sent {
-                                insert_sent(front, entry);
-                            } else {
-                                insert(front, entry);
+                    let mut push =
+                        |cost: f64, inflow: f64, sent: f64, prev_class: u8, prev: u32| {
+                            let cost = ae.cost + cost;
+                            let inflow = ae.out + inflow;
+                            if intake.refuses(inflow) {
+                                return false;
                             }
-                        }
-                        true
-                    };
+                            let sent = ae.sent + sent;
+                            if sent > run.total_packets {
+                                return true;
+                            }
+                            let class = if sensor {
+                                0
+                            } else if prev_class == 0 {
+                                1
+                            } else {
+                                2
+                            };
+                            let per = if class == 1 { per_one } else { per_many };
+                            if cost + inflow * per + fixed <= run.thr {
+                                let entry = HangEntry {
+                                    cost,
+                                    inflow,
+                                    sent,
+                                    class,
+                                    attach: a,
+                                    prev,
+                                };
+                                let front = &mut fronts[usize::from(class)];
+                                if run.by_sent {
+                                    insert_sent(front, entry);
+                                } else {
+                                    insert(front, entry);
+                                }
+                            }
+                            true
+                        };
                     if h_slot != NONE {
                         // A sensor's hang entries are one class, by increasing inflow: the
                         // first refused ends them.
