@@ -5,17 +5,23 @@
 //! A node is a list of *sum limits* "the pairs (type, UAV) in P together send at most c bits";
 //! the root has one, every pair and c = B*h. Its relaxation keeps only what the DP imposes
 //! exactly: a cap on every pair's sent bits, the least of c minus the other pairs' reserves
-//! (the bits they send in every forest) over the sums that hold the pair, and it is solved
-//! exactly by the per-UAV search (`couple`, or the sensor-set search) with those caps. Its
-//! optimum is a lower bound of the node (every plan of the node respects the caps). When it
-//! also respects every sum it is the node's optimum. Otherwise the most violated sum (P, c) is
-//! split at its largest sender p, which sends s_p while the rest of P sends r > c - s_p, at
-//! t = (c - r) + 0.7 (s_p - (c - r)) (at least 0): "p sends at most t" or "P without p sends at
-//! most c - t". Every plan of the node lies in one child (if p sends more than t the rest sends
-//! less than c - t), and the relaxation's optimum lies in neither, so the plans of a node
-//! shrink strictly along every path and the search ends (there are finitely many forests). A
-//! child whose caps are those of its parent inherits the parent's optimum instead of solving.
-//! Best bound first; until there is an incumbent the search dives into the child that caps p.
+//! (the bits they send in every forest) over the sums that hold the pair, and a cap on every
+//! type's total, the least of c minus the reserves of the other types' pairs over the sums that
+//! hold every pair of the type (the DP carries a subtree's sent bits as a coordinate of its
+//! fronts). It is solved exactly by the per-UAV search (`couple`, or the sensor-set search)
+//! with those caps. Its optimum is a lower bound of the node (every plan of the node respects
+//! the caps). When it also respects every sum it is the node's optimum: with one type the root
+//! always is. Otherwise the violated sum (P, c) with the fewest pairs is split. A sum of whole
+//! types is split between its largest type z, which sends s_z while the others send
+//! r > c - s_z, and the others, at t = (c - r) + 0.7 (s_z - (c - r)) (at least 0): "z sends at
+//! most t" or "the other types of P send at most c - t", both sums of whole types again. Any
+//! other sum is split the same way at its largest sender p: "p sends at most t" or "P without
+//! p sends at most c - t". Every plan of the node lies in one child (if z or p sends more than
+//! t the rest sends less than c - t), and the relaxation's optimum lies in neither, so the
+//! plans of a node shrink strictly along every path and the search ends (there are finitely
+//! many forests). A child whose caps are those of its parent inherits the parent's optimum
+//! instead of solving. Best bound first; until there is an incumbent the search dives into the
+//! child that caps z or p.
 //! At every node a Lagrangian price per sum on its pairs' bits (`dual`, warm-started from the
 //! parent's prices) raises the bound and offers the priced minima that fit as incumbents; the
 //! node is then split on the priced minimum at its best prices when that breaks a sum (and
@@ -27,7 +33,7 @@ use std::collections::BinaryHeap;
 
 use super::Budget;
 
-/// What the relaxation of a node (per-pair caps only) gave.
+/// What the relaxation of a node (per-pair and per-type caps only) gave.
 pub(super) enum Relaxed<S> {
     /// Its optimum: energy (J), bits sent per pair (`z * n + i`), the solution.
     Optimal(f64, Vec<f64>, S),
@@ -150,12 +156,25 @@ impl Channel<'_> {
         sum.pairs[z] >> i & 1 == 1
     }
 
-    /// Per-pair caps of a node: for each sum holding the pair, its limit less the other
-    /// pairs' reserves; the least of those.
+    /// Whether `sum` holds every pair of type z (all its UAVs).
+    fn whole(&self, sum: &SumLimit, z: usize) -> bool {
+        sum.pairs[z] == self.all()
+    }
+
+    /// The mask of every UAV.
+    fn all(&self) -> u32 {
+        ((1u64 << self.n) - 1) as u32
+    }
+
+    /// Caps of a node: per pair (`z * n + i`), for each sum holding the pair, its limit less
+    /// the other pairs' reserves, the least of those; then per type (`n * m + z`) on its total,
+    /// for each sum holding the whole type, its limit less the reserves of its pairs of other
+    /// types, the least of those (infinite when no sum holds the whole type). The DP imposes
+    /// both kinds exactly.
     fn caps(&self, sums: &[SumLimit], caps: &mut Vec<f64>) {
         let (n, m) = (self.n, self.m);
         caps.clear();
-        caps.resize(n * m, f64::INFINITY);
+        caps.resize(n * m + m, f64::INFINITY);
         for sum in sums {
             let mut reserved = 0.0;
             for z in 0..m {
@@ -171,6 +190,11 @@ impl Channel<'_> {
                         let k = z * n + i;
                         caps[k] = caps[k].min(sum.cap - (reserved - self.reserve_bits[k]));
                     }
+                }
+                if self.whole(sum, z) {
+                    let own: f64 = self.reserve_bits[z * n..(z + 1) * n].iter().sum();
+                    let k = n * m + z;
+                    caps[k] = caps[k].min(sum.cap - (reserved - own));
                 }
             }
         }
@@ -194,9 +218,40 @@ impl Channel<'_> {
     }
 
     /// The children of a node whose relaxation sends `sent` and breaks sum `k` (using `used`).
+    /// A sum of whole types (two or more) is split between its largest type and the others,
+    /// which the DP imposes exactly on both sides; any other sum at its largest pair.
     fn split(&self, sums: &[SumLimit], k: usize, used: f64, sent: &[f64]) -> [Vec<SumLimit>; 2] {
         let n = self.n;
         let sum = &sums[k];
+        let types = (0..self.m).filter(|&z| sum.pairs[z] != 0).count();
+        if types >= 2 && (0..self.m).all(|z| sum.pairs[z] == 0 || self.whole(sum, z)) {
+            let total = |z: usize| sent[z * n..(z + 1) * n].iter().sum::<f64>();
+            let mut z_max = 0;
+            let mut s_z = f64::NEG_INFINITY;
+            for z in (0..self.m).filter(|&z| sum.pairs[z] != 0) {
+                if total(z) > s_z {
+                    (z_max, s_z) = (z, total(z));
+                }
+            }
+            // As below with type z_max for the pair: it sends s_z > c - r, the others r.
+            let least = sum.cap - (used - s_z);
+            let t = (least + SPLIT_AT * (s_z - least)).max(0.0);
+            let mut alone = vec![0u32; self.m];
+            alone[z_max] = self.all();
+            let mut rest = sum.pairs.clone();
+            rest[z_max] = 0;
+            let mut capped = sums.to_vec();
+            capped.push(SumLimit {
+                pairs: alone,
+                cap: t,
+            });
+            let mut others = sums.to_vec();
+            others.push(SumLimit {
+                pairs: rest,
+                cap: sum.cap - t,
+            });
+            return [capped, others];
+        }
         let mut p = (0, 0);
         let mut s_p = f64::NEG_INFINITY;
         for z in 0..self.m {
@@ -459,8 +514,9 @@ fn dual<S>(
 }
 
 /// Searches the plans within the shared channel; `relax` solves a node's relaxation exactly
-/// under per-pair caps (bits, `z * n + i`), and `price`, when given, the least energy plus
-/// priced sent bits under per-pair caps and per-pair prices (J/bit) for the nodes' duals.
+/// under per-pair caps (bits, `z * n + i`) and per-type caps on the total (bits, `n * m + z`),
+/// and `price`, when given, the least energy plus priced sent bits under those caps and
+/// per-pair prices (J/bit, `z * n + i`) for the nodes' duals.
 pub(super) fn search<S: Clone, P>(
     channel: &Channel<'_>,
     budget: &mut Budget<'_>,
