@@ -3,15 +3,16 @@
 //!
 //! 1. Parts (`parts.rs`): the UAVs grouped by nearest base, every group split by recursive
 //!    bisection along its wider coordinate into a tree whose leaves hold at most `leaf_size`
-//!    UAVs; every node of the tree is a candidate part, and any set of nodes that covers the
-//!    fleet once is a partition.
+//!    UAVs, the groups joined pairwise by geometry up to the root; every node of the tree is a
+//!    candidate part, and any set of nodes that covers the fleet once is a partition.
 //! 2. Upper bound: each part solved by `dp` as its own sub-problem (its UAVs, the sink column
 //!    the distance to the nearest base), two threads over the parts, a leaf's direct plan kept
 //!    when it is cheaper or `dp` found nothing. No link crosses parts and (bw) and batteries are
 //!    per UAV, so the union of the part plans is a plan of the whole; it is checked by the
 //!    model's evaluator on the full problem. While time remains, sibling parts are merged (up
 //!    one level of the tree) and solved again; a node keeps the cheaper of its own plan and its
-//!    children's.
+//!    children's. The whole fleet, when `dp` takes it, is solved too, and `dp`'s bound on it
+//!    bounds the whole.
 //! 3. Lower bound: the sum over a partition of LB_P, LB_P a lower bound of the relaxation R_P
 //!    of part P (`relax.rs`): every stream of type z carries at least f_z packets (f_z = o_z
 //!    when 2 gamma_z >= 1, else the least stream size of the recursion in
