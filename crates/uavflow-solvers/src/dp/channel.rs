@@ -234,23 +234,11 @@ impl Channel<'_> {
                 }
             }
             // As below with type z_max for the pair: it sends s_z > c - r, the others r.
-            let least = sum.cap - (used - s_z);
-            let t = (least + SPLIT_AT * (s_z - least)).max(0.0);
             let mut alone = vec![0u32; self.m];
             alone[z_max] = self.all();
             let mut rest = sum.pairs.clone();
             rest[z_max] = 0;
-            let mut capped = sums.to_vec();
-            capped.push(SumLimit {
-                pairs: alone,
-                cap: t,
-            });
-            let mut others = sums.to_vec();
-            others.push(SumLimit {
-                pairs: rest,
-                cap: sum.cap - t,
-            });
-            return [capped, others];
+            return split_at(sums, sum, used, s_z, alone, rest);
         }
         let mut p = (0, 0);
         let mut s_p = f64::NEG_INFINITY;
@@ -261,24 +249,39 @@ impl Channel<'_> {
                 }
             }
         }
-        let least = sum.cap - (used - s_p);
-        let t = (least + SPLIT_AT * (s_p - least)).max(0.0);
         let mut alone = vec![0u32; self.m];
         alone[p.0] = 1 << p.1;
         let mut rest = sum.pairs.clone();
         rest[p.0] &= !(1 << p.1);
-        let mut capped = sums.to_vec();
-        capped.push(SumLimit {
-            pairs: alone,
-            cap: t,
-        });
-        let mut others = sums.to_vec();
-        others.push(SumLimit {
-            pairs: rest,
-            cap: sum.cap - t,
-        });
-        [capped, others]
+        split_at(sums, sum, used, s_p, alone, rest)
     }
+}
+
+/// The two children of splitting `sum` (using `used`) between the pairs `alone`, which send
+/// `s` > c - r, and the pairs `rest`: a cap t on `alone` (between c - r and s, at
+/// `SPLIT_AT`) in one, c - t on `rest` in the other. Every plan within `sum` sends at most
+/// t from `alone` or at most c - t from `rest`, so the children cover the node.
+fn split_at(
+    sums: &[SumLimit],
+    sum: &SumLimit,
+    used: f64,
+    s: f64,
+    alone: Vec<u32>,
+    rest: Vec<u32>,
+) -> [Vec<SumLimit>; 2] {
+    let least = sum.cap - (used - s);
+    let t = (least + SPLIT_AT * (s - least)).max(0.0);
+    let mut capped = sums.to_vec();
+    capped.push(SumLimit {
+        pairs: alone,
+        cap: t,
+    });
+    let mut others = sums.to_vec();
+    others.push(SumLimit {
+        pairs: rest,
+        cap: sum.cap - t,
+    });
+    [capped, others]
 }
 
 /// One priced minimum of a node: the Lagrangian bound it gives (J), its value (energy plus

@@ -292,13 +292,9 @@ fn a_floor_forces_the_sensor_to_receive() {
     assert_eq!(forced.parent, vec![1, 2]);
 }
 
-#[test]
-fn a_price_on_sent_bits_turns_the_relay_into_a_direct_link() {
-    // relay_problem: relayed, 19.5584 mJ with 8192 bit sent (4096 by each of UAVs 0 and 1);
-    // direct, 37.25312 mJ with 4096 bit sent. At a price of lambda J per sent bit the relay
-    // is worth 4096 (4775 nJ + 2 lambda), the direct link 4096 (9095 nJ + lambda): they tie
-    // at lambda = 4320 nJ/bit. At 4000 nJ/bit the relay's value is 4096 * 12775 nJ, at
-    // 5000 nJ/bit the direct link's is 4096 * 14095 nJ.
+/// The one type of `relay_problem(1e6, 1)` solved with a price of `sent_price` J per sent bit
+/// on every UAV and a cap of `sent_total_bits` on the total sent, no other limit binding.
+fn solve_relay(sent_price: f64, sent_total_bits: f64) -> single::TypeOutcome {
     let p = relay_problem(1e6, 1);
     let costs = Costs::new(&p);
     let mut solver = TypeSolver::new(&costs, TypeData::new(3, 0b001, 4.0, 1.0));
@@ -306,23 +302,30 @@ fn a_price_on_sent_bits_turns_the_relay_into_a_direct_link() {
     let mut budget = Budget::new(&options, std::time::Instant::now());
     let (load, energy) = (vec![1e6; 3], vec![f64::INFINITY; 3]);
     let (weight, price, floor) = (vec![1.0; 3], vec![0.0; 3], vec![f64::NEG_INFINITY; 3]);
-    let sent_cap = vec![f64::INFINITY; 3];
-    let mut solve_at = |lambda: f64| {
-        let sent_price = vec![lambda; 3];
-        let caps = Caps {
-            load_bits: &load,
-            load_floor_bits: &floor,
-            energy_j: &energy,
-            energy_weight: &weight,
-            load_price: &price,
-            sent_bits: &sent_cap,
-            sent_price: &sent_price,
-            sent_total_bits: f64::INFINITY,
-        };
-        match solver.solve(&costs, caps, f64::INFINITY, &mut budget) {
-            single::TypeOutcome::Solved(sol) => sol,
-            other => panic!("expected a forest, got {other:?}"),
-        }
+    let (sent_cap, sent_price) = (vec![f64::INFINITY; 3], vec![sent_price; 3]);
+    let caps = Caps {
+        load_bits: &load,
+        load_floor_bits: &floor,
+        energy_j: &energy,
+        energy_weight: &weight,
+        load_price: &price,
+        sent_bits: &sent_cap,
+        sent_price: &sent_price,
+        sent_total_bits,
+    };
+    solver.solve(&costs, caps, f64::INFINITY, &mut budget)
+}
+
+#[test]
+fn a_price_on_sent_bits_turns_the_relay_into_a_direct_link() {
+    // relay_problem: relayed, 19.5584 mJ with 8192 bit sent (4096 by each of UAVs 0 and 1);
+    // direct, 37.25312 mJ with 4096 bit sent. At a price of lambda J per sent bit the relay
+    // is worth 4096 (4775 nJ + 2 lambda), the direct link 4096 (9095 nJ + lambda): they tie
+    // at lambda = 4320 nJ/bit. At 4000 nJ/bit the relay's value is 4096 * 12775 nJ, at
+    // 5000 nJ/bit the direct link's is 4096 * 14095 nJ.
+    let solve_at = |lambda: f64| match solve_relay(lambda, f64::INFINITY) {
+        single::TypeOutcome::Solved(sol) => sol,
+        other => panic!("expected a forest, got {other:?}"),
     };
     let low = solve_at(4000e-9);
     assert_eq!(low.parent, vec![1, 3, NO_LINK]);
@@ -351,27 +354,7 @@ fn a_cap_on_the_total_sent_bits_turns_the_relay_into_a_direct_link() {
     // relay_problem: relayed, 19.5584 mJ with 8192 bit sent (4096 by each of UAVs 0 and 1);
     // direct, 37.25312 mJ with 4096 bit sent. Within a total of 8192 bit the relay fits; one
     // bit less leaves the direct link only; below 4096 bit nothing fits.
-    let p = relay_problem(1e6, 1);
-    let costs = Costs::new(&p);
-    let mut solver = TypeSolver::new(&costs, TypeData::new(3, 0b001, 4.0, 1.0));
-    let options = SolveOptions::default();
-    let mut budget = Budget::new(&options, std::time::Instant::now());
-    let (load, energy) = (vec![1e6; 3], vec![f64::INFINITY; 3]);
-    let (weight, price, floor) = (vec![1.0; 3], vec![0.0; 3], vec![f64::NEG_INFINITY; 3]);
-    let sent_cap = vec![f64::INFINITY; 3];
-    let mut solve_within = |total: f64| {
-        let caps = Caps {
-            load_bits: &load,
-            load_floor_bits: &floor,
-            energy_j: &energy,
-            energy_weight: &weight,
-            load_price: &price,
-            sent_bits: &sent_cap,
-            sent_price: &price,
-            sent_total_bits: total,
-        };
-        solver.solve(&costs, caps, f64::INFINITY, &mut budget)
-    };
+    let solve_within = |total: f64| solve_relay(0.0, total);
     let single::TypeOutcome::Solved(relay) = solve_within(8192.0) else {
         panic!("the relay fits 8192 bit");
     };
