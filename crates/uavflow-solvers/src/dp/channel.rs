@@ -143,6 +143,16 @@ enum Dual {
 }
 
 impl Channel<'_> {
+    /// The root's caps (as [`Channel::caps`] gives them for its one sum, every pair within
+    /// the limit): per pair (`z * n + i`), then per type on its total (`n * m + z`).
+    pub(super) fn root_caps(&self, caps: &mut Vec<f64>) {
+        let root = SumLimit {
+            pairs: vec![self.all(); self.m],
+            cap: self.limit_bits,
+        };
+        self.caps(std::slice::from_ref(&root), caps);
+    }
+
     /// Bits the pairs of `sum` send under `sent`.
     fn used(&self, sum: &SumLimit, sent: &[f64]) -> f64 {
         (0..self.m)
@@ -516,12 +526,14 @@ fn dual<S>(
     Dual::Bound(top, top_lambdas, branch)
 }
 
-/// Searches the plans within the shared channel; `relax` solves a node's relaxation exactly
+/// Searches the plans within the shared channel, starting from a lower bound `floor_j` (J; 0
+/// or less: none); `relax` solves a node's relaxation exactly
 /// under per-pair caps (bits, `z * n + i`) and per-type caps on the total (bits, `n * m + z`),
 /// and `price`, when given, the least energy plus priced sent bits under those caps and
 /// per-pair prices (J/bit, `z * n + i`) for the nodes' duals.
 pub(super) fn search<S: Clone, P>(
     channel: &Channel<'_>,
+    floor_j: f64,
     budget: &mut Budget<'_>,
     mut relax: impl FnMut(&[f64], &mut Budget<'_>) -> Relaxed<S>,
     mut price: Option<P>,
@@ -533,7 +545,7 @@ where
     let all = ((1u64 << n) - 1) as u32;
     let mut heap = BinaryHeap::new();
     let mut dive = Some(Node {
-        bound_j: 0.0,
+        bound_j: floor_j.max(0.0),
         id: 0,
         sums: vec![SumLimit {
             pairs: vec![all; m],

@@ -32,6 +32,7 @@ mod master;
 mod memo;
 mod priced;
 mod reason;
+mod share;
 mod single;
 mod split;
 mod subset;
@@ -223,6 +224,26 @@ fn shared_fixed(
         limit_bits: costs.capacity_limit,
         reserve_bits: &reserve,
     };
+    // The channel split exactly between the types' fronts: optimal when the forests it picks
+    // also keep every battery, else a lower bound for the search.
+    let mut root = Vec::new();
+    channel.root_caps(&mut root);
+    for (z, s) in solvers.iter_mut().enumerate() {
+        s.sent_cap.copy_from_slice(&root[z * n..(z + 1) * n]);
+        s.sent_total_cap = root[n * m + z];
+    }
+    let floor_j = match share::solve(costs, solvers, channel.limit_bits, budget, nodes) {
+        share::Shared::Optimal(sols) => return couple::Coupled::Optimal(sols),
+        share::Shared::Infeasible => return couple::Coupled::Infeasible,
+        share::Shared::Bound(b) => b,
+        share::Shared::Stopped(b) if budget.exhausted() => {
+            return couple::Coupled::Stopped {
+                best: None,
+                bound_j: b.max(0.0),
+            }
+        }
+        share::Shared::Stopped(b) => b,
+    };
     let with_sent = |sols: Vec<TypeSolution>| {
         let energy: f64 = sols.iter().map(|s| s.energy_j).sum();
         let sent: Vec<f64> = sols
@@ -309,7 +330,7 @@ fn shared_fixed(
         let (e, sent, sols) = with_sent(sols);
         channel::Priced::Solved(value, e, sent, fits.then_some(sols))
     };
-    let searched = channel::search(&channel, budget, relax, Some(price));
+    let searched = channel::search(&channel, floor_j, budget, relax, Some(price));
     *nodes += counted.get();
     match searched {
         channel::Searched::Optimal(sols) => couple::Coupled::Optimal(sols),
@@ -389,7 +410,7 @@ fn chosen(
             }
         };
         let no_price: Option<PriceFn<(u32, TypeSolution)>> = None;
-        let searched = channel::search(&channel, budget, relax, no_price);
+        let searched = channel::search(&channel, 0.0, budget, relax, no_price);
         match searched {
             channel::Searched::Optimal((mask, sol)) => choice::Chosen::Optimal(mask, sol),
             channel::Searched::Stopped(best, bound_j) => choice::Chosen::Stopped(best, bound_j),

@@ -70,6 +70,8 @@ pub(super) struct TypeSolver {
     dp: SubsetDp,
     eval: ForestCost,
     parent: Vec<u8>,
+    /// Scratch of [`TypeSolver::front`].
+    raw_front: Vec<(f64, f64, u32)>,
 }
 
 impl TypeSolver {
@@ -84,6 +86,7 @@ impl TypeSolver {
             dp,
             eval: ForestCost::new(costs.n),
             parent: vec![0; costs.n],
+            raw_front: Vec::new(),
         }
     }
 
@@ -125,29 +128,108 @@ impl TypeSolver {
                         tracked |= c;
                         continue;
                     }
-                    self.dp.parents(&mut self.parent);
-                    let valid = self.eval.evaluate(costs, &self.data, &self.parent);
-                    debug_assert!(valid, "the DP returned a structure that is not a forest");
-                    if !valid {
-                        return TypeOutcome::Stopped(bound);
-                    }
-                    let value = (0..costs.n)
-                        .map(|i| {
-                            caps.energy_weight[i] * self.eval.energy_j[i]
-                                + caps.load_price[i] * self.eval.load_bits[i]
-                                + caps.sent_price[i] * self.eval.sent_bits[i]
-                        })
-                        .sum();
-                    return TypeOutcome::Solved(TypeSolution {
-                        energy_j: self.eval.total_j,
-                        value,
-                        parent: self.parent.clone(),
-                        load_bits: self.eval.load_bits.clone(),
-                        uav_energy_j: self.eval.energy_j.clone(),
-                        sent_bits: self.eval.sent_bits.clone(),
-                    });
+                    return match self.solution(costs, caps) {
+                        Some(sol) => TypeOutcome::Solved(sol),
+                        None => TypeOutcome::Stopped(bound),
+                    };
                 }
             }
         }
     }
+
+    /// The front of the type's structures within `caps` with the UAVs of `tracked` (and every
+    /// sensor) tracked: per point its value (J), the bits it sends over all links, its entry in
+    /// the DP's arenas and the untracked UAVs it uses more than once (0: a forest), by
+    /// increasing sent bits and strictly decreasing value. Needs a finite total cap on the sent
+    /// bits (without one the DP keeps only the cheapest structure). False when the budget ran
+    /// out or `tracked` holds more than [`MAX_TRACKED`] UAVs.
+    pub fn front(
+        &mut self,
+        costs: &Costs,
+        caps: Caps<'_>,
+        tracked: u32,
+        budget: &mut Budget<'_>,
+        out: &mut Vec<FrontPoint>,
+    ) -> bool {
+        debug_assert!(caps.sent_total_bits.is_finite());
+        out.clear();
+        let tracked = tracked | self.data.sensors;
+        if tracked.count_ones() as usize > MAX_TRACKED {
+            return false;
+        }
+        match self
+            .dp
+            .run(costs, &self.data, caps, tracked, f64::INFINITY, budget)
+        {
+            RunOutcome::Stopped => return false,
+            RunOutcome::NoneBelow => return true,
+            RunOutcome::Found(_) => {}
+        }
+        let mut raw = std::mem::take(&mut self.raw_front);
+        self.dp.answer_front(&mut raw);
+        let bits = costs.per_packet.packet_bits;
+        out.extend(raw.iter().map(|&(value, sent, entry)| {
+            self.dp.select(entry);
+            FrontPoint {
+                value,
+                sent_bits: sent * bits,
+                entry,
+                conflicts: self.dp.conflicts(),
+            }
+        }));
+        self.raw_front = raw;
+        true
+    }
+
+    /// The forest of `point`, a point without conflicts of the last [`TypeSolver::front`],
+    /// evaluated within `caps` (the ones that run was given).
+    pub fn front_solution(
+        &mut self,
+        costs: &Costs,
+        caps: Caps<'_>,
+        point: &FrontPoint,
+    ) -> Option<TypeSolution> {
+        debug_assert_eq!(point.conflicts, 0);
+        self.dp.select(point.entry);
+        self.solution(costs, caps)
+    }
+
+    /// The last run's selected structure, a forest, evaluated: its energies, loads, sent bits
+    /// and its value under the weights and prices of `caps`; `None` if it is not a forest.
+    fn solution(&mut self, costs: &Costs, caps: Caps<'_>) -> Option<TypeSolution> {
+        self.dp.parents(&mut self.parent);
+        let valid = self.eval.evaluate(costs, &self.data, &self.parent);
+        debug_assert!(valid, "the DP returned a structure that is not a forest");
+        if !valid {
+            return None;
+        }
+        let value = (0..costs.n)
+            .map(|i| {
+                caps.energy_weight[i] * self.eval.energy_j[i]
+                    + caps.load_price[i] * self.eval.load_bits[i]
+                    + caps.sent_price[i] * self.eval.sent_bits[i]
+            })
+            .sum();
+        Some(TypeSolution {
+            energy_j: self.eval.total_j,
+            value,
+            parent: self.parent.clone(),
+            load_bits: self.eval.load_bits.clone(),
+            uav_energy_j: self.eval.energy_j.clone(),
+            sent_bits: self.eval.sent_bits.clone(),
+        })
+    }
+}
+
+/// One point of a type's front of structures by sent bits ([`TypeSolver::front`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct FrontPoint {
+    /// The structure's value (weighted energy plus priced load and sent bits), J.
+    pub value: f64,
+    /// Bits it sends over all links.
+    pub sent_bits: f64,
+    /// Its hang entry in the DP's arenas (valid until the type's next run).
+    pub entry: u32,
+    /// Untracked UAVs it uses more than once, as a mask (0: a forest).
+    pub conflicts: u32,
 }

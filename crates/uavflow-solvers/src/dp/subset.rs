@@ -310,6 +310,9 @@ pub(super) struct SubsetDp {
     sent_hang: Vec<BySent<HangEntry>>,
     attach_front: Vec<AttachEntry>,
     best: Option<(f64, u32)>,
+    /// Under a total cap on the sent packets, the hang entries of every complete structure
+    /// (a base state over every sensor) of the last run.
+    answers: Vec<u32>,
     uses: Vec<u8>,
     /// Entries created over all runs (the search-node count reported in the statistics).
     pub entries: u64,
@@ -376,6 +379,7 @@ impl SubsetDp {
         self.hang.clear();
         self.ranges.clear();
         self.best = None;
+        self.answers.clear();
         // UAV parents only: the base's states are `base_attach` and `base_hang`.
         let size = n * full;
         if self.attach_slot.len() == size {
@@ -674,6 +678,31 @@ impl SubsetDp {
             .fold(0u32, |m, i| m | 1 << i);
         self.uses = uses;
         mask
+    }
+
+    /// The front of the last run's complete structures under a total cap on the sent packets:
+    /// `(cost J, sent packets, entry)` by increasing sent packets and strictly decreasing
+    /// cost, so for every number of packets the cheapest structure sending at most that many
+    /// is on it. Empty without a total cap (the run then keeps only the cheapest structure).
+    pub fn answer_front(&self, out: &mut Vec<(f64, f64, u32)>) {
+        out.clear();
+        out.extend(self.answers.iter().map(|&k| {
+            let e = &self.hang[k as usize];
+            (e.cost, e.sent, k)
+        }));
+        out.sort_unstable_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+        let mut least = f64::INFINITY;
+        out.retain(|&(cost, _, _)| {
+            let keep = cost < least;
+            least = least.min(cost);
+            keep
+        });
+    }
+
+    /// Makes `entry` (one of [`SubsetDp::answer_front`]'s) the structure that
+    /// [`SubsetDp::conflicts`] and [`SubsetDp::parents`] describe.
+    pub fn select(&mut self, entry: u32) {
+        self.best = Some((self.hang[entry as usize].cost, entry));
     }
 
     /// Parent codes of the best structure of the last run (a forest when

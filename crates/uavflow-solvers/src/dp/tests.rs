@@ -138,6 +138,83 @@ fn two_types_share_the_relay_bandwidth() {
     assert_optimal(&solve(&relay_problem(1e6, 2)), 2.0 * relayed());
 }
 
+/// `relay_problem(channel_bits, 2)` on one channel shared by the fleet: every bit sent by any
+/// UAV in either type counts against B*h = `channel_bits`; the relay (UAV 1) holds
+/// `relay_battery_j`.
+fn shared_relay_problem(channel_bits: f64, relay_battery_j: Option<f64>) -> Problem {
+    let uavs = [[300.0, 0.0], [150.0, 0.0], [0.0, 3000.0]]
+        .iter()
+        .enumerate()
+        .map(|(i, &position)| Uav {
+            position,
+            battery_j: if i == 1 { relay_battery_j } else { None },
+            energy_weight: 1.0,
+        })
+        .collect();
+    let types = vec![
+        DataType {
+            gamma: 1.0,
+            sensing_rate: 4.0,
+        };
+        2
+    ];
+    let radio = Radio {
+        bandwidth_bps: channel_bits,
+        bandwidth_scope: uavflow_model::BandwidthScope::Shared,
+        ..Radio::PAPER_TRACKING
+    };
+    let sensing = Sensing::Fixed(vec![vec![0, 1], vec![], vec![]]);
+    Problem::new(uavs, [0.0, 0.0], types, sensing, radio).unwrap()
+}
+
+#[test]
+fn the_shared_channel_is_split_between_two_types() {
+    // Each type's stream sends 8192 bit relayed (4096 by UAV 0, 4096 by UAV 1) or 4096 bit
+    // straight. Both relayed: 16384 bit; one relayed, one straight: 12288; both straight: 8192.
+    let cases = [
+        (16384.0, Some(2.0 * relayed())),
+        (16383.0, Some(relayed() + direct())),
+        (12288.0, Some(relayed() + direct())),
+        (12287.0, Some(2.0 * direct())),
+        (8192.0, Some(2.0 * direct())),
+        (8191.0, None),
+    ];
+    for (bits, expected) in cases {
+        let s = solve(&shared_relay_problem(bits, None));
+        match expected {
+            Some(e) => {
+                assert_optimal(&s, e);
+                let relays = (0..2)
+                    .filter(|&z| parent(&s, 0, z) == Some(Node::Uav(1)))
+                    .count();
+                let want = [2.0 * direct(), relayed() + direct(), 2.0 * relayed()]
+                    .iter()
+                    .position(|&v| (v - e).abs() < 1e-12);
+                assert_eq!(Some(relays), want, "B h = {bits} bit");
+            }
+            None => assert_eq!(s.status(), Status::Infeasible, "B h = {bits} bit"),
+        }
+    }
+}
+
+#[test]
+fn the_relays_battery_and_the_shared_channel_together() {
+    // Relaying one stream costs UAV 1 4096 (135 + 2295) nJ = 9.95328 mJ, two 19.90656 mJ. With
+    // 15 mJ it relays one type only, though the channel (16384 bit) would carry both relayed:
+    // the types' split of the channel breaks the battery, and the search finds one relayed,
+    // one straight.
+    assert!((packets4(135.0 + 2295.0) - 9.95328e-3).abs() < 1e-12);
+    let s = solve(&shared_relay_problem(16384.0, Some(15e-3)));
+    assert_optimal(&s, relayed() + direct());
+    let relays = (0..2)
+        .filter(|&z| parent(&s, 0, z) == Some(Node::Uav(1)))
+        .count();
+    assert_eq!(relays, 1);
+    // Below one relay's energy, no relay at all.
+    let s = solve(&shared_relay_problem(16384.0, Some(9.9e-3)));
+    assert_optimal(&s, 2.0 * direct());
+}
+
 #[test]
 fn sensor_choice_picks_the_cheapest_admissible_set() {
     // Gains 1 (UAV 0 at 100 m) and 2 (UAV 1 at 200 m), min_info 1.5: UAV 1 must sense. Alone,

@@ -22,7 +22,7 @@
 mod columns;
 mod plans;
 mod pseudo;
-mod scratch;
+pub(super) mod scratch;
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap};

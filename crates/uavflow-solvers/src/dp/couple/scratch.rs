@@ -9,7 +9,7 @@ use super::super::subset::Caps;
 use crate::costs::Costs;
 
 /// Per-type caps and weights, rebuilt for every solve.
-pub(super) struct Scratch {
+pub(in crate::dp) struct Scratch {
     /// `reserve_load[z][i]`, `reserve_energy[z][i]`: the least load (bit) and energy (J) type z
     /// needs at UAV i in every forest (a sensor is a leaf, or aggregates at least one child's
     /// least outflow with its own data, and sends over its cheapest link); the other types'
@@ -35,7 +35,7 @@ pub(super) struct Scratch {
 }
 
 impl Scratch {
-    pub(super) fn new(costs: &Costs, solvers: &[TypeSolver]) -> Scratch {
+    pub(in crate::dp) fn new(costs: &Costs, solvers: &[TypeSolver]) -> Scratch {
         let n = costs.n;
         let mut reserve_load = Vec::new();
         let mut reserve_energy = Vec::new();
@@ -79,7 +79,7 @@ impl Scratch {
         }
     }
 
-    pub(super) fn caps(&self) -> Caps<'_> {
+    pub(in crate::dp) fn caps(&self) -> Caps<'_> {
         Caps {
             load_bits: &self.load,
             load_floor_bits: &self.floor,
@@ -94,7 +94,7 @@ impl Scratch {
 
     /// The caps of type z under `splits`: the UAVs' limits, lowered by every split that
     /// contains z; its `floors` where z senses; and the weights of `prices` (none when `None`).
-    pub(super) fn set(
+    pub(in crate::dp) fn set(
         &mut self,
         costs: &Costs,
         splits: &[Split],

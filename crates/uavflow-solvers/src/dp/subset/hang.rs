@@ -238,6 +238,7 @@ impl SubsetDp {
                 // A complete forest (see `build_base_hang`): the front's last entry, the most
                 // packets and the least cost, is the answer.
                 let last = start + front.len() as u32 - 1;
+                self.answers.extend(start..=last);
                 let cost = self.hang[last as usize].cost;
                 if self.best.is_none_or(|(b, _)| cost < b) {
                     self.best = Some((cost, last));
