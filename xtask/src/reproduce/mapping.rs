@@ -117,13 +117,13 @@ use GammaRule::{EqualsZeta, OneMinusZeta};
 
 /// The bandwidths of the bandwidth sweep at zeta = 0.5, Mbit/s (the paper's figure
 /// "mappingbwagents" shows 6, 10 and 13; the lower ones test "direct links only below 6").
-const BANDWIDTHS_MBPS: [f64; 7] = [1.8, 2.0, 3.0, 5.0, 6.0, 10.0, 13.0];
+const BANDWIDTHS_MBPS: [f64; 9] = [1.8, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 13.0];
 /// The bandwidths drawn in "mappingbwagents", Mbit/s.
 const BW_FIGURE_MBPS: [f64; 3] = [6.0, 10.0, 13.0];
 /// The bandwidths of "mappingaggagents", Mbit/s.
 const AGG_FIGURE_MBPS: [f64; 2] = [6.0, 10.0];
 /// The bandwidths of the sweep on one channel shared by the fleet, Mbit/s.
-const SHARED_BANDWIDTHS_MBPS: [f64; 7] = [2.0, 3.0, 4.0, 5.0, 6.0, 10.0, 13.0];
+const SHARED_BANDWIDTHS_MBPS: [f64; 8] = [2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 13.0];
 /// The overlap factors of "zetaEffect" and "a5-nf".
 const ZETAS: [f64; 4] = [0.3, 0.5, 0.7, 0.9];
 
