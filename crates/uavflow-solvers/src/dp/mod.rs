@@ -11,8 +11,10 @@
 //!    independent optima fit together they are optimal; otherwise a best-first branch and bound
 //!    splits the violated UAV's resource between the types and re-solves the affected types
 //!    exactly within their new caps.
-//! 3. The shared channel (`channel.rs`): a branch and bound over limits on what sets of
-//!    (type, UAV) pairs send, each node solved by (2) with a cap on every pair's sent bits.
+//! 3. The shared channel (`share.rs`, `channel.rs`): first the channel split exactly between
+//!    the types' fronts of (energy, sent bits), the optimum when its forests keep every
+//!    battery; else a branch and bound over limits on what sets of (type, UAV) pairs send,
+//!    from that split's bound, each node solved by (2) with caps on the sent bits.
 //! 4. Sensor choice (`choice.rs`): admissible sensor sets in increasing order of a bound valid
 //!    for all of them, each solved exactly, until the bound reaches the incumbent.
 //!
