@@ -3,13 +3,15 @@
 //! contribution (ln, log10), and the pursuit rule (baseline (c)) at each; a table beside the
 //! paper's statements, `tracking.csv`, and the figures "engobj" (normalised energy per interval
 //! for every B) and "AggAssgn" (aggregator roles per interval at B = 7 kbit/s) with the CSV each
-//! is drawn from.
+//! is drawn from. The optimised mission (ln) is flown again at each B on one channel shared by
+//! the fleet (`bandwidth_scope = "shared"`).
 
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use uavflow_model::BandwidthScope;
 use uavflow_sim::figures::{aggregator_timeline_svg, normalised_energy_svg, ratio_per_cycle_svg};
 use uavflow_sim::record::{UavRow, RULE};
 use uavflow_sim::{Outcome, RunOptions, Runner, StopReason, TraceRow};
@@ -147,12 +149,14 @@ fn show(v: Option<f64>, digits: usize) -> String {
     v.map_or("-".into(), |v| format!("{v:.digits$}"))
 }
 
-/// Flies the default mission at `b_kbps` with `information` and `strategy`.
+/// Flies the default mission at `b_kbps` with `information` and `strategy`, the bandwidth
+/// counted per `scope`.
 fn fly(
     backend: Backend,
     b_kbps: f64,
     information: Information,
     strategy: Strategy,
+    scope: BandwidthScope,
 ) -> Result<Flown> {
     let solver = backend.solver()?;
     let mut config = TrackingConfig {
@@ -161,6 +165,7 @@ fn fly(
         ..TrackingConfig::default()
     };
     config.radio.bandwidth_bps = b_kbps * 1e3;
+    config.radio.bandwidth_scope = scope;
     let mut tracker = Tracker::new(config).context("building the tracking mission")?;
     let start = Instant::now();
     let outcome = Runner::new(&mut tracker, solver.as_ref())
@@ -236,7 +241,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         .flat_map(|(i, b)| [(i, b, Strategy::Optimal), (i, b, Strategy::Direct)])
         .collect();
     let flown = sweep::map("tracking", &cases, ctx.jobs, |&(i, b, s)| {
-        fly(backend, b, i, s)
+        fly(backend, b, i, s, BandwidthScope::PerUav)
     })?;
     for pair in flown.chunks(2) {
         let [optimised, pursuit] = pair else {
@@ -373,11 +378,64 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
     q.value("tracking.solved_intervals", solved.len() as f64);
     println!("wrote {}", path.display());
     figures(out_dir, &flown)?;
+    shared(ctx, backend, &flown, q)?;
     println!(
         "tracking: {} missions in {:.1} s (docs/tracking.md discusses the differences)",
         flown.len(),
         started.elapsed().as_secs_f64()
     );
+    Ok(())
+}
+
+/// Flies the optimised mission (ln) at every B of [`BANDWIDTHS_KBPS`] on one channel shared by
+/// the fleet, prints it beside the per-UAV mission of `flown`, and records
+/// `tracking.ln.b*.shared.*` in `q`.
+fn shared(ctx: &Ctx, backend: Backend, flown: &[Flown], q: &mut Quotes) -> Result<()> {
+    let flown_shared = sweep::map("tracking shared", &BANDWIDTHS_KBPS, ctx.jobs, |&b| {
+        fly(
+            backend,
+            b,
+            Information::Ln,
+            Strategy::Optimal,
+            BandwidthScope::Shared,
+        )
+    })?;
+    println!(
+        "\none channel shared by the fleet (ln, optimised; per UAV beside it):\n{:>8} {:>4} {:>6} {:>4} {:>4} {:>6} {:>6}",
+        "B (kb/s)", "k", "E/(a)", "agg", "rel", "k/uav", "E/(a)"
+    );
+    for f in &flown_shared {
+        let s = &f.outcome.summary;
+        let name = format!("tracking.ln.b{}.shared", f.b_kbps);
+        let norm = (s.intervals > 0).then_some(s.normalised);
+        let agg = f.intervals_with(|u| !u.aggregator.is_empty());
+        let rel = f.intervals_with(|u| !u.relay.is_empty());
+        q.value(format!("{name}.intervals"), s.intervals as f64);
+        q.value(format!("{name}.aggregator_intervals"), agg as f64);
+        q.value(format!("{name}.relay_intervals"), rel as f64);
+        if let Some(v) = norm {
+            q.value(format!("{name}.normalised_a"), v);
+        }
+        let per_uav = flown.iter().find(|p| {
+            p.b_kbps == f.b_kbps
+                && p.information == Information::Ln
+                && p.strategy == Strategy::Optimal
+        });
+        let (k, n) = per_uav.map_or((None, None), |p| {
+            let s = &p.outcome.summary;
+            (Some(s.intervals), (s.intervals > 0).then_some(s.normalised))
+        });
+        println!(
+            "{:>8} {:>4} {:>6} {:>4} {:>4} {:>6} {:>6}",
+            f.b_kbps,
+            s.intervals,
+            show(norm, 4),
+            agg,
+            rel,
+            k.map_or("-".into(), |k| k.to_string()),
+            show(n, 4)
+        );
+    }
     Ok(())
 }
 
