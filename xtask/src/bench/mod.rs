@@ -344,7 +344,7 @@ pub fn run(args: &[String]) -> Result<()> {
     };
     let instances: usize = groups.iter().map(|g| g.instances.len()).sum();
     eprintln!(
-        "uavflow bench{}: {} groups, {instances} instances, backends {}; one thread, limit {} \
+        "uavflow bench{}: {} groups, {instances} instances, backends {}; one thread per solve (decomp: two), limit {} \
          per solve, up to {repeats} runs; revision {}",
         if opts.quick { " --quick" } else { "" },
         groups.len(),

@@ -691,7 +691,7 @@ pub fn generated(
     let _ = writeln!(s, "| SCIP | {scip} |");
     let _ = writeln!(
         s,
-        "| limits | one thread; per solve {}; up to {} runs per instance |",
+        "| limits | one thread per solve (decomp: two); per solve {}; up to {} runs per instance |",
         info.limits, info.repeats
     );
     let floor: Vec<String> = results
