@@ -1,8 +1,9 @@
 //! The `dp` backend on the bench's shared-channel instances at one fleet size: status, energy,
 //! bound, time and work (search nodes plus DP entries) per instance.
 //!
-//! `cargo run -p uavflow-solvers --release --example dp_shared -- [UAVS] [--limit S]`
-//! (default 10 UAVs, limit 5 s); one thread; every plan is re-checked by the model's evaluator.
+//! `cargo run -p uavflow-solvers --release --example dp_shared -- [UAVS] [--limit S] [--choice]`
+//! (default 10 UAVs, limit 5 s; `--choice`: the optimiser also picks the sensors); one thread;
+//! every plan is re-checked by the model's evaluator.
 
 use uavflow_solvers::dp::Dp;
 use uavflow_solvers::{SolveOptions, Solver};
@@ -11,9 +12,13 @@ use uavflow_testkit::{seeded_problem, BandwidthRegime, Family};
 fn main() {
     let mut uavs = 10;
     let mut limit = 5.0;
+    let mut sensor_choice = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        let parsed = if a == "--limit" {
+        let parsed = if a == "--choice" {
+            sensor_choice = true;
+            Some(())
+        } else if a == "--limit" {
             args.next()
                 .and_then(|v| v.parse::<f64>().ok())
                 .filter(|s| *s > 0.0 && s.is_finite())
@@ -25,7 +30,9 @@ fn main() {
                 .map(|n| uavs = n)
         };
         if parsed.is_none() {
-            eprintln!("usage: dp_shared [UAVS in 1..=32] [--limit SECONDS > 0], got `{a}`");
+            eprintln!(
+                "usage: dp_shared [UAVS in 1..=32] [--limit SECONDS > 0] [--choice], got `{a}`"
+            );
             std::process::exit(2);
         }
     }
@@ -38,18 +45,25 @@ fn main() {
     };
     println!("| instance | status | energy (J) | bound (J) | time | nodes and DP entries |");
     println!("|---|---|---|---|---|---|");
-    for types in 1..=3 {
+    // Sensor choice has one data type.
+    let most_types = if sensor_choice { 1 } else { 3 };
+    for types in 1..=most_types {
         for binding_batteries in [false, true] {
             for seed in [1, 2] {
                 let family = Family {
                     uavs,
                     types,
-                    sensor_choice: false,
+                    sensor_choice,
                     bandwidth: BandwidthRegime::Shared,
                     binding_batteries,
                 };
                 let name = format!(
-                    "n{uavs:02}-t{types}shared-{}-s{seed}",
+                    "n{uavs:02}-{}shared-{}-s{seed}",
+                    if sensor_choice {
+                        "choice".to_string()
+                    } else {
+                        format!("t{types}")
+                    },
                     if binding_batteries { "lowbat" } else { "nobat" }
                 );
                 let problem = seeded_problem(family, seed);
