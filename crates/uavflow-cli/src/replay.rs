@@ -17,7 +17,9 @@ use uavflow_solvers::{solve_interval, Backend};
 
 use crate::exit::{Code, Failure};
 use crate::input::load_interval;
-use crate::solve::{parse_backend, parse_time_limit, solver_and_options, solver_help};
+use crate::solve::{
+    parse_backend, parse_memory_limit, parse_time_limit, solver_and_options, solver_help,
+};
 
 /// Exit statuses of `uavflow replay`.
 const REPLAY_EXIT_HELP: &str = "\
@@ -56,6 +58,15 @@ pub struct ReplayArgs {
     /// Wall-clock limit of each solve, s.
     #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit)]
     pub time_limit: Option<f64>,
+
+    /// Memory budget of each solve's search, MiB (at least 1); 2048 when absent.
+    #[arg(
+        long,
+        value_name = "MIB",
+        value_parser = parse_memory_limit,
+        allow_negative_numbers = true
+    )]
+    pub memory_limit_mib: Option<u64>,
 
     /// Relative tolerance of an energy difference.
     #[arg(long, value_name = "REL", default_value_t = 1e-9, value_parser = parse_tolerance)]
@@ -108,7 +119,8 @@ pub fn run(args: &ReplayArgs) -> Result<Code, Failure> {
         .snapshots
         .clone()
         .unwrap_or_else(|| args.out.join("snapshots"));
-    let (solver, options) = solver_and_options(args.solver, args.time_limit)?;
+    let (solver, options) =
+        solver_and_options(args.solver, args.time_limit, args.memory_limit_mib)?;
     let chosen: Vec<&TraceRow> = rows
         .iter()
         .filter(|r| {

@@ -61,6 +61,16 @@ pub struct SolveArgs {
     )]
     pub time_limit: Option<f64>,
 
+    /// Memory budget of the search, MiB (a whole number, at least 1); 2048 when absent. Past it
+    /// `dp` stops like at the time limit: `feasible` with a lower bound, or `limit_reached`.
+    #[arg(
+        long,
+        value_name = "MIB",
+        value_parser = parse_memory_limit,
+        allow_negative_numbers = true
+    )]
+    pub memory_limit_mib: Option<u64>,
+
     /// Output format on stdout: `text`, a table for people (energies in mJ or the unit shown in
     /// the header, loads in kbit and % of B*h), or `json`, the snapshot contract's answer
     /// (energies in J, loads in bit, time in s).
@@ -133,16 +143,33 @@ pub(crate) fn parse_time_limit(text: &str) -> Result<f64, String> {
     Ok(seconds)
 }
 
-/// The solver of `backend` and the options of a solve with `time_limit` (s; none when
-/// absent), or an invalid-input failure.
+/// Parses `--memory-limit-mib`: a whole number of MiB, at least 1.
+pub(crate) fn parse_memory_limit(text: &str) -> Result<u64, String> {
+    match text.trim().parse::<u64>() {
+        Ok(mib) if mib >= 1 => Ok(mib),
+        _ => Err(format!(
+            "`{text}` is not a memory budget: write a whole number of MiB, at least 1 (for \
+             example 512)"
+        )),
+    }
+}
+
+/// The solver of `backend` and the options of a solve with `time_limit` (s) and
+/// `memory_limit_mib` (MiB; each the default when absent), or an invalid-input failure.
 pub(crate) fn solver_and_options(
     backend: Backend,
     time_limit: Option<f64>,
+    memory_limit_mib: Option<u64>,
 ) -> Result<(Box<dyn Solver>, SolveOptions), Failure> {
     let mut options = SolveOptions::default();
     if let Some(seconds) = time_limit {
         options = options
             .with_time_limit_s(seconds)
+            .map_err(|e| Failure::new(Code::InvalidInput, e))?;
+    }
+    if let Some(mib) = memory_limit_mib {
+        options = options
+            .with_memory_limit_bytes(mib.saturating_mul(1 << 20))
             .map_err(|e| Failure::new(Code::InvalidInput, e))?;
     }
     let solver = backend
@@ -165,7 +192,7 @@ fn code_of(status: Status) -> Code {
 pub fn run(args: &SolveArgs) -> Result<Code, Failure> {
     let interval = load_interval(&args.file)?;
     let backend = args.solver.unwrap_or_else(Backend::default_backend);
-    let (solver, options) = solver_and_options(backend, args.time_limit)?;
+    let (solver, options) = solver_and_options(backend, args.time_limit, args.memory_limit_mib)?;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         solve_or_decompose(solver.as_ref(), args.solver.is_some(), &interval, &options)
     }));

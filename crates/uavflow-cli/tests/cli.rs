@@ -407,6 +407,51 @@ fn bad_time_limits_exit_2() {
 }
 
 #[test]
+fn bad_memory_limits_exit_2() {
+    for bad in ["0", "-5", "abc", "1.5", ""] {
+        let out = solve(
+            &snapshots().join("valid/contract_example.json"),
+            &["--memory-limit-mib", bad],
+        );
+        let err = stderr(&out);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "--memory-limit-mib {bad:?}: {err}"
+        );
+        assert!(out.stdout.is_empty(), "--memory-limit-mib {bad:?}");
+        assert!(err.contains("--memory-limit-mib"), "{err}");
+    }
+}
+
+#[test]
+fn the_memory_budget_reaches_the_search() {
+    // The 10-UAV survey interval with two bases needs more than 2 GiB to be proved; with a
+    // 1 MiB budget the search stops with a plan, the same as the library's at that budget.
+    let path = snapshots().join("limits/survey_n10_two_bases_b10_interval0.json");
+    let out = solve(&path, &["--memory-limit-mib", "1", "--format", "json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let json = answer_json(&out, "survey_n10_two_bases_b10_interval0.json");
+    assert_eq!(json["status"], "feasible");
+    let energy = as_f64(&json["energy_j"], "energy_j");
+    let problem =
+        uavflow_model::Snapshot::parse_problem(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let options = uavflow_solvers::SolveOptions::default()
+        .with_memory_limit_bytes(1 << 20)
+        .unwrap();
+    let library = uavflow_solvers::Backend::Dp
+        .solver()
+        .unwrap()
+        .solve(&problem, &options)
+        .unwrap();
+    let expected = library.energy_j().unwrap();
+    assert!(
+        (energy - expected).abs() <= 1e-9 * expected,
+        "CLI {energy} J, library {expected} J"
+    );
+}
+
+#[test]
 fn a_generous_time_limit_still_gives_the_optimum() {
     let out = solve(
         &snapshots().join("valid/contract_example.json"),
@@ -442,6 +487,7 @@ fn help_documents_every_option_with_units_and_the_exit_codes() {
         "enumerate",
         "--time-limit <SECONDS>",
         "seconds",
+        "--memory-limit-mib <MIB>",
         "--format <FORMAT>",
         "mJ",
         "kbit",

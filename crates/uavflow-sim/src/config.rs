@@ -24,6 +24,10 @@ pub struct RunSettings {
     /// Wall-clock limit of each solve, s; absent: no limit.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub solve_time_limit_s: Option<f64>,
+    /// Memory budget of each solve's search, MiB (at least 1); absent: 2048 MiB. Past it the
+    /// `dp` backend stops like at the time limit, with its best plan and a proven bound.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub solve_memory_limit_mib: Option<u64>,
     /// When the run ends as batteries run out: `first`, `half` or `last` (the default).
     pub until: Until,
 }
@@ -41,7 +45,7 @@ impl RunSettings {
         self.run_options().map(|_| ())
     }
 
-    /// The runner's options: seed, interval limit, solve time limit.
+    /// The runner's options: seed, interval limit, solve time and memory limits.
     pub fn run_options(&self) -> Result<RunOptions, ConfigError> {
         let mut solve = SolveOptions::default();
         if let Some(s) = self.solve_time_limit_s {
@@ -53,6 +57,14 @@ impl RunSettings {
                         uavflow_solvers::SolveError::InvalidOptions { problem, .. } => problem,
                         other => other.to_string(),
                     },
+                })?;
+        }
+        if let Some(mib) = self.solve_memory_limit_mib {
+            solve = solve
+                .with_memory_limit_bytes(mib.saturating_mul(1 << 20))
+                .map_err(|_| ConfigError::Invalid {
+                    field: "run.solve_memory_limit_mib".into(),
+                    problem: format!("must be at least 1 MiB, got {mib}"),
                 })?;
         }
         Ok(RunOptions {
@@ -74,6 +86,9 @@ seed = {seed}
 {max_intervals}
 # Wall-clock limit of each solve, s; absent: no limit.
 {time_limit}
+# Memory budget of each solve's search, MiB; absent: 2048. Past it the search stops like at
+# the time limit, with its best plan and a proven bound.
+{memory_limit}
 # With finite batteries, a UAV that cannot take part in an interval any more is out (it no
 # longer senses or relays) and the run goes on; it stops when "first" [the first UAV is out,
 # FND], "half" [half of them, HND] or "last" [every UAV, LND] is.
@@ -90,6 +105,11 @@ until = "{until}"
                 "solve_time_limit_s",
                 self.solve_time_limit_s.map(toml_float),
                 "10.0"
+            ),
+            memory_limit = optional(
+                "solve_memory_limit_mib",
+                self.solve_memory_limit_mib.map(|v| v.to_string()),
+                "2048"
             ),
         )
     }
@@ -203,12 +223,25 @@ mod tests {
             seed: 7,
             max_intervals: Some(3),
             solve_time_limit_s: Some(2.5),
+            solve_memory_limit_mib: Some(512),
             until: Until::First,
         };
         let file: File = from_toml(&run.to_documented_toml()).unwrap();
         assert_eq!(file.run, run);
         let default: File = from_toml(&RunSettings::default().to_documented_toml()).unwrap();
         assert_eq!(default.run, RunSettings::default());
+    }
+
+    #[test]
+    fn the_memory_budget_reaches_the_solver_in_bytes() {
+        let file: File = from_toml("[run]\nsolve_memory_limit_mib = 3\n").unwrap();
+        let options = file.run.run_options().unwrap();
+        assert_eq!(options.solve.memory_limit_bytes(), 3 * 1024 * 1024);
+        let default = RunSettings::default().run_options().unwrap();
+        assert_eq!(
+            default.solve.memory_limit_bytes(),
+            uavflow_solvers::DEFAULT_MEMORY_LIMIT_BYTES
+        );
     }
 
     #[test]
@@ -246,6 +279,10 @@ mod tests {
             (
                 "[run]\nsolve_time_limit_s = 0.0\n",
                 "run.solve_time_limit_s",
+            ),
+            (
+                "[run]\nsolve_memory_limit_mib = 0\n",
+                "run.solve_memory_limit_mib",
             ),
         ] {
             let file: File = from_toml(text).unwrap();

@@ -212,6 +212,7 @@ mod tests {
                 seed: 7,
                 max_intervals: Some(3),
                 solve_time_limit_s: Some(2.5),
+                solve_memory_limit_mib: Some(512),
                 until: uavflow_sim::Until::Half,
             },
             mapping: MappingConfig {
