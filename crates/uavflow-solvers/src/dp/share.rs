@@ -63,7 +63,14 @@ pub(super) fn solve(
                 scratch.set(costs, &[], &[], z, None);
                 *runs += 1;
                 if !solvers[z].front(costs, scratch.caps(), tracked[z], budget, &mut fronts[z]) {
-                    return Shared::Stopped(bound);
+                    // Each type costs at least its last front's cheapest point (a relaxation
+                    // of it), or what its sensors spend on their own data.
+                    let each: f64 = fronts
+                        .iter()
+                        .zip(solvers.iter())
+                        .map(|(f, s)| f.last().map_or(s.forest_bound(), |p| p.value))
+                        .sum();
+                    return Shared::Stopped(bound.max(each));
                 }
                 if fronts[z].is_empty() {
                     return Shared::Infeasible;
