@@ -47,8 +47,11 @@ const EMPTY: u32 = 0;
 const SINGLE: u32 = 1 << 31;
 /// Bit of an untracked UAV.
 const NO_BIT: u8 = u8::MAX;
-/// Most tracked UAVs a run handles (the slot tables hold n 2^bits entries each).
+/// Most sensors a type may have (the DP over them alone is about 3^s).
 pub(super) const MAX_TRACKED: usize = 18;
+/// Most tracked UAVs a run handles, sensors plus the non-sensors that a relaxation used more
+/// than once (the slot tables hold n 2^bits entries each: 168 MB at 20 UAVs and 20 bits).
+pub(super) const MAX_RELAX_TRACKED: usize = 20;
 
 /// Summary of a subtree without its root's transmission.
 #[derive(Debug, Clone, Copy)]
@@ -301,6 +304,14 @@ pub(super) struct SubsetDp {
     /// attach entry and the hang entry, as (cost J, entry index); infinite when there is none.
     base_attach: Vec<(f64, u32)>,
     base_hang: Vec<(f64, u32)>,
+    /// Per tracked bit b, the sets with lowest bit b that have a base attach state, in
+    /// increasing order: when a set's submasks outnumber them, the base's hang state of the set
+    /// is the product over these instead of over every submask.
+    base_attach_sets: Vec<Vec<u32>>,
+    /// `attach_sets[p * MAX_RELAX_TRACKED + b]`: the sets with lowest bit b that have an attach
+    /// state under UAV p, in increasing order (the parts `build_hang` takes when they are fewer
+    /// than a set's submasks).
+    attach_sets: Vec<Vec<u32>>,
     /// Under a total cap on the sent packets the base's states are fronts of (cost, sent):
     /// per set, the range of its attach (in `attach`) and hang (in `hang`) entries.
     base_attach_front: Vec<Range>,
@@ -368,7 +379,7 @@ impl SubsetDp {
             }
         }
         let bits = self.bit_uav.len();
-        debug_assert!(bits <= MAX_TRACKED);
+        debug_assert!(bits <= MAX_RELAX_TRACKED);
         let full = 1usize << bits;
         self.rest_tables(bits);
         self.trees.clear();
@@ -410,6 +421,12 @@ impl SubsetDp {
         self.base_hang.clear();
         self.base_hang.resize(full, (f64::INFINITY, NONE));
         self.base_hang[0] = (0.0, EMPTY);
+        self.base_attach_sets
+            .resize_with(MAX_RELAX_TRACKED, Vec::new);
+        self.base_attach_sets.iter_mut().for_each(Vec::clear);
+        self.attach_sets
+            .resize_with(n * MAX_RELAX_TRACKED, Vec::new);
+        self.attach_sets.iter_mut().for_each(Vec::clear);
         let total_packets = caps.sent_total_bits / costs.per_packet.packet_bits;
         let by_sent = total_packets.is_finite();
         if by_sent {

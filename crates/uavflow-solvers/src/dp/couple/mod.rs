@@ -54,6 +54,9 @@ const COMBINE_STEPS: usize = 20_000;
 /// search (below it the exact relaxation is faster than the local search).
 const QUICK_PLAN_SENSORS: usize = 10;
 
+/// The first probe of a type's root solve, relative to the incumbent's forest of the type.
+const PROBE_START: f64 = 0.85;
+
 /// An open node: its constraints, a lower bound, the per-type solutions it starts from (its
 /// parent's), and the columns (type, index into the pool) its master LP starts from.
 #[derive(Debug)]
@@ -177,6 +180,28 @@ impl Search<'_, '_, '_> {
         self.solvers[z].solve(self.costs, caps, threshold, self.budget)
     }
 
+    /// Where the root's solve of type z starts probing (`TypeSolver::solve_probing`): a
+    /// little below the incumbent's forest of the type or the threshold, when the type has more than
+    /// [`QUICK_PLAN_SENSORS`] sensors (below that the DP is fast under any threshold).
+    fn probe_start(&self, z: usize, node: &Node, threshold: f64) -> Option<f64> {
+        if node.id != 0 {
+            return None;
+        }
+        self.probe_from(z, threshold)
+    }
+
+    /// Where a solve of type z below `threshold` (J) starts probing: [`PROBE_START`] times the
+    /// threshold or the incumbent's forest of the type, whichever is less; none when the type
+    /// has at most [`QUICK_PLAN_SENSORS`] sensors (its DP is fast under any threshold) or
+    /// there is no incumbent.
+    fn probe_from(&self, z: usize, threshold: f64) -> Option<f64> {
+        if self.solvers[z].data.sensors.count_ones() as usize <= QUICK_PLAN_SENSORS {
+            return None;
+        }
+        let (_, sols) = self.best.as_ref()?;
+        Some(PROBE_START * sols[z].energy_j.min(threshold))
+    }
+
     /// The node's plain relaxation: every type within its caps (a parent's forest is kept when
     /// it fits them). Returns the solutions or why the node ended.
     fn relax(&mut self, node: &Node) -> Result<Vec<TypeSolution>, Halt> {
@@ -210,7 +235,21 @@ impl Search<'_, '_, '_> {
                 Recall::Optimum(k) => TypeOutcome::Solved(self.pool[z][k].clone()),
                 Recall::NoneBelow => TypeOutcome::NoneBelow,
                 Recall::Unknown => {
-                    let outcome = self.solve_type(z, (&node.splits, &node.floors), None, threshold);
+                    let outcome = match self.probe_start(z, node, threshold) {
+                        Some(start) => {
+                            self.scratch
+                                .set(self.costs, &node.splits, &node.floors, z, None);
+                            let caps = self.scratch.caps();
+                            self.solvers[z].solve_probing(
+                                self.costs,
+                                caps,
+                                threshold,
+                                start,
+                                self.budget,
+                            )
+                        }
+                        None => self.solve_type(z, (&node.splits, &node.floors), None, threshold),
+                    };
                     let found = match &outcome {
                         TypeOutcome::Solved(sol) => Some(Some(self.pooled(z, sol).0)),
                         TypeOutcome::NoneBelow => Some(None),

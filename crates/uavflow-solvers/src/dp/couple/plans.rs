@@ -33,7 +33,13 @@ impl Search<'_, '_, '_> {
             self.scratch.load.copy_from_slice(&load);
             self.scratch.energy.copy_from_slice(&energy);
             let caps = self.scratch.caps();
-            match self.solvers[z].solve(self.costs, caps, current, self.budget) {
+            let outcome = match self.probe_from(z, current) {
+                Some(start) => {
+                    self.solvers[z].solve_probing(self.costs, caps, current, start, self.budget)
+                }
+                None => self.solvers[z].solve(self.costs, caps, current, self.budget),
+            };
+            match outcome {
                 TypeOutcome::Solved(sol) if sol.energy_j < current => {
                     let mut next: Vec<TypeSolution> =
                         self.best.as_ref().map(|b| b.1.clone()).unwrap_or_default();
@@ -85,6 +91,25 @@ impl Search<'_, '_, '_> {
                     match greedy::plan(self.costs, &self.solvers[z].data, &caps) {
                         Some(sol) => TypeOutcome::Solved(sol),
                         None => TypeOutcome::NoneBelow,
+                    }
+                } else if prices.is_none() {
+                    // Only a plan below the incumbent is worth finding: the types solved so
+                    // far count with their forests, the rest with their bounds.
+                    let rest: f64 = order[k + 1..]
+                        .iter()
+                        .map(|&y| self.solvers[y].forest_bound())
+                        .sum();
+                    let done: f64 = sols.iter().flatten().map(|s| s.energy_j).sum();
+                    let threshold = self.target() - done - rest;
+                    match self.probe_from(z, threshold) {
+                        Some(start) => self.solvers[z].solve_probing(
+                            self.costs,
+                            caps,
+                            threshold,
+                            start,
+                            self.budget,
+                        ),
+                        None => self.solvers[z].solve(self.costs, caps, threshold, self.budget),
                     }
                 } else {
                     self.solvers[z].solve(self.costs, caps, f64::INFINITY, self.budget)

@@ -2,7 +2,9 @@
 //! on the same set, so those trees depend on each other and are found by rounds of relaxation)
 //! and then the attach states of the set under every parent.
 
-use super::{AttachEntry, BySent, Range, Run, SubsetDp, TreeEntry, NONE, NO_BIT, SINGLE};
+use super::{
+    AttachEntry, BySent, Range, Run, SubsetDp, TreeEntry, MAX_RELAX_TRACKED, NONE, NO_BIT, SINGLE,
+};
 use crate::dp::front::{insert, insert_sent, pareto, Point};
 
 /// A candidate tree of an untracked root: an existing entry, or a relay of a source entry.
@@ -229,6 +231,7 @@ impl SubsetDp {
         }
         if let Some(b) = best {
             self.base_attach[set as usize] = (b.cost, self.attach.len() as u32);
+            self.base_attach_sets[set.trailing_zeros() as usize].push(set);
             self.attach.push(b);
         }
     }
@@ -344,6 +347,7 @@ impl SubsetDp {
             let k = p * run.full + set as usize;
             self.attach_slot[k] = self.ranges.len() as u32;
             self.touched_attach.push(k as u32);
+            self.attach_sets[p * MAX_RELAX_TRACKED + set.trailing_zeros() as usize].push(set);
             self.ranges.push(Range {
                 start: start as u32,
                 len: kept as u32,

@@ -2,7 +2,9 @@
 //! part with the set's lowest bit) plus the hang state of the rest; and the answers, the hang
 //! states of the base that cover every sensor.
 
-use super::{BySent, HangEntry, Range, Run, SubsetDp, EMPTY, NONE, NO_BIT, SINGLE};
+use super::{
+    BySent, HangEntry, Range, Run, SubsetDp, EMPTY, MAX_RELAX_TRACKED, NONE, NO_BIT, SINGLE,
+};
 use crate::dp::front::{insert, insert_sent};
 
 impl SubsetDp {
@@ -46,10 +48,30 @@ impl SubsetDp {
         let low = set & set.wrapping_neg();
         let others = set ^ low;
         fronts.iter_mut().for_each(Vec::clear);
+        // The parts with the set's lowest bit that have an attach state under p, when they
+        // are fewer than the submasks: the same parts in the same (decreasing) order.
+        let parts = &self.attach_sets[p * MAX_RELAX_TRACKED + low.trailing_zeros() as usize];
+        let sparse = !one_part && parts.len() < 1usize << others.count_ones();
+        // A subset of the set is no larger than it as a number.
+        let mut next = if sparse {
+            parts.partition_point(|&a| a <= set)
+        } else {
+            0
+        };
         let mut sub = others;
         loop {
-            let part = low | sub;
-            let rest = others & !sub;
+            let part = if sparse {
+                match parts[..next].iter().rposition(|&a| a & !set == 0) {
+                    Some(i) => {
+                        next = i;
+                        parts[i]
+                    }
+                    None => break,
+                }
+            } else {
+                low | sub
+            };
+            let rest = set ^ part;
             let a_slot = self.attach_slot[p * full + part as usize];
             if a_slot != NONE && !(multi_only && rest == 0) {
                 let a_range = self.ranges[a_slot as usize];
@@ -128,6 +150,9 @@ impl SubsetDp {
                     }
                 }
             }
+            if sparse {
+                continue;
+            }
             if sub == 0 || one_part {
                 break;
             }
@@ -151,18 +176,36 @@ impl SubsetDp {
         let (attach, hang) = (&self.base_attach, &self.base_hang);
         let mut best = f64::INFINITY;
         let mut best_sub = 0;
-        let mut sub = others;
-        loop {
-            // Submasks in decreasing order; the first of equal costs is kept.
-            let cost = attach[(low | sub) as usize].0 + hang[(others & !sub) as usize].0;
-            if cost < best {
-                best = cost;
-                best_sub = sub;
+        let parts = &self.base_attach_sets[low.trailing_zeros() as usize];
+        if parts.len() < 1usize << others.count_ones() {
+            // The parts that have an attach state, in decreasing order as below: only they
+            // can give a finite cost.
+            // A subset of the set is no larger than it as a number.
+            let end = parts.partition_point(|&a| a <= set);
+            for &part in parts[..end].iter().rev() {
+                if part & !set != 0 {
+                    continue;
+                }
+                let cost = attach[part as usize].0 + hang[(set ^ part) as usize].0;
+                if cost < best {
+                    best = cost;
+                    best_sub = part ^ low;
+                }
             }
-            if sub == 0 {
-                break;
+        } else {
+            let mut sub = others;
+            loop {
+                // Submasks in decreasing order; the first of equal costs is kept.
+                let cost = attach[(low | sub) as usize].0 + hang[(others & !sub) as usize].0;
+                if cost < best {
+                    best = cost;
+                    best_sub = sub;
+                }
+                if sub == 0 {
+                    break;
+                }
+                sub = (sub - 1) & others;
             }
-            sub = (sub - 1) & others;
         }
         if best == f64::INFINITY || best + self.rest(set) > run.thr {
             return;
