@@ -56,7 +56,7 @@ pub(super) enum TypeOutcome {
     Solved(TypeSolution),
     /// No forest within the caps costs less than the threshold.
     NoneBelow,
-    /// The budget ran out, or the relaxation needs more than [`MAX_TRACKED`] tracked UAVs;
+    /// The budget ran out, or the relaxation needs more than [`MAX_RELAX_TRACKED`] tracked UAVs;
     /// with the optimum of the last relaxation solved, a lower bound on the type's optimum (J).
     Stopped(Option<f64>),
 }

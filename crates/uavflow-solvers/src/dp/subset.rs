@@ -346,7 +346,7 @@ impl SubsetDp {
     }
 
     /// Finds the cheapest structure of type `t` within `caps` below `threshold` (J) in which
-    /// the UAVs of `tracked` (a mask, extended by every sensor; at most [`MAX_TRACKED`] UAVs)
+    /// the UAVs of `tracked` (a mask, extended by every sensor; at most [`MAX_RELAX_TRACKED`] UAVs)
     /// appear at most once.
     pub fn run(
         &mut self,

@@ -378,3 +378,42 @@ fn a_cap_on_the_total_sent_bits_turns_the_relay_into_a_direct_link() {
         single::TypeOutcome::NoneBelow
     ));
 }
+
+#[test]
+fn probing_thresholds_from_below_finds_the_same_optimum() {
+    // The instance of `two_sensors_aggregate_at_the_nearer`, optimum 9.60512 mJ (worked out
+    // there). Probes from 9.0 mJ by a factor 1.03 fail at 9.0, 9.27 and 9.548 mJ and find the
+    // optimum under 9.835 mJ; below a threshold of 9.5 mJ there is none.
+    let p = two_on_a_line();
+    let costs = Costs::new(&p);
+    let mut solver = TypeSolver::new(&costs, TypeData::new(2, 0b11, 4.0, 0.5));
+    let options = SolveOptions::default();
+    let mut budget = Budget::new(&options, std::time::Instant::now());
+    let (load, energy) = (vec![1e6; 2], vec![f64::INFINITY; 2]);
+    let (weight, price, floor) = (vec![1.0; 2], vec![0.0; 2], vec![f64::NEG_INFINITY; 2]);
+    let caps = Caps {
+        load_bits: &load,
+        load_floor_bits: &floor,
+        energy_j: &energy,
+        energy_weight: &weight,
+        load_price: &price,
+        sent_bits: &[f64::INFINITY; 2],
+        sent_price: &[0.0; 2],
+        sent_total_bits: f64::INFINITY,
+    };
+    for (threshold, start) in [(20e-3, 9.0e-3), (20e-3, 1e-3), (f64::INFINITY, 9.0e-3)] {
+        match solver.solve_probing(&costs, caps, threshold, start, &mut budget) {
+            single::TypeOutcome::Solved(sol) => {
+                assert!(
+                    (sol.energy_j - 9.60512e-3).abs() < 1e-12,
+                    "{}",
+                    sol.energy_j
+                );
+                assert_eq!(sol.parent, vec![2, 0]);
+            }
+            other => panic!("expected the optimum, got {other:?}"),
+        }
+    }
+    let below = solver.solve_probing(&costs, caps, 9.5e-3, 5e-3, &mut budget);
+    assert!(matches!(below, single::TypeOutcome::NoneBelow), "{below:?}");
+}

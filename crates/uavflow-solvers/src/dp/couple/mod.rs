@@ -54,7 +54,8 @@ const COMBINE_STEPS: usize = 20_000;
 /// search (below it the exact relaxation is faster than the local search).
 const QUICK_PLAN_SENSORS: usize = 10;
 
-/// The first probe of a type's root solve, relative to the incumbent's forest of the type.
+/// The first threshold a probing solve tries, relative to the incumbent's forest of the type
+/// (or to the solve's threshold, if less).
 const PROBE_START: f64 = 0.85;
 
 /// An open node: its constraints, a lower bound, the per-type solutions it starts from (its
@@ -180,9 +181,9 @@ impl Search<'_, '_, '_> {
         self.solvers[z].solve(self.costs, caps, threshold, self.budget)
     }
 
-    /// Where the root's solve of type z starts probing (`TypeSolver::solve_probing`): a
-    /// little below the incumbent's forest of the type or the threshold, when the type has more than
-    /// [`QUICK_PLAN_SENSORS`] sensors (below that the DP is fast under any threshold).
+    /// Where the relaxation's solve of type z starts probing (`TypeSolver::solve_probing`):
+    /// at the root [`Search::probe_from`], below it none (a node's caps differ little from its
+    /// parent's, whose forest and the memo answer most solves).
     fn probe_start(&self, z: usize, node: &Node, threshold: f64) -> Option<f64> {
         if node.id != 0 {
             return None;
