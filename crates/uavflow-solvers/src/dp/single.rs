@@ -179,7 +179,7 @@ impl TypeSolver {
     /// the DP's arenas and the untracked UAVs it uses more than once (0: a forest), by
     /// increasing sent bits and strictly decreasing value. Needs a finite total cap on the sent
     /// bits (without one the DP keeps only the cheapest structure). False when the budget ran
-    /// out or `tracked` holds more than [`MAX_TRACKED`] UAVs.
+    /// out or `tracked` holds more than [`MAX_RELAX_TRACKED`] UAVs.
     pub fn front(
         &mut self,
         costs: &Costs,
@@ -191,7 +191,7 @@ impl TypeSolver {
         debug_assert!(caps.sent_total_bits.is_finite());
         out.clear();
         let tracked = tracked | self.data.sensors;
-        if tracked.count_ones() as usize > MAX_TRACKED {
+        if tracked.count_ones() as usize > MAX_RELAX_TRACKED {
             return false;
         }
         match self
