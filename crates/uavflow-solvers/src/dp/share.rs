@@ -207,6 +207,16 @@ mod tests {
         }
     }
 
+    /// The value and the bits of the choice [`choice`] reads from `levels`.
+    fn totals(levels: &[Vec<Combined>], fronts: &[Vec<FrontPoint>]) -> (f64, f64) {
+        let chosen = choice(levels);
+        let points = || chosen.iter().zip(fronts).map(|(&k, f)| f[k]);
+        (
+            points().map(|p| p.value).sum(),
+            points().map(|p| p.sent_bits).sum(),
+        )
+    }
+
     /// Every choice of one point per front, by brute force: the least value that fits.
     fn brute(fronts: &[Vec<FrontPoint>], limit: f64) -> Option<f64> {
         let mut best: Option<f64> = None;
@@ -244,14 +254,7 @@ mod tests {
         ];
         let mut levels = Vec::new();
         assert_eq!(cheapest(&fronts, 8.0, &mut levels), Some(Some(14.0)));
-        let chosen = choice(&levels);
-        let total: f64 = chosen.iter().zip(&fronts).map(|(&k, f)| f[k].value).sum();
-        let sent: f64 = chosen
-            .iter()
-            .zip(&fronts)
-            .map(|(&k, f)| f[k].sent_bits)
-            .sum();
-        assert_eq!((total, sent), (14.0, 8.0));
+        assert_eq!(totals(&levels, &fronts), (14.0, 8.0));
         assert_eq!(cheapest(&fronts, 7.0, &mut levels), Some(Some(20.0)));
         assert_eq!(choice(&levels), vec![0, 0, 0]);
         assert_eq!(cheapest(&fronts, 3.0, &mut levels), Some(None));
@@ -288,13 +291,7 @@ mod tests {
             let got = cheapest(&fronts, limit, &mut levels).expect("small fronts");
             assert_eq!(got, brute(&fronts, limit));
             if let Some(v) = got {
-                let chosen = choice(&levels);
-                let total: f64 = chosen.iter().zip(&fronts).map(|(&k, f)| f[k].value).sum();
-                let sent: f64 = chosen
-                    .iter()
-                    .zip(&fronts)
-                    .map(|(&k, f)| f[k].sent_bits)
-                    .sum();
+                let (total, sent) = totals(&levels, &fronts);
                 assert_eq!(total, v);
                 assert!(sent <= limit);
             }
