@@ -14,7 +14,7 @@ use super::Budget;
 use crate::costs::Costs;
 
 /// Factor between successive thresholds of [`TypeSolver::solve_probing`].
-pub(super) const PROBE_STEP: f64 = 1.03;
+const PROBE_STEP: f64 = 1.03;
 
 /// Most lower thresholds [`TypeSolver::solve_probing`] tries before the given one.
 const MAX_PROBES: usize = 8;
@@ -107,22 +107,24 @@ impl TypeSolver {
     }
 
     /// [`TypeSolver::solve`] below `threshold` (J), first under lower thresholds: from
-    /// `start` (J), raised by [`PROBE_STEP`] after every run that finds nothing, until a run
-    /// finds the optimum or the threshold is reached. The DP prunes by the threshold, and with
-    /// loose caps its work grows steeply with the threshold's distance above the optimum
-    /// (n20-t2-loosebw-lowbat-s1, a type with 15 sensors and its optimum at 1.183 J: 0.35 s
-    /// under 1.15 J, 1.7 s under 1.19 J, 14 s under 1.3 J, 110 s under 2.05 J), so a few
-    /// runs that fail below the optimum cost less than one under a far threshold. A run that
-    /// finds a forest below a lower threshold finds the same optimum.
+    /// `start` (J; `None`: no probing), raised by [`PROBE_STEP`] after every run that finds
+    /// nothing, until a run finds the optimum or the threshold is reached. The DP prunes by
+    /// the threshold, and with loose caps its work grows steeply with the threshold's
+    /// distance above the optimum (n20-t2-loosebw-lowbat-s1, a type with 15 sensors and its
+    /// optimum at 1.183 J: 0.35 s under 1.15 J, 1.7 s under 1.19 J, 14 s under 1.3 J, 110 s
+    /// under 2.05 J), so a few runs that fail below the optimum cost less than one under a far
+    /// threshold. A run that finds a forest below a lower threshold finds the same optimum.
     pub fn solve_probing(
         &mut self,
         costs: &Costs,
         caps: Caps<'_>,
         threshold: f64,
-        start: f64,
+        start: Option<f64>,
         budget: &mut Budget<'_>,
     ) -> TypeOutcome {
-        let mut probe = start;
+        let Some(mut probe) = start else {
+            return self.solve(costs, caps, threshold, budget);
+        };
         for _ in 0..MAX_PROBES {
             // The last probe stays a step away from the threshold: a run that fails just below
             // the optimum costs nearly as much as one that finds it.

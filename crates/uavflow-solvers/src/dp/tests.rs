@@ -130,10 +130,7 @@ fn two_types_share_the_relay_bandwidth() {
     // (8192 bit) but not two (16384 bit): one type is relayed, the other goes straight.
     let s = solve(&relay_problem(12288.0, 2));
     assert_optimal(&s, relayed() + direct());
-    let via_relay = (0..2)
-        .filter(|&z| parent(&s, 0, z) == Some(Node::Uav(1)))
-        .count();
-    assert_eq!(via_relay, 1);
+    assert_eq!(relayed_types(&s), 1);
     // With room for both, both are relayed.
     assert_optimal(&solve(&relay_problem(1e6, 2)), 2.0 * relayed());
 }
@@ -171,30 +168,32 @@ fn shared_relay_problem(channel_bits: f64, relay_battery_j: Option<f64>) -> Prob
 fn the_shared_channel_is_split_between_two_types() {
     // Each type's stream sends 8192 bit relayed (4096 by UAV 0, 4096 by UAV 1) or 4096 bit
     // straight. Both relayed: 16384 bit; one relayed, one straight: 12288; both straight: 8192.
+    // Per B h, the types relayed (none: no plan).
     let cases = [
-        (16384.0, Some(2.0 * relayed())),
-        (16383.0, Some(relayed() + direct())),
-        (12288.0, Some(relayed() + direct())),
-        (12287.0, Some(2.0 * direct())),
-        (8192.0, Some(2.0 * direct())),
+        (16384.0, Some(2)),
+        (16383.0, Some(1)),
+        (12288.0, Some(1)),
+        (12287.0, Some(0)),
+        (8192.0, Some(0)),
         (8191.0, None),
     ];
-    for (bits, expected) in cases {
+    for (bits, relays) in cases {
         let s = solve(&shared_relay_problem(bits, None));
-        match expected {
-            Some(e) => {
-                assert_optimal(&s, e);
-                let relays = (0..2)
-                    .filter(|&z| parent(&s, 0, z) == Some(Node::Uav(1)))
-                    .count();
-                let want = [2.0 * direct(), relayed() + direct(), 2.0 * relayed()]
-                    .iter()
-                    .position(|&v| (v - e).abs() < 1e-12);
-                assert_eq!(Some(relays), want, "B h = {bits} bit");
+        match relays {
+            Some(k) => {
+                assert_optimal(&s, k as f64 * relayed() + (2 - k) as f64 * direct());
+                assert_eq!(relayed_types(&s), k, "B h = {bits} bit");
             }
             None => assert_eq!(s.status(), Status::Infeasible, "B h = {bits} bit"),
         }
     }
+}
+
+/// The types whose stream UAV 0 sends through the relay (UAV 1) in `s`.
+fn relayed_types(s: &Solution) -> usize {
+    (0..2)
+        .filter(|&z| parent(s, 0, z) == Some(Node::Uav(1)))
+        .count()
 }
 
 #[test]
@@ -206,10 +205,7 @@ fn the_relays_battery_and_the_shared_channel_together() {
     assert!((packets4(135.0 + 2295.0) - 9.95328e-3).abs() < 1e-12);
     let s = solve(&shared_relay_problem(16384.0, Some(15e-3)));
     assert_optimal(&s, relayed() + direct());
-    let relays = (0..2)
-        .filter(|&z| parent(&s, 0, z) == Some(Node::Uav(1)))
-        .count();
-    assert_eq!(relays, 1);
+    assert_eq!(relayed_types(&s), 1);
     // Below one relay's energy, no relay at all.
     let s = solve(&shared_relay_problem(16384.0, Some(9.9e-3)));
     assert_optimal(&s, 2.0 * direct());
@@ -479,7 +475,7 @@ fn probing_thresholds_from_below_finds_the_same_optimum() {
         sent_total_bits: f64::INFINITY,
     };
     for (threshold, start) in [(20e-3, 9.0e-3), (20e-3, 1e-3), (f64::INFINITY, 9.0e-3)] {
-        match solver.solve_probing(&costs, caps, threshold, start, &mut budget) {
+        match solver.solve_probing(&costs, caps, threshold, Some(start), &mut budget) {
             single::TypeOutcome::Solved(sol) => {
                 assert!(
                     (sol.energy_j - 9.60512e-3).abs() < 1e-12,
@@ -491,6 +487,6 @@ fn probing_thresholds_from_below_finds_the_same_optimum() {
             other => panic!("expected the optimum, got {other:?}"),
         }
     }
-    let below = solver.solve_probing(&costs, caps, 9.5e-3, 5e-3, &mut budget);
+    let below = solver.solve_probing(&costs, caps, 9.5e-3, Some(5e-3), &mut budget);
     assert!(matches!(below, single::TypeOutcome::NoneBelow), "{below:?}");
 }

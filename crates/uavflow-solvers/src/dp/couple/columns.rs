@@ -86,7 +86,7 @@ impl Search<'_, '_, '_> {
                 let others = plain_sum - plain_z.energy_j;
                 let threshold = target + charge - others;
                 let within = (node.splits.as_slice(), node.floors.as_slice());
-                match self.solve_type(z, within, Some(&prices), threshold) {
+                match self.solve_type(z, within, Some(&prices), threshold, None) {
                     TypeOutcome::Solved(sol) => {
                         values += sol.value;
                         priced.push(sol);

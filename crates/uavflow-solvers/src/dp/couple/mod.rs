@@ -168,17 +168,19 @@ impl Search<'_, '_, '_> {
     }
 
     /// Solves type z within `splits` and above `floors` (priced by `prices`) below
-    /// `threshold`.
+    /// `threshold`, probing lower thresholds from `probe` first when given
+    /// (`TypeSolver::solve_probing`).
     fn solve_type(
         &mut self,
         z: usize,
         (splits, floors): (&[Split], &[Floor]),
         prices: Option<&Prices>,
         threshold: f64,
+        probe: Option<f64>,
     ) -> TypeOutcome {
         self.scratch.set(self.costs, splits, floors, z, prices);
         let caps = self.scratch.caps();
-        self.solvers[z].solve(self.costs, caps, threshold, self.budget)
+        self.solvers[z].solve_probing(self.costs, caps, threshold, probe, self.budget)
     }
 
     /// Where the relaxation's solve of type z starts probing (`TypeSolver::solve_probing`):
@@ -236,21 +238,9 @@ impl Search<'_, '_, '_> {
                 Recall::Optimum(k) => TypeOutcome::Solved(self.pool[z][k].clone()),
                 Recall::NoneBelow => TypeOutcome::NoneBelow,
                 Recall::Unknown => {
-                    let outcome = match self.probe_start(z, node, threshold) {
-                        Some(start) => {
-                            self.scratch
-                                .set(self.costs, &node.splits, &node.floors, z, None);
-                            let caps = self.scratch.caps();
-                            self.solvers[z].solve_probing(
-                                self.costs,
-                                caps,
-                                threshold,
-                                start,
-                                self.budget,
-                            )
-                        }
-                        None => self.solve_type(z, (&node.splits, &node.floors), None, threshold),
-                    };
+                    let probe = self.probe_start(z, node, threshold);
+                    let within = (&node.splits[..], &node.floors[..]);
+                    let outcome = self.solve_type(z, within, None, threshold, probe);
                     let found = match &outcome {
                         TypeOutcome::Solved(sol) => Some(Some(self.pooled(z, sol).0)),
                         TypeOutcome::NoneBelow => Some(None),

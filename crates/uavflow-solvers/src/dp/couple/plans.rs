@@ -32,14 +32,9 @@ impl Search<'_, '_, '_> {
             self.scratch.set(self.costs, &[], &[], z, None);
             self.scratch.load.copy_from_slice(&load);
             self.scratch.energy.copy_from_slice(&energy);
+            let probe = self.probe_from(z, current);
             let caps = self.scratch.caps();
-            let outcome = match self.probe_from(z, current) {
-                Some(start) => {
-                    self.solvers[z].solve_probing(self.costs, caps, current, start, self.budget)
-                }
-                None => self.solvers[z].solve(self.costs, caps, current, self.budget),
-            };
-            match outcome {
+            match self.solvers[z].solve_probing(self.costs, caps, current, probe, self.budget) {
                 TypeOutcome::Solved(sol) if sol.energy_j < current => {
                     let mut next: Vec<TypeSolution> =
                         self.best.as_ref().map(|b| b.1.clone()).unwrap_or_default();
@@ -101,16 +96,8 @@ impl Search<'_, '_, '_> {
                         .sum();
                     let done: f64 = sols.iter().flatten().map(|s| s.energy_j).sum();
                     let threshold = self.target() - done - rest;
-                    match self.probe_from(z, threshold) {
-                        Some(start) => self.solvers[z].solve_probing(
-                            self.costs,
-                            caps,
-                            threshold,
-                            start,
-                            self.budget,
-                        ),
-                        None => self.solvers[z].solve(self.costs, caps, threshold, self.budget),
-                    }
+                    let probe = self.probe_from(z, threshold);
+                    self.solvers[z].solve_probing(self.costs, caps, threshold, probe, self.budget)
                 } else {
                     self.solvers[z].solve(self.costs, caps, f64::INFINITY, self.budget)
                 };
