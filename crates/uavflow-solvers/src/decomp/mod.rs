@@ -11,27 +11,31 @@
 //!    per UAV, so the union of the part plans is a plan of the whole; it is checked by the
 //!    model's evaluator on the full problem. While time remains, sibling parts are merged (up
 //!    one level of the tree) and solved again; a node keeps the cheaper of its own plan and its
-//!    children's. The whole fleet, when `dp` takes it, is solved too, and `dp`'s bound on it
-//!    bounds the whole.
+//!    children's. The whole fleet, when `dp` takes it, is solved too (first, with half the
+//!    time, and again at its level), and `dp`'s bound on it bounds the whole. In the last
+//!    eighth of the time a local search across parts (`polish.rs`) re-points single streams,
+//!    so they may cross parts; its plan is checked again.
 //! 3. Lower bound: the sum over a partition of LB_P, LB_P a lower bound of the relaxation R_P
 //!    of part P (`relax.rs`): every stream of type z carries at least f_z packets (f_z = o_z
 //!    when 2 gamma_z >= 1, else the least stream size of the recursion in
 //!    `relax::least_stream`); restricting an optimal plan of the whole to P (links to outside
 //!    UAVs sent to the sink, streams from outside replaced) gives a plan of R_P in which every
 //!    flow and every energy of P's UAVs is at most the original, where R_P has
-//!    (a) the sink column of UAV i the cheapest of its base and c(i->j) + (w_j / w_i) min_z
-//!    extra_z(j) over the UAVs j outside P (extra_z(j) = eps_r + eps_p if j senses z, eps_r
-//!    if it does not and gamma_z = 1, else 0: what j's own part never counts of a stream
-//!    from outside; no extra for a UAV with a battery, whose check in R_P would count it);
+//!    (a) the sink column of UAV i the cheapest of its base and c(i->j) + pi_j / w_i over the
+//!    UAVs j outside P, pi_j the price of the hand-over to j (`prices.rs`: a Lagrangian
+//!    multiplier no larger than what the stream costs j's part, so the charges to senders
+//!    are at most the credits to receivers; no price for a UAV with a battery, whose check in
+//!    R_P would count it);
 //!    (b) the sensing rate of type z lowered to r_z = o'_z = min(o_z, gamma_z (o_z + f_z)) (what
 //!    a sensor that aggregates an outside stream still sends), the sensing energy
 //!    sum w_i eps_s L (o_z - r_z) added back as a constant;
 //!    (c) for every UAV of P that does not sense z, when gamma_z < 1, a virtual sensor of z
-//!    0 m from its host and from the sink and 1e9 m from the rest, standing for an outside
-//!    stream that makes the host an aggregator; its energy (the same in every plan that
-//!    sends nothing to it) is subtracted. It must not send more than any stream, so with a
-//!    virtual sensor of z in P (which needs gamma_z < 1) r_z is lowered further to f_z
-//!    (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with gamma_z < 1/2);
+//!    0 m from its host, 1e9 m from the rest and from the sink as far as its host's price
+//!    (attaching earns the price), standing for an outside stream that makes the host an
+//!    aggregator; its energy on the sink side is subtracted. It must not send more than any
+//!    stream, so with a virtual sensor of z in P (which needs gamma_z < 1) r_z is lowered
+//!    further to f_z (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with
+//!    gamma_z < 1/2);
 //!    (d) (bw) per UAV and batteries as in the problem.
 //!    LB_P is `dp`'s proven bound on R_P plus (b) minus (c), 1e-9 relative off; a part whose
 //!    relaxation does not fit `dp` gets `relax::weak_bound`. A node keeps the larger of its
@@ -42,6 +46,8 @@
 //! `docs/decomp.md` has the derivation in full and the measured gaps.
 
 mod parts;
+mod polish;
+mod prices;
 mod relax;
 #[cfg(test)]
 mod tests;
@@ -82,6 +88,8 @@ pub struct DecompStats {
     pub weak_parts: usize,
     /// Sub-problems `dp` stopped at its time limit.
     pub stopped: usize,
+    /// Whether the local search across parts lowered the parts' plan.
+    pub polished: bool,
 }
 
 /// Large-fleet backend: bisection into parts, each solved exactly by `dp`, with a proven bound.
@@ -190,11 +198,17 @@ impl Decomp {
         let limit = options
             .time_limit()
             .unwrap_or(Duration::from_secs_f64(DEFAULT_TIME_LIMIT_S));
-        // Kept back for assembling and checking the plan of the whole.
-        let reserve = Duration::from_millis(5).min(limit / 20) + limit / 8;
-        let deadline = start + limit.saturating_sub(reserve);
+        // Kept back for the local search across parts, then for checking the plan.
+        let check = Duration::from_millis(5).min(limit / 20);
+        let deadline = start + limit.saturating_sub(check + limit / 8);
+        let polish_deadline = start + limit.saturating_sub(check);
         let tree = Tree::build(problem, |i| relax::group_of(problem, i), self.leaf_size);
         let least = relax::least_stream(problem);
+        let prices = prices::prices(problem, &tree.leaf_of(problem.n()), &least);
+        let relax_in = RelaxIn {
+            least: &least,
+            prices: &prices,
+        };
         let count = tree.parts.len();
         let mut upper: Vec<Option<PartPlan>> = vec![None; count];
         let mut lower: Vec<f64> = vec![0.0; count];
@@ -235,11 +249,19 @@ impl Decomp {
                     jobs.push(Job::Lower(p));
                 }
             }
+            // The whole fleet, when dp takes it, is tried first as well, with half the time:
+            // it is the answer itself, and the parts' relaxations may take long.
+            if height == 0 && tree.root_height() > 0 {
+                let sub = relax::sub_problem(problem, &tree.parts[tree.root].uavs);
+                if sub.problem.as_ref().is_some_and(|p| dp_work(p).is_some()) {
+                    jobs.push(Job::Upper(tree.root));
+                }
+            }
             if jobs.is_empty() {
                 break;
             }
             stats.levels = height + 1;
-            let found = self.run_jobs(problem, &tree, &least, jobs, deadline, options);
+            let found = self.run_jobs(problem, &tree, &relax_in, jobs, deadline, options);
             for f in found {
                 match f {
                     Found::Upper(p, plan, bound, stopped) => {
@@ -280,9 +302,8 @@ impl Decomp {
         }
         let (best, bound) = combine(&tree, tree.root, &upper, &lower);
         let bound = bound.unwrap_or(0.0);
-        let seconds = start.elapsed().as_secs_f64();
-        let solve_stats = SolveStats { seconds, nodes };
         let Some((_, links)) = best else {
+            let seconds = start.elapsed().as_secs_f64();
             return Ok((
                 Solution::limit_reached(
                     NAME,
@@ -290,13 +311,24 @@ impl Decomp {
                     "no part plan of some part: neither `dp` within the time limit nor the \
                      direct plan to the nearest base fits that part's (bw) and batteries"
                         .into(),
-                    solve_stats,
+                    SolveStats { seconds, nodes },
                 ),
                 stats,
             ));
         };
-        let plan = whole_plan(problem, &links);
-        let checked = CheckedPlan::check(NAME, problem, plan)?;
+        let routing = whole_routing(problem, &links);
+        let mut checked = CheckedPlan::check(NAME, problem, plan_of(problem, &routing))?;
+        if !options.gap_closed(checked.objective_j(), bound) && !options.stop_requested() {
+            // A polished plan that the checker refused would leave the parts' plan standing.
+            let polished = polish::polish(problem, &routing, polish_deadline)
+                .and_then(|r| CheckedPlan::check(NAME, problem, plan_of(problem, &r)).ok());
+            if let Some(p) = polished.filter(|p| p.objective_j() < checked.objective_j()) {
+                stats.polished = true;
+                checked = p;
+            }
+        }
+        let seconds = start.elapsed().as_secs_f64();
+        let solve_stats = SolveStats { seconds, nodes };
         let objective = checked.objective_j();
         let solution = if options.gap_closed(objective, bound) {
             Solution::optimal_checked(NAME, checked, solve_stats)
@@ -312,7 +344,7 @@ impl Decomp {
         &self,
         problem: &Problem,
         tree: &Tree,
-        least: &[f64],
+        relax_in: &RelaxIn,
         jobs: Vec<Job>,
         deadline: Instant,
         options: &SolveOptions,
@@ -336,8 +368,12 @@ impl Decomp {
                         continue;
                     }
                     let left_s = deadline - now;
-                    let share = left_s.mul_f64(threads as f64 / left as f64).min(left_s);
-                    let f = run_job(problem, tree, least, job, share, options);
+                    let share = if matches!(job, Job::Upper(p) if p == tree.root) {
+                        left_s / 2
+                    } else {
+                        left_s.mul_f64(threads as f64 / left as f64).min(left_s)
+                    };
+                    let f = run_job(problem, tree, relax_in, job, share, options);
                     found
                         .lock()
                         .expect("no thread panics holding the results")
@@ -347,6 +383,14 @@ impl Decomp {
         });
         found.into_inner().expect("threads joined")
     }
+}
+
+/// What every part's relaxation is built from: the least stream sizes f_z and the prices.
+struct RelaxIn<'a> {
+    /// f_z per type, packets per interval (`relax::least_stream`).
+    least: &'a [f64],
+    /// The stream prices between parts (`prices::prices`).
+    prices: &'a prices::Prices,
 }
 
 /// Options of one `dp` solve: `limit`, the caller's stop flag and gaps.
@@ -364,7 +408,7 @@ fn sub_options(limit: Duration, options: &SolveOptions) -> Option<SolveOptions> 
 fn run_job(
     problem: &Problem,
     tree: &Tree,
-    least: &[f64],
+    relax_in: &RelaxIn,
     job: Job,
     limit: Duration,
     options: &SolveOptions,
@@ -399,7 +443,9 @@ fn run_job(
         }
         Job::Lower(p) => {
             let part = &tree.parts[p].uavs;
-            let Some(r) = relax::relaxation(problem, part, least, DP_MAX_UAVS) else {
+            let Some(r) =
+                relax::relaxation(problem, part, relax_in.least, relax_in.prices, DP_MAX_UAVS)
+            else {
                 return Found::Lower(p, None, false);
             };
             match Dp::default().solve(&r.problem, &o) {
@@ -458,16 +504,21 @@ fn part_links(
     links
 }
 
-/// The plan of the whole fleet from the union of the parts' links.
-fn whole_plan(problem: &Problem, links: &[(usize, usize, Node)]) -> Plan {
-    let Sensing::Fixed(types) = problem.sensing() else {
-        unreachable!("the decomposition takes fixed sensing only")
-    };
+/// The routing of the whole fleet from the union of the parts' links.
+fn whole_routing(problem: &Problem, links: &[(usize, usize, Node)]) -> Routing {
     let mut routing = Routing::new(problem.n(), problem.m());
     for &(i, z, to) in links {
         routing.set(i, z, Some(to));
     }
-    Plan::from_routing(problem, types.clone(), &routing)
+    routing
+}
+
+/// The plan of the whole fleet under `routing` (its fixed sensors).
+fn plan_of(problem: &Problem, routing: &Routing) -> Plan {
+    let Sensing::Fixed(types) = problem.sensing() else {
+        unreachable!("the decomposition takes fixed sensing only")
+    };
+    Plan::from_routing(problem, types.clone(), routing)
 }
 
 /// The best plan and bound of node `p`: the cheaper of its own plan and its children's union,

@@ -146,4 +146,20 @@ impl Tree {
     pub fn leaves(&self) -> impl Iterator<Item = usize> + '_ {
         (0..self.parts.len()).filter(|&p| self.parts[p].children.is_empty())
     }
+
+    /// Height of the root (0 when the whole fleet is one leaf).
+    pub fn root_height(&self) -> usize {
+        self.parts[self.root].height
+    }
+
+    /// The leaf of every UAV of a fleet of `n` (index into `parts`).
+    pub fn leaf_of(&self, n: usize) -> Vec<usize> {
+        let mut leaf = vec![0; n];
+        for p in self.leaves() {
+            for &i in &self.parts[p].uavs {
+                leaf[i] = p;
+            }
+        }
+        leaf
+    }
 }

@@ -4,6 +4,8 @@
 
 use uavflow_model::{DataType, Node, PacketEnergy, Problem, Sensing, Uav};
 
+use super::prices::Prices;
+
 /// Distance from a virtual sensor to every node but its host and the sink, m: far enough that
 /// no plan relays through it.
 const FAR_M: f64 = 1e9;
@@ -135,22 +137,23 @@ pub(crate) fn part_bound(relax: &Relaxation, r_bound_j: f64) -> f64 {
 /// The relaxation R_P of the UAVs `part`, or `None` when it would not fit `max_uavs` UAVs.
 ///
 /// - Sink column of UAV i: the cheapest of its nearest base and, for every UAV j outside the
-///   part, c(i->j) + (w_j / w_i) min_z extra_z(j) J/bit (extra_z(j) = eps_r + eps_p if j senses
-///   z, eps_r if it does not and gamma_z = 1, else 0; no extra for a UAV with a battery, whose
+///   part, c(i->j) + pi_j / w_i J/bit (`prices`; no price for a UAV with a battery, whose
 ///   check would count it), encoded as the distance ((c - eps_t) / eps_rf)^(1/beta) less 1e-9
 ///   relative.
 /// - Sensing rate r_z of every type: o'_z = min(o_z, gamma_z (o_z + f_z)), lowered to f_z when
-///   the part has a non-sensor of z and gamma_z < 1 (the virtual sensors' rate must not exceed
-///   any stream's size).
-/// - A virtual sensor of z (weight 1, 0 m from its host and from the sink, 1e9 m from
-///   everything else) for every UAV of the part that does not sense z, when gamma_z < 1. Its
-///   battery is exactly what it spends sensing and sending its own packets, so nothing can be
-///   sent to it (distances are symmetric: its host is 0 m from it too).
+///   the part has a virtual sensor of z (its rate must not exceed any stream's size).
+/// - A virtual sensor of z (weight 1, 0 m from its host, 1e9 m from every other UAV, from the
+///   sink as far as its host's price pi_jz) for every UAV of the part that does not sense z,
+///   when gamma_z < 1 and a sensor of z is outside the part. Its battery is exactly what it
+///   spends sensing and sending its own packets to the sink, so attaching to its host earns
+///   pi_jz per bit and it cannot forward a stream of at least f_z (distances are symmetric:
+///   its host is 0 m from it too).
 /// - Only the data types with a sensor (real or virtual) in the part.
 pub(crate) fn relaxation(
     problem: &Problem,
     part: &[usize],
     least: &[f64],
+    prices: &Prices,
     max_uavs: usize,
 ) -> Option<Relaxation> {
     let Sensing::Fixed(types) = problem.sensing() else {
@@ -163,11 +166,14 @@ pub(crate) fn relaxation(
     // Virtual sensors: (host local index, type).
     let mut virtuals: Vec<(usize, usize)> = Vec::new();
     for z in 0..m {
-        if problem.data_types()[z].gamma < 1.0 {
-            for (a, &i) in part.iter().enumerate() {
-                if !types[i].contains(&z) {
-                    virtuals.push((a, z));
-                }
+        // No stream of z can come from outside when every sensor of z is inside.
+        let outside = (0..problem.n()).any(|j| !inside(j) && types[j].contains(&z));
+        if !outside {
+            continue;
+        }
+        for (a, &i) in part.iter().enumerate() {
+            if prices.virtualised(i, z) {
+                virtuals.push((a, z));
             }
         }
     }
@@ -191,41 +197,33 @@ pub(crate) fn relaxation(
     if rates.iter().any(|&r| r <= 0.0 || r.is_nan()) {
         return None;
     }
-    // extra_z(j) minimised over z, J/bit.
-    let extra = |j: usize| {
-        (0..m)
-            .map(|z| {
-                if types[j].contains(&z) {
-                    radio.receive_j_per_bit + radio.process_j_per_bit
-                } else if problem.data_types()[z].gamma >= 1.0 {
-                    radio.receive_j_per_bit
-                } else {
-                    0.0
-                }
-            })
-            .fold(f64::INFINITY, f64::min)
-    };
-    let extras: Vec<f64> = (0..problem.n()).map(extra).collect();
     let mut d = vec![FAR_M; n * (n + 1)];
     let w = n + 1;
     for (a, &i) in part.iter().enumerate() {
         for (b, &j) in part.iter().enumerate() {
             d[a * w + b] = problem.distance_m(i, Node::Uav(j));
         }
-        d[a * w + n] = sink_distance(problem, i, &inside, &extras);
+        d[a * w + n] = sink_distance(problem, i, &inside, prices);
     }
+    // A virtual sensor's sink is as far as its price: sending there costs at least
+    // eps_t + pi per bit, pi more than sending to its host (0 m), so attaching earns pi.
+    let sink_m: Vec<f64> = virtuals
+        .iter()
+        .map(|&(host, z)| price_distance(problem, prices.entry(part[host], z)))
+        .collect();
     for (k, &(host, _)) in virtuals.iter().enumerate() {
         let v = p + k;
         d[v * w + v] = 0.0;
         d[v * w + host] = 0.0;
         d[host * w + v] = 0.0;
-        d[v * w + n] = 0.0;
+        d[v * w + n] = sink_m[k];
     }
     let per_packet = PacketEnergy::new(radio);
-    let eps_t_pp = radio.transmit_j_per_bit_over(0.0) * per_packet.packet_bits;
-    let virtual_energy = |z: usize| {
-        let r = rates[z];
-        per_packet.type_energy(r, 0.0, r, eps_t_pp, false).energy_j
+    // What virtual sensor k spends sensing its packets and sending them to its sink.
+    let virtual_energy = |k: usize| {
+        let r = rates[virtuals[k].1];
+        let tx = radio.transmit_j_per_bit_over(sink_m[k]) * per_packet.packet_bits;
+        per_packet.type_energy(r, 0.0, r, tx, false).energy_j
     };
     let kept: Vec<usize> = (0..m)
         .filter(|&z| {
@@ -240,8 +238,8 @@ pub(crate) fn relaxation(
         .iter()
         .map(|&i| local_types(&types[i], &kept))
         .collect();
-    for &(host, z) in &virtuals {
-        let mut v = Uav::new(problem.uavs()[part[host]].position, Some(virtual_energy(z)));
+    for (k, &(host, z)) in virtuals.iter().enumerate() {
+        let mut v = Uav::new(problem.uavs()[part[host]].position, Some(virtual_energy(k)));
         v.energy_weight = 1.0;
         uavs.push(v);
         sensors.push(local_types(&[z], &kept));
@@ -262,7 +260,7 @@ pub(crate) fn relaxation(
     )
     .and_then(|s| s.with_distances(d))
     .ok()?;
-    let virtual_j: f64 = virtuals.iter().map(|&(_, z)| virtual_energy(z)).sum();
+    let virtual_j: f64 = (0..virtuals.len()).map(virtual_energy).sum();
     let mut sensing_j = 0.0;
     for &i in part {
         for &z in &types[i] {
@@ -282,12 +280,13 @@ pub(crate) fn relaxation(
 }
 
 /// The relaxation's sink distance of UAV `i`: its nearest base, or the distance whose transmit
-/// cost is at most c(i->j) + (w_j / w_i) extra(j) J/bit for the cheapest UAV j outside the part.
+/// cost is at most c(i->j) + pi_j / w_i J/bit for the cheapest UAV j outside the part, pi_j
+/// the price a sender pays to j (none for a UAV with a battery, whose check would count it).
 fn sink_distance(
     problem: &Problem,
     i: usize,
     inside: &impl Fn(usize) -> bool,
-    extras: &[f64],
+    prices: &Prices,
 ) -> f64 {
     let radio = problem.radio();
     let base_d = problem.distance_m(i, sink_of(problem, i));
@@ -296,11 +295,7 @@ fn sink_distance(
     let wi = problem.energy_weight(i);
     let mut best = base_c;
     for j in (0..problem.n()).filter(|&j| !inside(j)) {
-        let extra = if charged {
-            problem.energy_weight(j) / wi * extras[j]
-        } else {
-            0.0
-        };
+        let extra = if charged { prices.pay(j) / wi } else { 0.0 };
         best = best.min(problem.tx_j_per_bit(i, Node::Uav(j)) + extra);
     }
     if best >= base_c {
@@ -313,6 +308,22 @@ fn sink_distance(
     // Rounding must only lower the cost.
     while d > 0.0 && radio.transmit_j_per_bit_over(d) > best {
         d *= 1.0 - SLACK;
+    }
+    d
+}
+
+/// The distance whose transmit cost is at least eps_t + `price` J/bit (0 m for no price):
+/// rounding may only raise what a virtual sensor earns by attaching, never lower it.
+fn price_distance(problem: &Problem, price: f64) -> f64 {
+    let radio = problem.radio();
+    if price <= 0.0 || radio.amplifier_j_per_bit_m_beta <= 0.0 {
+        return 0.0;
+    }
+    let target = radio.transmit_j_per_bit + price;
+    let beta = radio.path_loss_exponent;
+    let mut d = (price / radio.amplifier_j_per_bit_m_beta).powf(1.0 / beta) * (1.0 + SLACK);
+    while radio.transmit_j_per_bit_over(d) < target {
+        d *= 1.0 + SLACK;
     }
     d
 }

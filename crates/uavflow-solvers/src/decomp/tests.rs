@@ -32,6 +32,13 @@ fn on_a_line(xs: &[f64], sensors: &[usize], gamma: f64) -> Problem {
     .unwrap()
 }
 
+/// `dp`'s answer on `p` within 60 s (the reference optimum of these tests).
+fn proven(p: &Problem) -> Solution {
+    Dp::default()
+        .solve(p, &SolveOptions::default().with_time_limit_s(60.0).unwrap())
+        .unwrap()
+}
+
 /// gamma = 0.3, o = 5, three sensors: g(1) = 5, g(2) = 0.3 (5 + 5) = 3, g(3) = min(0.3 (5 + 3),
 /// 0.3 (5 + 3)) = 2.4, so f = 2.4; with gamma = 0.6 >= 1/2, f = o = 5.
 #[test]
@@ -61,30 +68,30 @@ fn least_stream_by_hand() {
 /// receive, so the chain 3 -> 2 -> 1 -> 0 -> base costs 4 * 1045 + 3 * 135 = 4585 nJ, the
 /// cheapest (3 -> 1 -> base: 4045 + 135 + 4045 = 8225; 3 -> 2 -> 1 -> base: 6405; direct
 /// 16045), plus 50 nJ sensing: 4635 nJ/bit * 1024 bit = 4.74624 mJ. The leaves {0, 1} and
-/// {2, 3} cut the chain at 2 -> 1. The relaxation of {2, 3}: UAV 2's sink is UAV 1 at
-/// 1045 + 135 = 1180 nJ/bit (its base 9045), UAV 3's UAV 1 at 4045 + 135 = 4180 (base
-/// 16045); its optimum 3 -> 2 -> sink costs 1045 + 135 + 1180 = 2360 nJ/bit plus 50 sensing
-/// (against 4180 + 50 straight to the sink): 2410 nJ/bit * 1024 bit = 2.46784 mJ. The part {0, 1}
-/// senses nothing: bound 0.
+/// {2, 3} cut the chain at 2 -> 1. Prices (gamma = 1, non-sensors: receiving plus the cheapest
+/// walk on): UAV 0 pays 135 + 1045 = 1180 nJ/bit, UAV 1 135 + (1045 + 1180) = 2360 (its base
+/// 4045 is dearer). The relaxation of {2, 3}: UAV 2's sink is UAV 1 at 1045 + 2360 = 3405
+/// nJ/bit (its base 9045), UAV 3's UAV 1 at 4045 + 2360 = 6405; its optimum 3 -> 2 -> sink
+/// costs 1045 + 135 + 3405 = 4585 nJ/bit plus 50 sensing: the whole optimum, 4.74624 mJ. The
+/// part {0, 1} senses nothing: bound 0.
 #[test]
 fn cross_part_relay_by_hand() {
     let p = on_a_line(&[100.0, 200.0, 300.0, 400.0], &[3], 1.0);
     let least = relax::least_stream(&p);
-    let r = relax::relaxation(&p, &[2, 3], &least, 32).unwrap();
+    let prices = prices::prices(&p, &[0, 0, 1, 1], &least);
+    let r = relax::relaxation(&p, &[2, 3], &least, &prices, 32).unwrap();
     let s = Dp::default()
         .solve(&r.problem, &SolveOptions::default())
         .unwrap();
     assert_eq!(s.status(), Status::Optimal);
     let far = relax::part_bound(&r, s.bound_j().unwrap());
-    let by_hand = 2410e-9 * 1024.0;
-    // Two slacks of 1e-9 (the encoded sink distance, the bound) lower it by a few 1e-9.
+    let optimum = 4635e-9 * 1024.0;
+    // Slacks of 1e-9 (the prices, the encoded sink distance, the bound) lower it by a few 1e-9.
     assert!(
-        (far - by_hand).abs() <= 1e-8 * by_hand,
-        "{far} against {by_hand}"
+        far <= optimum && far >= optimum * (1.0 - 1e-8),
+        "{far} against {optimum}"
     );
     assert_eq!(relax::weak_bound(&p, &[0, 1], &least), 0.0);
-    let optimum = 4635e-9 * 1024.0;
-    assert!(far < optimum);
 
     let options = SolveOptions::default().with_time_limit_s(5.0).unwrap();
     let solver = Decomp {
@@ -111,7 +118,7 @@ fn cross_part_relay_by_hand() {
 
 /// The same line with only the leaves solved (the merged part is past the work cap): the
 /// answer is the parts' optima, 2 -> base and 3 -> 2 (1045 + 135 + 9045 + 50 = 10275 nJ/bit),
-/// with the leaves' bound 2.46784 mJ, below the optimum 4.74624 mJ.
+/// with the leaves' bound the optimum 4.74624 mJ (the prices carry the whole walk on).
 #[test]
 fn leaves_only_give_the_parts_plans_and_bound() {
     let p = on_a_line(&[100.0, 200.0, 300.0, 400.0], &[3], 1.0);
@@ -125,7 +132,12 @@ fn leaves_only_give_the_parts_plans_and_bound() {
         lower[leaf] = relax::weak_bound(&p, uavs, &least);
         let o = SolveOptions::default().with_time_limit_s(5.0).unwrap();
         for job in [Job::Upper(leaf), Job::Lower(leaf)] {
-            match run_job(&p, &tree, &least, job, Duration::from_secs(5), &o) {
+            let prices = prices::prices(&p, &tree.leaf_of(p.n()), &least);
+            let relax_in = RelaxIn {
+                least: &least,
+                prices: &prices,
+            };
+            match run_job(&p, &tree, &relax_in, job, Duration::from_secs(5), &o) {
                 Found::Upper(q, Some(plan), _, _)
                     if upper[q].as_ref().is_none_or(|u| plan.0 < u.0) =>
                 {
@@ -141,7 +153,51 @@ fn leaves_only_give_the_parts_plans_and_bound() {
     assert!((e - 10275e-9 * 1024.0).abs() <= 1e-12, "{e}");
     assert!(links.contains(&(3, 0, Node::Uav(2))) && links.contains(&(2, 0, Node::Base(0))));
     let b = bound.unwrap();
-    assert!((b - 2410e-9 * 1024.0).abs() <= 1e-8 * b, "{b}");
+    let optimum = 4635e-9 * 1024.0;
+    assert!(b <= optimum && b >= optimum * (1.0 - 1e-8), "{b}");
+}
+
+/// The line with sensors 1 and 3 and gamma = 0.75 (f = o = 1 packet), nJ/bit. Optimum:
+/// 3 -> 2 -> 1 -> 0 -> base, UAV 1 aggregating two packets into 1.5: 1045 + (135 + 1045) +
+/// (2 * 135 + 2 * 10 + 1.5 * 1045) + 1.5 (135 + 1045) + 2 * 50 sensing = 5817.5. Walks and
+/// prices, leaves {0, 1} and {2, 3}: UAV 0 (non-sensor) sends on at 1045 (its base) and is
+/// paid min(135 + 1045, 145 + 0.75 * 1045, 155 + 0.5 * 1045) = 677.5; UAV 1 (sensor) sends on
+/// at 1045 + (145 + 0.75 * 1045) = 1973.75 and is paid 145 + min(0.75 * 1973.75, 10 + 0.5 *
+/// 1973.75) = 1141.875; UAV 2 sends on at 1045 + 1141.875 = 2186.875 and is paid 155 + 0.5 *
+/// 2186.875 = 1248.4375. Relaxation of {2, 3}: sinks 2186.875 (UAV 2, via UAV 1) and 5186.875
+/// (UAV 3, 4045 + 1141.875); a virtual sensor at UAV 2 earns 1248.4375 by attaching, exactly
+/// what the aggregation costs there, so 3 -> 2 -> sink with the virtual sensor at its sink is
+/// optimal: 1045 + 135 + 2186.875 + 50 = 3416.875. Relaxation of {0, 1}: 1 -> 0 -> base, the
+/// virtual sensor at 0 likewise: 1045 + 135 + 1045 + 50 = 2275. The bound: 5691.875.
+#[test]
+fn priced_hand_over_by_hand() {
+    let p = on_a_line(&[100.0, 200.0, 300.0, 400.0], &[1, 3], 0.75);
+    let whole = Dp::default().solve(&p, &SolveOptions::default()).unwrap();
+    assert_eq!(whole.status(), Status::Optimal);
+    let optimum = 5817.5e-9 * 1024.0;
+    let e = whole.objective_j().unwrap();
+    assert!((e - optimum).abs() <= 1e-12, "{e} against {optimum}");
+    let least = relax::least_stream(&p);
+    let prices = prices::prices(&p, &[0, 0, 1, 1], &least);
+    let by_hand = [
+        (&[0usize, 1][..], 2275e-9 * 1024.0),
+        (&[2, 3][..], 3416.875e-9 * 1024.0),
+    ];
+    let mut total = 0.0;
+    for (part, hand) in by_hand {
+        let r = relax::relaxation(&p, part, &least, &prices, 32).unwrap();
+        let s = Dp::default()
+            .solve(&r.problem, &SolveOptions::default())
+            .unwrap();
+        assert_eq!(s.status(), Status::Optimal);
+        let b = relax::part_bound(&r, s.bound_j().unwrap());
+        assert!(
+            b <= hand && b >= hand * (1.0 - 1e-8),
+            "part {part:?}: {b} against {hand}"
+        );
+        total += b;
+    }
+    assert!(total < optimum);
 }
 
 /// Sensor choice and the shared channel are refused with the reason.
@@ -204,12 +260,7 @@ fn seeded_fleets_against_the_dp_optimum() {
             let w: Vec<f64> = (0..n).map(|i| 1.0 + (i % 3) as f64 * 0.75).collect();
             p = with_weights(&p, &w);
         }
-        let exact = Dp::default()
-            .solve(
-                &p,
-                &SolveOptions::default().with_time_limit_s(60.0).unwrap(),
-            )
-            .unwrap();
+        let exact = proven(&p);
         let options = SolveOptions::default().with_time_limit_s(3.0).unwrap();
         let (s, _) = Decomp::default().solve_with_stats(&p, &options).unwrap();
         let name = format!("n{n} t{types} {bandwidth:?} bat={bat} w={weighted} s{seed}");
@@ -262,12 +313,7 @@ fn clustered_several_bases_against_the_dp_optimum() {
         };
         let p = uavflow_testkit::clustered_problem(f, seed);
         let name = format!("{f:?} s{seed}");
-        let exact = Dp::default()
-            .solve(
-                &p,
-                &SolveOptions::default().with_time_limit_s(60.0).unwrap(),
-            )
-            .unwrap();
+        let exact = proven(&p);
         let options = SolveOptions::default().with_time_limit_s(3.0).unwrap();
         let (s, stats) = Decomp::default().solve_with_stats(&p, &options).unwrap();
         assert!(
@@ -299,4 +345,147 @@ fn clustered_several_bases_against_the_dp_optimum() {
         compared += 1;
     }
     assert!(compared >= 3, "only {compared} instances compared");
+}
+
+/// The sum of the leaves' bounds, the prices included, never above `dp`'s proven optimum, on
+/// 240 seeded fleets of 6-10 UAVs cut into leaves of 2 and 3 (many hand-overs), with gamma from
+/// 0.25 to 1, 1-3 types, unequal weights, binding batteries, tight bandwidth and 1-3 bases.
+#[test]
+fn priced_leaf_bounds_never_exceed_the_optimum() {
+    use uavflow_testkit::{clustered_problem, ClusterFamily};
+    let gammas = [0.25, 0.4, 0.5, 0.6, 0.75, 0.9, 1.0];
+    let mut compared = 0;
+    for seed in 0..240u64 {
+        let n = 6 + (seed % 5) as usize;
+        let types = 1 + (seed % 3) as usize;
+        let bat = seed % 4 == 1;
+        let mut p = if seed % 2 == 0 {
+            seeded_problem(
+                Family {
+                    uavs: n,
+                    types,
+                    sensor_choice: false,
+                    bandwidth: if seed % 3 == 0 {
+                        BandwidthRegime::Tight
+                    } else {
+                        BandwidthRegime::Loose
+                    },
+                    binding_batteries: bat,
+                },
+                seed,
+            )
+        } else {
+            clustered_problem(
+                ClusterFamily {
+                    uavs: n,
+                    bases: 1 + (seed % 3) as usize,
+                    types,
+                    tight_bandwidth: seed % 3 == 0,
+                    binding_batteries: bat,
+                },
+                seed,
+            )
+        };
+        let mut snap = uavflow_model::Snapshot::from_problem(&p);
+        for (z, t) in snap.data_types.iter_mut().enumerate() {
+            t.gamma = gammas[(seed as usize + 3 * z) % gammas.len()];
+        }
+        p = snap.into_problem().unwrap();
+        if seed % 5 == 2 {
+            let w: Vec<f64> = (0..n).map(|i| 0.5 + (i % 4) as f64 * 0.5).collect();
+            p = with_weights(&p, &w);
+        }
+        let exact = proven(&p);
+        if exact.status() != Status::Optimal {
+            continue;
+        }
+        let opt = exact.objective_j().unwrap();
+        let least = relax::least_stream(&p);
+        for leaf in [2, 3] {
+            let tree = Tree::build(&p, |i| relax::group_of(&p, i), leaf);
+            let prices = prices::prices(&p, &tree.leaf_of(p.n()), &least);
+            let mut sum = 0.0;
+            for l in tree.leaves() {
+                let part = &tree.parts[l].uavs;
+                let weak = relax::weak_bound(&p, part, &least);
+                let b = relax::relaxation(&p, part, &least, &prices, 32)
+                    .and_then(|r| {
+                        let s = Dp::default().solve(&r.problem, &SolveOptions::default());
+                        s.ok()?.bound_j().map(|b| relax::part_bound(&r, b))
+                    })
+                    .unwrap_or(weak);
+                sum += b.max(weak);
+            }
+            assert!(
+                sum <= opt * (1.0 + 1e-9),
+                "seed {seed}, leaves of {leaf}: bound {sum} above the optimum {opt}"
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared >= 300, "only {compared} comparisons");
+}
+
+/// The local search from the leaves' plan of the four-UAV line (3 -> 2 -> base, 10275
+/// nJ/bit): 2 -> 1 -> base costs 1045 + 135 + 4045 = 5225 against 9045 for 2 -> base, then
+/// 1 -> 0 -> base 1045 + 135 + 1045 = 2225 against 4045, which is the optimum
+/// 3 -> 2 -> 1 -> 0 -> base, 4635 nJ/bit.
+#[test]
+fn local_search_crosses_the_parts_by_hand() {
+    let p = on_a_line(&[100.0, 200.0, 300.0, 400.0], &[3], 1.0);
+    let mut routing = Routing::new(4, 1);
+    routing.set(3, 0, Some(Node::Uav(2)));
+    routing.set(2, 0, Some(Node::Base(0)));
+    let before = evaluate(&p, &plan_of(&p, &routing));
+    assert!((before.objective_j - 10275e-9 * 1024.0).abs() <= 1e-12);
+    let far = Instant::now() + Duration::from_secs(60);
+    let polished = polish::polish(&p, &routing, far).unwrap();
+    let after = evaluate(&p, &plan_of(&p, &polished));
+    assert!(after.is_feasible());
+    assert!(
+        (after.objective_j - 4635e-9 * 1024.0).abs() <= 1e-12,
+        "{}",
+        after.objective_j
+    );
+    assert_eq!(polished.get(1, 0), Some(Node::Uav(0)));
+    assert_eq!(polished.get(0, 0), Some(Node::Base(0)));
+    // A plan no single move improves is left alone.
+    assert!(polish::polish(&p, &polished, far).is_none());
+}
+
+/// From the direct plan of clustered fleets of 30-60 UAVs (tight bandwidth and binding
+/// batteries on half of them, 1-3 types, 1-3 bases), the local search's plan passes the
+/// model's checker and is cheaper: its own account of (bw), batteries and flows is the
+/// checker's.
+#[test]
+fn local_search_plans_pass_the_checker() {
+    use uavflow_testkit::{clustered_problem, ClusterFamily};
+    let mut improved = 0;
+    for seed in 0..16u64 {
+        let p = clustered_problem(
+            ClusterFamily {
+                uavs: 30 + 2 * seed as usize,
+                bases: 1 + (seed % 3) as usize,
+                types: 1 + (seed % 3) as usize,
+                tight_bandwidth: seed % 2 == 1,
+                binding_batteries: seed % 2 == 1,
+            },
+            seed,
+        );
+        let direct = baseline_plan(&p);
+        let before = evaluate(&p, &direct);
+        if !before.is_feasible() {
+            continue;
+        }
+        let routing = direct.routing(p.n(), p.m());
+        let far = Instant::now() + Duration::from_secs(60);
+        let Some(polished) = polish::polish(&p, &routing, far) else {
+            continue;
+        };
+        let after = evaluate(&p, &plan_of(&p, &polished));
+        assert!(after.is_feasible(), "seed {seed}: {:?}", after.violations);
+        assert!(after.objective_j < before.objective_j, "seed {seed}");
+        improved += 1;
+    }
+    assert!(improved >= 8, "only {improved} fleets improved");
 }
