@@ -24,8 +24,8 @@
 //!    (a) the sink column of UAV i the cheapest of its base and c(i->j) + pi_j / w_i over the
 //!    UAVs j outside P, pi_j the price of the hand-over to j (`prices.rs`: a Lagrangian
 //!    multiplier no larger than what the stream costs j's part, so the charges to senders
-//!    are at most the credits to receivers; no price for a UAV with a battery, whose check in
-//!    R_P would count it);
+//!    are at most the credits to receivers; a UAV with a battery has it raised in R_P by the
+//!    most it can be charged);
 //!    (b) the sensing rate of type z lowered to r_z = o'_z = min(o_z, gamma_z (o_z + f_z)) (what
 //!    a sensor that aggregates an outside stream still sends), the sensing energy
 //!    sum w_i eps_s L (o_z - r_z) added back as a constant;
@@ -36,7 +36,7 @@
 //!    stream, so with a virtual sensor of z in P (which needs gamma_z < 1) r_z is lowered
 //!    further to f_z (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with
 //!    gamma_z < 1/2);
-//!    (d) (bw) per UAV and batteries as in the problem.
+//!    (d) (bw) per UAV as in the problem, the batteries raised as in (a).
 //!    LB_P is `dp`'s proven bound on R_P plus (b) minus (c), 1e-9 relative off; a part whose
 //!    relaxation does not fit `dp` gets `relax::weak_bound`. A node keeps the larger of its
 //!    own bound and its children's sum, so the bound is the best over the partitions tried.

@@ -103,11 +103,6 @@ pub(crate) fn prices(problem: &Problem, leaf_of: &[usize], least: &[f64]) -> Pri
     let rx: Vec<f64> = w.iter().map(|w| w * radio.receive_j_per_bit).collect();
     let pr: Vec<f64> = w.iter().map(|w| w * radio.process_j_per_bit).collect();
     let senses = |j: usize, z: usize| types[j].contains(&z);
-    let charged: Vec<bool> = problem
-        .uavs()
-        .iter()
-        .map(|u| u.battery_j.is_none())
-        .collect();
     // Weighted transmit cost per bit, and to the nearest base.
     let tx = |i: usize, k: usize| w[i] * problem.tx_j_per_bit(i, Node::Uav(k));
     let to_base: Vec<f64> = (0..n)
@@ -118,17 +113,15 @@ pub(crate) fn prices(problem: &Problem, leaf_of: &[usize], least: &[f64]) -> Pri
     let mut out = vec![0.0; n * m];
     for _ in 0..MAX_SWEEPS {
         // Sending from i: to its base, to a UAV of its leaf, or to another leaf's UAV at
-        // that UAV's price (nothing for a sender with a battery, which pays none).
+        // that UAV's price.
         for i in 0..n {
             for z in 0..m {
                 let mut best = to_base[i];
                 for k in (0..n).filter(|&k| k != i) {
                     let next = if leaf_of[k] == leaf_of[i] {
                         inner[k * m + z]
-                    } else if charged[i] {
-                        pay[k]
                     } else {
-                        0.0
+                        pay[k]
                     };
                     best = best.min(tx(i, k) + next);
                 }

@@ -137,9 +137,10 @@ pub(crate) fn part_bound(relax: &Relaxation, r_bound_j: f64) -> f64 {
 /// The relaxation R_P of the UAVs `part`, or `None` when it would not fit `max_uavs` UAVs.
 ///
 /// - Sink column of UAV i: the cheapest of its nearest base and, for every UAV j outside the
-///   part, c(i->j) + pi_j / w_i J/bit (`prices`; no price for a UAV with a battery, whose
-///   check would count it), encoded as the distance ((c - eps_t) / eps_rf)^(1/beta) less 1e-9
-///   relative.
+///   part, c(i->j) + pi_j / w_i J/bit (`prices`), encoded as the distance
+///   ((c - eps_t) / eps_rf)^(1/beta) less 1e-9 relative.
+/// - A UAV's battery raised by the most it can be charged: the dearest pi_j / w_i outside the
+///   part times B h (what it may send at most), so a battery that holds in the whole holds here.
 /// - Sensing rate r_z of every type: o'_z = min(o_z, gamma_z (o_z + f_z)), lowered to f_z when
 ///   the part has a virtual sensor of z (its rate must not exceed any stream's size).
 /// - A virtual sensor of z (weight 1, 0 m from its host, 1e9 m from every other UAV, from the
@@ -233,7 +234,22 @@ pub(crate) fn relaxation(
     if kept.is_empty() {
         return None;
     }
-    let mut uavs: Vec<Uav> = part.iter().map(|&i| problem.uavs()[i]).collect();
+    // A battery is raised by the most its UAV can be charged: the dearest price it may pay
+    // per bit (over the UAVs outside the part) on everything it may send, B h.
+    let dearest = (0..problem.n())
+        .filter(|&j| !inside(j))
+        .map(|j| prices.pay(j))
+        .fold(0.0, f64::max);
+    let mut uavs: Vec<Uav> = part
+        .iter()
+        .map(|&i| {
+            let mut u = problem.uavs()[i];
+            if let Some(b) = u.battery_j.as_mut() {
+                *b += dearest / problem.energy_weight(i) * radio.capacity_bits();
+            }
+            u
+        })
+        .collect();
     let mut sensors: Vec<Vec<usize>> = part
         .iter()
         .map(|&i| local_types(&types[i], &kept))
@@ -281,7 +297,7 @@ pub(crate) fn relaxation(
 
 /// The relaxation's sink distance of UAV `i`: its nearest base, or the distance whose transmit
 /// cost is at most c(i->j) + pi_j / w_i J/bit for the cheapest UAV j outside the part, pi_j
-/// the price a sender pays to j (none for a UAV with a battery, whose check would count it).
+/// the price a sender pays to j.
 fn sink_distance(
     problem: &Problem,
     i: usize,
@@ -291,12 +307,10 @@ fn sink_distance(
     let radio = problem.radio();
     let base_d = problem.distance_m(i, sink_of(problem, i));
     let base_c = problem.tx_j_per_bit(i, sink_of(problem, i));
-    let charged = problem.uavs()[i].battery_j.is_none() && radio.amplifier_j_per_bit_m_beta > 0.0;
     let wi = problem.energy_weight(i);
     let mut best = base_c;
     for j in (0..problem.n()).filter(|&j| !inside(j)) {
-        let extra = if charged { prices.pay(j) / wi } else { 0.0 };
-        best = best.min(problem.tx_j_per_bit(i, Node::Uav(j)) + extra);
+        best = best.min(problem.tx_j_per_bit(i, Node::Uav(j)) + prices.pay(j) / wi);
     }
     if best >= base_c {
         return base_d;

@@ -489,3 +489,42 @@ fn local_search_plans_pass_the_checker() {
     }
     assert!(improved >= 8, "only {improved} fleets improved");
 }
+
+/// A sender with a battery pays the price too, its battery raised by the most it can be
+/// charged. The four-UAV line (gamma = 1, UAV 3 senses) with UAV 3 alone in its leaf and a
+/// 1.2 mJ battery on it, which the optimum 3 -> 2 -> 1 -> 0 -> base keeps (UAV 3 spends
+/// (50 + 1045) nJ/bit * 1024 bit = 1.12128 mJ). Prices over the leaf {0, 1, 2}: UAV 2 pays
+/// 135 + (1045 + 135 + 1045 + 135 + 1045) = 3540 nJ/bit, so UAV 3's sink costs 1045 + 3540 =
+/// 4585 and its relaxation is the optimum, 4635 nJ/bit. Charged without the raise, UAV 3 would
+/// spend 4.74624 mJ against its 1.2 mJ: no plan.
+#[test]
+fn a_battery_sender_pays_the_price_by_hand() {
+    let line = on_a_line(&[100.0, 200.0, 300.0, 400.0], &[3], 1.0);
+    let mut uavs = line.uavs().to_vec();
+    uavs[3].battery_j = Some(1.2e-3);
+    let p = Problem::new(
+        uavs,
+        [0.0, 0.0],
+        line.data_types().to_vec(),
+        line.sensing().clone(),
+        *line.radio(),
+    )
+    .unwrap();
+    let optimum = 4635e-9 * 1024.0;
+    let e = proven(&p).objective_j().unwrap();
+    assert!((e - optimum).abs() <= 1e-12, "{e}");
+    let least = relax::least_stream(&p);
+    let prices = prices::prices(&p, &[0, 0, 0, 1], &least);
+    assert!(
+        (prices.pay(2) - 3540e-9).abs() <= 1e-8 * 3540e-9,
+        "{}",
+        prices.pay(2)
+    );
+    let r = relax::relaxation(&p, &[3], &least, &prices, 32).unwrap();
+    let s = Dp::default()
+        .solve(&r.problem, &SolveOptions::default())
+        .unwrap();
+    assert_eq!(s.status(), Status::Optimal);
+    let b = relax::part_bound(&r, s.bound_j().unwrap());
+    assert!(b <= optimum && b >= optimum * (1.0 - 1e-8), "{b}");
+}
