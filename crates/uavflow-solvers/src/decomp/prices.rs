@@ -2,19 +2,21 @@
 //! that enters j from another part earns j's part per bit, and what its sender pays.
 //!
 //! Lagrangian relaxation of the hand-over: in a plan of the whole, a sender outside j's part
-//! pays pi per bit it sends to j and j's part earns pi per bit it receives, which sums to zero,
-//! so any prices keep the sum of the parts' optima below the whole's optimum, provided every
-//! part's relaxation can still express what its UAVs do in that plan. A part expresses an
-//! inflow X >= f_z into j by a virtual sensor of rate f_z at j that earns pi_jz f_z when it
-//! sends to j (`relax.rs`). With the plan's roles fixed, every energy is affine in X, with slope
-//! the weighted cost of one more bit from j on to a base; so when pi_jz is at most that slope
-//! for every plan the part could make, the part's energy less its revenue only falls from X to
-//! f_z, and the virtual sensor's plan is no worse than the real one. `prices` computes such
-//! prices: the least cost of a bit from j to a base over every walk, by value iteration from 0
-//! (each iterate is below the least fixed point), where a walk inside j's leaf pays each hop's
-//! transmit, receive and processing energy at the size the stream has after the aggregations
-//! passed, and a walk that leaves the leaf pays the price of the UAV it enters. Merged parts
+//! pays min_z pi_jz per bit it sends to j and j's part earns pi_jz per bit of z it receives, so
+//! the charges are at most the credits and any prices keep the sum of the parts' optima below
+//! the whole's optimum, provided every part's relaxation has a plan no dearer than its share.
+//! A sensor j (or a non-sensor of a type with gamma_z = 1) needs nothing more: pi_jz is at
+//! most what dropping an inflow X >= f_z saves the part per bit. A non-sensor of a type with
+//! gamma_z < 1 expresses the inflow by a virtual sensor of rate f_z that earns pi_jz f_z by
+//! attaching to j (`relax.rs`); with the plan's roles fixed every energy is affine in X, so a
+//! price at most the slope (capped where several outside streams make j an aggregator) keeps
+//! that plan no dearer. Both bounds are in terms of sigma, the cost per bit of j's outflow on
+//! to a base, which is at least V_out(j): the least cost over every walk, by value iteration
+//! from 0 (the iteration is monotone, so each iterate is at most its image), where a hop
+//! inside j's leaf pays transmit, receive and processing at the size left after the
+//! aggregations passed and a hop to another leaf's UAV pays that UAV's price. Merged parts
 //! only lengthen the walks that stay inside, so the leaves' prices hold for every part.
+//! `docs/decomp.md` ("Prices") has the derivation.
 
 use uavflow_model::{Node, Problem, Sensing};
 
@@ -79,9 +81,9 @@ fn virtual_sensors(problem: &Problem) -> Vec<bool> {
     out
 }
 
-/// The prices of `problem` for the leaves `leaf_of` (leaf index of every UAV): with
-/// `every_uav` every UAV carries a virtual sensor of every type, else only the non-sensors of
-/// types with gamma < 1. All zero when eps_rf = 0 (a price cannot be encoded as a distance).
+/// The prices of `problem` for the leaves `leaf_of` (leaf index of every UAV) and the least
+/// stream sizes `least` (f_z, packets per interval). All zero when eps_rf = 0 (a price cannot
+/// be encoded as a distance).
 pub(crate) fn prices(problem: &Problem, leaf_of: &[usize], least: &[f64]) -> Prices {
     let Sensing::Fixed(types) = problem.sensing() else {
         unreachable!("the decomposition takes fixed sensing only")
