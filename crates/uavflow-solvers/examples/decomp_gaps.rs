@@ -36,7 +36,7 @@ fn main() {
     let leaf: usize = std::env::var("LEAF")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(6);
+        .unwrap_or(4);
     let solver = Decomp {
         leaf_size: leaf,
         ..Decomp::default()

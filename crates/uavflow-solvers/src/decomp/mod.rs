@@ -11,8 +11,9 @@
 //!    per UAV, so the union of the part plans is a plan of the whole; it is checked by the
 //!    model's evaluator on the full problem. While time remains, sibling parts are merged (up
 //!    one level of the tree) and solved again; a node keeps the cheaper of its own plan and its
-//!    children's. The whole fleet, when `dp` takes it, is solved too (first, with half the
-//!    time, and again at its level), and `dp`'s bound on it bounds the whole. In the last
+//!    children's. The whole fleet, when `dp` takes it, is solved too (on a thread of its own
+//!    until the deadline; with one thread, first, with half the time), and `dp`'s bound on it
+//!    bounds the whole. In the last
 //!    eighth of the time a local search across parts (`polish.rs`) re-points single streams,
 //!    so they may cross parts; its plan is checked again.
 //! 3. Lower bound: the sum over a partition of LB_P, LB_P a lower bound of the relaxation R_P
@@ -52,7 +53,8 @@ mod relax;
 #[cfg(test)]
 mod tests;
 
-use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use uavflow_model::{direct_plan, Node, Plan, Problem, Routing, Sensing};
@@ -102,10 +104,10 @@ pub struct Decomp {
 }
 
 impl Default for Decomp {
-    /// Leaves of at most 6 UAVs, two threads.
+    /// Leaves of at most 4 UAVs, two threads.
     fn default() -> Self {
         Decomp {
-            leaf_size: 6,
+            leaf_size: 4,
             threads: 2,
         }
     }
@@ -209,97 +211,70 @@ impl Decomp {
             least: &least,
             prices: &prices,
         };
-        let count = tree.parts.len();
-        let mut upper: Vec<Option<PartPlan>> = vec![None; count];
-        let mut lower: Vec<f64> = vec![0.0; count];
-        let mut stats = DecompStats {
-            parts: tree.leaves().count(),
-            ..DecompStats::default()
-        };
-        let mut nodes = 0u64;
-        // Leaves: the direct plan and the weak bound first, so every leaf has both.
-        for p in tree.leaves() {
-            let part = &tree.parts[p].uavs;
-            lower[p] = relax::weak_bound(problem, part, &least);
-            upper[p] = direct_part_plan(problem, part);
-        }
-        let top = tree.parts.iter().map(|p| p.height).max().unwrap_or(0);
-        for height in 0..=top {
-            if Instant::now() >= deadline || options.stop_requested() {
-                break;
+        let mut search = Search::new(problem, &tree, &least);
+        // The whole fleet, when `dp` takes it and there is a second thread, is solved on a
+        // thread of its own until the deadline: its plan and bound are the answer itself, and
+        // the parts' jobs (on the other threads) only stand in for it until it proves.
+        let whole_alone = self.threads >= 2
+            && tree.root_height() > 0
+            && fits_dp(problem, &tree.parts[tree.root].uavs);
+        // Raised when the whole fleet is proved, the parts close the gap, or the caller stops:
+        // every `dp` solve inside polls it.
+        let halt = Arc::new(AtomicBool::new(options.stop_requested()));
+        let inner = options.clone().with_stop_flag(Arc::clone(&halt));
+        let finished = AtomicBool::new(false);
+        std::thread::scope(|scope| {
+            if let Some(stop) = options.stop_flag() {
+                scope.spawn(|| relay_stop(stop, &halt, &finished));
             }
-            let mut jobs = Vec::new();
-            for (p, part) in tree.parts.iter().enumerate() {
-                if part.height != height {
-                    continue;
-                }
-                let sub = relax::sub_problem(problem, &part.uavs);
-                let sub_work = sub.problem.as_ref().map_or(Some(0.0), dp_work);
-                // A part some child of which has no plan is tried at any size dp takes.
-                let needed = part
-                    .children
-                    .iter()
-                    .any(|&c| combine(&tree, c, &upper, &lower).0.is_none());
-                // The whole fleet, when dp takes it, is solved for a plan and a bound.
-                let whole = p == tree.root;
-                if sub_work.is_some_and(|w| w <= MAX_PART_WORK || needed || whole) {
-                    jobs.push(Job::Upper(p));
-                }
-                if part.uavs.len() <= DP_MAX_SENSORS {
-                    jobs.push(Job::Lower(p));
-                }
-            }
-            // The whole fleet, when dp takes it, is tried first as well, with half the time:
-            // it is the answer itself, and the parts' relaxations may take long.
-            if height == 0 && tree.root_height() > 0 {
-                let sub = relax::sub_problem(problem, &tree.parts[tree.root].uavs);
-                if sub.problem.as_ref().is_some_and(|p| dp_work(p).is_some()) {
-                    jobs.push(Job::Upper(tree.root));
-                }
-            }
-            if jobs.is_empty() {
-                break;
-            }
-            stats.levels = height + 1;
-            let found = self.run_jobs(problem, &tree, &relax_in, jobs, deadline, options);
-            for f in found {
-                match f {
-                    Found::Upper(p, plan, bound, stopped) => {
-                        stats.stopped += usize::from(stopped);
-                        // The root's sub-problem is the whole interval (links into the
-                        // nearest base: an exact reduction), so dp's bound on it bounds the
-                        // whole.
-                        if let Some(b) = bound.filter(|_| p == tree.root) {
-                            lower[p] = lower[p].max(b);
-                        }
-                        stats.merges += usize::from(height > 0 && plan.is_some());
-                        if let Some(plan) = plan {
-                            if upper[p].as_ref().is_none_or(|u| plan.0 < u.0) {
-                                upper[p] = Some(plan);
-                            }
-                        }
+            let whole = (whole_alone && !halt.load(Ordering::Relaxed)).then(|| {
+                scope.spawn(|| {
+                    let left = deadline.saturating_duration_since(Instant::now());
+                    let f = run_job(
+                        problem,
+                        &tree,
+                        &relax_in,
+                        Job::Upper(tree.root),
+                        left,
+                        &inner,
+                    );
+                    if matches!(f, Found::Upper(_, Some(_), _, false)) {
+                        halt.store(true, Ordering::Relaxed);
                     }
-                    Found::Lower(p, bound, stopped) => {
-                        stats.stopped += usize::from(stopped);
-                        nodes += 1;
-                        match bound {
-                            Some(b) => {
-                                stats.merges += usize::from(height > 0);
-                                lower[p] = lower[p].max(b);
-                            }
-                            None if height == 0 => stats.weak_parts += 1,
-                            None => {}
-                        }
-                    }
-                }
+                    f
+                })
+            });
+            let threads = if whole_alone {
+                self.threads - 1
+            } else {
+                self.threads
+            };
+            let closed = climb(
+                problem,
+                &tree,
+                &relax_in,
+                &mut search,
+                (threads, whole_alone),
+                deadline,
+                &inner,
+            );
+            if closed {
+                // The parts proved the answer: the whole fleet's solve ends.
+                halt.store(true, Ordering::Relaxed);
             }
-            let (ub, lb) = combine(&tree, tree.root, &upper, &lower);
-            if let (Some(ub), Some(lb)) = (ub.as_ref().map(|u| u.0), lb) {
-                if options.gap_closed(ub, lb) {
-                    break;
-                }
+            if let Some(h) = whole {
+                let f = h.join().expect("the whole fleet's solve does not panic");
+                search.record(f, tree.root_height());
             }
-        }
+            finished.store(true, Ordering::Relaxed);
+        });
+        let Search {
+            upper,
+            lower,
+            mut stats,
+            nodes,
+            ..
+        } = search;
         let (best, bound) = combine(&tree, tree.root, &upper, &lower);
         let bound = bound.unwrap_or(0.0);
         let Some((_, links)) = best else {
@@ -337,52 +312,206 @@ impl Decomp {
         };
         Ok((solution, stats))
     }
+}
 
-    /// Runs `jobs` on the backend's threads, each `dp` solve given its share of the time left
-    /// before `deadline`.
-    fn run_jobs(
-        &self,
-        problem: &Problem,
-        tree: &Tree,
-        relax_in: &RelaxIn,
-        jobs: Vec<Job>,
-        deadline: Instant,
-        options: &SolveOptions,
-    ) -> Vec<Found> {
-        let threads = self.threads.max(1).min(jobs.len());
-        let queue = Mutex::new(jobs);
-        let found = Mutex::new(Vec::new());
-        std::thread::scope(|scope| {
-            for _ in 0..threads {
-                scope.spawn(|| loop {
-                    let (job, left) = {
-                        let mut q = queue.lock().expect("no thread panics holding the queue");
-                        let left = q.len();
-                        match q.pop() {
-                            Some(j) => (j, left),
-                            None => break,
-                        }
-                    };
-                    let now = Instant::now();
-                    if now >= deadline || options.stop_requested() {
-                        continue;
-                    }
-                    let left_s = deadline - now;
-                    let share = if matches!(job, Job::Upper(p) if p == tree.root) {
-                        left_s / 2
-                    } else {
-                        left_s.mul_f64(threads as f64 / left as f64).min(left_s)
-                    };
-                    let f = run_job(problem, tree, relax_in, job, share, options);
-                    found
-                        .lock()
-                        .expect("no thread panics holding the results")
-                        .push(f);
-                });
+/// Solves the tree's levels bottom up on `threads.0` threads until `deadline`, the stop
+/// flag, or a closed gap (then it returns true); `threads.1`: the whole fleet is solved
+/// elsewhere, so it is not a job here.
+fn climb(
+    problem: &Problem,
+    tree: &Tree,
+    relax_in: &RelaxIn,
+    search: &mut Search,
+    (threads, whole_alone): (usize, bool),
+    deadline: Instant,
+    options: &SolveOptions,
+) -> bool {
+    let top = tree.parts.iter().map(|p| p.height).max().unwrap_or(0);
+    for height in 0..=top {
+        if Instant::now() >= deadline || options.stop_requested() {
+            return false;
+        }
+        let mut jobs = Vec::new();
+        for (p, part) in tree.parts.iter().enumerate() {
+            if part.height != height {
+                continue;
             }
-        });
-        found.into_inner().expect("threads joined")
+            let whole = p == tree.root;
+            let sub = relax::sub_problem(problem, &part.uavs);
+            let sub_work = sub.problem.as_ref().map_or(Some(0.0), dp_work);
+            // A part some child of which has no plan is tried at any size dp takes.
+            let needed = part
+                .children
+                .iter()
+                .any(|&c| combine(tree, c, &search.upper, &search.lower).0.is_none());
+            // The whole fleet, when dp takes it, is solved for a plan and a bound.
+            if !(whole && whole_alone)
+                && sub_work.is_some_and(|w| w <= MAX_PART_WORK || needed || whole)
+            {
+                jobs.push(Job::Upper(p));
+            }
+            if part.uavs.len() <= DP_MAX_SENSORS {
+                jobs.push(Job::Lower(p));
+            }
+        }
+        // With one thread, the whole fleet (when dp takes it) is tried first as well, with
+        // half the time: it is the answer itself, and the parts' relaxations may take long.
+        if height == 0
+            && !whole_alone
+            && tree.root_height() > 0
+            && fits_dp(problem, &tree.parts[tree.root].uavs)
+        {
+            jobs.push(Job::Upper(tree.root));
+        }
+        if jobs.is_empty() {
+            return false;
+        }
+        search.stats.levels = height + 1;
+        let found = run_jobs(problem, tree, relax_in, jobs, threads, deadline, options);
+        for f in found {
+            search.record(f, height);
+        }
+        let (ub, lb) = combine(tree, tree.root, &search.upper, &search.lower);
+        if let (Some(ub), Some(lb)) = (ub.as_ref().map(|u| u.0), lb) {
+            if options.gap_closed(ub, lb) {
+                return true;
+            }
+        }
     }
+    false
+}
+
+/// What the search holds: every node's plan and bound, and its counts.
+struct Search {
+    /// The cheapest plan found per node of the tree.
+    upper: Vec<Option<PartPlan>>,
+    /// The best bound per node of the tree, J.
+    lower: Vec<f64>,
+    /// The counts reported in [`DecompStats`].
+    stats: DecompStats,
+    /// `dp` relaxation solves run.
+    nodes: u64,
+    /// The root of the tree (the whole fleet).
+    root: usize,
+}
+
+impl Search {
+    /// Every leaf with its direct plan and its weak bound, so every leaf has both.
+    fn new(problem: &Problem, tree: &Tree, least: &[f64]) -> Search {
+        let count = tree.parts.len();
+        let mut search = Search {
+            upper: vec![None; count],
+            lower: vec![0.0; count],
+            stats: DecompStats {
+                parts: tree.leaves().count(),
+                ..DecompStats::default()
+            },
+            nodes: 0,
+            root: tree.root,
+        };
+        for p in tree.leaves() {
+            let part = &tree.parts[p].uavs;
+            search.lower[p] = relax::weak_bound(problem, part, least);
+            search.upper[p] = direct_part_plan(problem, part);
+        }
+        search
+    }
+
+    /// Takes what a job at tree level `height` found.
+    fn record(&mut self, found: Found, height: usize) {
+        match found {
+            Found::Upper(p, plan, bound, stopped) => {
+                self.stats.stopped += usize::from(stopped);
+                // The root's sub-problem is the whole interval (links into the nearest base:
+                // an exact reduction), so dp's bound on it bounds the whole.
+                if let Some(b) = bound.filter(|_| p == self.root) {
+                    self.lower[p] = self.lower[p].max(b);
+                }
+                self.stats.merges += usize::from(height > 0 && plan.is_some());
+                if let Some(plan) = plan {
+                    if self.upper[p].as_ref().is_none_or(|u| plan.0 < u.0) {
+                        self.upper[p] = Some(plan);
+                    }
+                }
+            }
+            Found::Lower(p, bound, stopped) => {
+                self.stats.stopped += usize::from(stopped);
+                self.nodes += 1;
+                match bound {
+                    Some(b) => {
+                        self.stats.merges += usize::from(height > 0);
+                        self.lower[p] = self.lower[p].max(b);
+                    }
+                    None if height == 0 => self.stats.weak_parts += 1,
+                    None => {}
+                }
+            }
+        }
+    }
+}
+
+/// Whether `dp` takes the sub-problem of `part` (its sizes within dp's limits).
+fn fits_dp(problem: &Problem, part: &[usize]) -> bool {
+    let sub = relax::sub_problem(problem, part);
+    sub.problem.as_ref().is_some_and(|p| dp_work(p).is_some())
+}
+
+/// Raises `halt` when the caller's `stop` is raised, polling every millisecond until
+/// `finished`.
+fn relay_stop(stop: &AtomicBool, halt: &AtomicBool, finished: &AtomicBool) {
+    while !finished.load(Ordering::Relaxed) {
+        if stop.load(Ordering::Relaxed) {
+            halt.store(true, Ordering::Relaxed);
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(1));
+    }
+}
+
+/// Runs `jobs` on `threads` threads, each `dp` solve given its share of the time left before
+/// `deadline`.
+fn run_jobs(
+    problem: &Problem,
+    tree: &Tree,
+    relax_in: &RelaxIn,
+    jobs: Vec<Job>,
+    threads: usize,
+    deadline: Instant,
+    options: &SolveOptions,
+) -> Vec<Found> {
+    let threads = threads.max(1).min(jobs.len());
+    let queue = Mutex::new(jobs);
+    let found = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|| loop {
+                let (job, left) = {
+                    let mut q = queue.lock().expect("no thread panics holding the queue");
+                    let left = q.len();
+                    match q.pop() {
+                        Some(j) => (j, left),
+                        None => break,
+                    }
+                };
+                let now = Instant::now();
+                if now >= deadline || options.stop_requested() {
+                    continue;
+                }
+                let left_s = deadline - now;
+                let share = if matches!(job, Job::Upper(p) if p == tree.root) {
+                    left_s / 2
+                } else {
+                    left_s.mul_f64(threads as f64 / left as f64).min(left_s)
+                };
+                let f = run_job(problem, tree, relax_in, job, share, options);
+                found
+                    .lock()
+                    .expect("no thread panics holding the results")
+                    .push(f);
+            });
+        }
+    });
+    found.into_inner().expect("threads joined")
 }
 
 /// What every part's relaxation is built from: the least stream sizes f_z and the prices.

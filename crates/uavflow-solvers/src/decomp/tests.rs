@@ -271,23 +271,29 @@ fn seeded_fleets_against_the_dp_optimum() {
             );
             continue;
         }
-        let opt = exact.objective_j().unwrap();
-        let tol = 1e-9 * opt.max(1e-12);
-        let bound = s.bound_j().unwrap();
-        assert!(
-            bound <= opt + tol,
-            "{name}: bound {bound} above the optimum {opt}"
-        );
-        if let Some(e) = s.objective_j() {
-            assert!(e >= opt - tol, "{name}: plan {e} below the optimum {opt}");
-            let direct = evaluate(&p, &baseline_plan(&p));
-            if direct.is_feasible() {
-                assert!(e <= direct.objective_j + tol, "{name}: {e} above direct");
-            }
+        if s.objective_j().is_some() {
+            against_the_optimum(&name, &p, &s, exact.objective_j().unwrap());
             compared += 1;
         }
     }
     assert!(compared >= 6, "only {compared} instances compared");
+}
+
+/// The three checks of an answer `s` on `p` against the proven optimum `opt` (J): its bound
+/// is at most `opt`, its plan at least `opt` and at most the direct plan's energy.
+fn against_the_optimum(name: &str, p: &Problem, s: &Solution, opt: f64) {
+    let tol = 1e-9 * opt.max(1e-12);
+    let bound = s.bound_j().unwrap();
+    assert!(
+        bound <= opt + tol,
+        "{name}: bound {bound} above the optimum {opt}"
+    );
+    let e = s.objective_j().unwrap();
+    assert!(e >= opt - tol, "{name}: plan {e} below the optimum {opt}");
+    let direct = evaluate(p, &baseline_plan(p));
+    if direct.is_feasible() {
+        assert!(e <= direct.objective_j + tol, "{name}: {e} above direct");
+    }
 }
 
 /// Clustered fleets of 16-24 UAVs around 2-3 bases (every base group bisected) against `dp`'s
@@ -312,34 +318,29 @@ fn clustered_several_bases_against_the_dp_optimum() {
             binding_batteries: bat,
         };
         let p = uavflow_testkit::clustered_problem(f, seed);
-        let name = format!("{f:?} s{seed}");
         let exact = proven(&p);
-        let options = SolveOptions::default().with_time_limit_s(3.0).unwrap();
-        let (s, stats) = Decomp::default().solve_with_stats(&p, &options).unwrap();
-        assert!(
-            stats.parts >= bases,
-            "{name}: every base group is a part at least"
-        );
         if exact.status() != Status::Optimal {
             continue;
         }
-        let opt = exact.objective_j().unwrap();
-        let tol = 1e-9 * opt.max(1e-12);
-        let bound = s.bound_j().unwrap();
-        assert!(
-            bound <= opt + tol,
-            "{name}: bound {bound} above the optimum {opt}"
-        );
-        let e = s.objective_j().unwrap();
-        assert!(e >= opt - tol, "{name}: plan {e} below the optimum {opt}");
-        let direct = evaluate(&p, &baseline_plan(&p));
-        if direct.is_feasible() {
-            assert!(e <= direct.objective_j + tol, "{name}: {e} above direct");
-        }
-        let plan = s.plan().unwrap().plan();
-        for l in &plan.links {
-            if let Node::Base(b) = l.to {
-                assert_eq!(b, p.nearest_base(l.from), "{name}");
+        // Two threads (the whole fleet's dp solve on one of them) and one (all jobs in turn).
+        for threads in [2, 1] {
+            let name = format!("{f:?} s{seed}, {threads} threads");
+            let options = SolveOptions::default().with_time_limit_s(3.0).unwrap();
+            let solver = Decomp {
+                threads,
+                ..Decomp::default()
+            };
+            let (s, stats) = solver.solve_with_stats(&p, &options).unwrap();
+            assert!(
+                stats.parts >= bases,
+                "{name}: every base group is a part at least"
+            );
+            against_the_optimum(&name, &p, &s, exact.objective_j().unwrap());
+            let plan = s.plan().unwrap().plan();
+            for l in &plan.links {
+                if let Node::Base(b) = l.to {
+                    assert_eq!(b, p.nearest_base(l.from), "{name}");
+                }
             }
         }
         compared += 1;
@@ -527,4 +528,60 @@ fn a_battery_sender_pays_the_price_by_hand() {
     assert_eq!(s.status(), Status::Optimal);
     let b = relax::part_bound(&r, s.bound_j().unwrap());
     assert!(b <= optimum && b >= optimum * (1.0 - 1e-8), "{b}");
+}
+
+/// The caller's stop flag ends the search, with the whole fleet's own `dp` solve running on a
+/// thread of its own (24 UAVs) and without it (60 UAVs): the answer still carries a plan the
+/// checker passed (the leaves' direct plans at least) and a bound no higher than it; a flag
+/// raised before the call starts no `dp` solve at all.
+#[test]
+fn the_stop_flag_ends_the_search_with_a_checked_plan() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::Arc;
+    use uavflow_testkit::{clustered_problem, ClusterFamily};
+    for (uavs, bases, raise_after_ms) in [(24, 2, 0), (24, 2, 30), (60, 3, 0), (60, 3, 30)] {
+        let p = clustered_problem(
+            ClusterFamily {
+                uavs,
+                bases,
+                types: 3,
+                tight_bandwidth: true,
+                binding_batteries: true,
+            },
+            1,
+        );
+        let stop = Arc::new(AtomicBool::new(raise_after_ms == 0));
+        let options = SolveOptions::default()
+            .with_time_limit_s(120.0)
+            .unwrap()
+            .with_stop_flag(Arc::clone(&stop));
+        let s = std::thread::scope(|scope| {
+            if raise_after_ms > 0 {
+                let stop = Arc::clone(&stop);
+                scope.spawn(move || {
+                    std::thread::sleep(std::time::Duration::from_millis(raise_after_ms));
+                    stop.store(true, Ordering::Relaxed);
+                });
+            }
+            Decomp::default().solve_with_stats(&p, &options).unwrap()
+        });
+        let (s, stats) = s;
+        let name = format!("{uavs} UAVs, stop after {raise_after_ms} ms");
+        let plan = s.plan().unwrap_or_else(|| panic!("{name}: no plan"));
+        let report = evaluate(&p, plan.plan());
+        assert!(report.is_feasible(), "{name}: {:?}", report.violations);
+        let e = s.objective_j().unwrap();
+        assert!(
+            (report.objective_j - e).abs() <= 1e-9 * e.max(1e-12),
+            "{name}"
+        );
+        assert!(s.bound_j().unwrap() <= e, "{name}");
+        if raise_after_ms == 0 {
+            assert_eq!(
+                (stats.levels, stats.merges, stats.stopped),
+                (0, 0, 0),
+                "{name}"
+            );
+        }
+    }
 }
