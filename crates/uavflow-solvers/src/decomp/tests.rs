@@ -296,7 +296,7 @@ fn against_the_optimum(name: &str, p: &Problem, s: &Solution, opt: f64) {
     }
 }
 
-/// Clustered fleets of 16-24 UAVs around 2-3 bases (every base group bisected) against `dp`'s
+/// Clustered fleets of 16-32 UAVs around 2-4 bases (every base group bisected) against `dp`'s
 /// proven optimum, with the same three checks; the plan's base links go to the nearest base.
 #[test]
 fn clustered_several_bases_against_the_dp_optimum() {
@@ -309,6 +309,9 @@ fn clustered_several_bases_against_the_dp_optimum() {
         // Two types: the per-type relaxations with their own extras.
         (20, 2, 2, false, false, 6),
         (24, 3, 1, false, false, 5),
+        // Up to dp's 32 UAVs: the whole fleet solved on a thread of its own beside the parts.
+        (28, 3, 1, true, true, 1),
+        (32, 4, 1, false, true, 1),
     ] {
         let f = uavflow_testkit::ClusterFamily {
             uavs: n,
