@@ -99,7 +99,7 @@ pub struct DecompStats {
 pub struct Decomp {
     /// Most UAVs of a leaf part (the finest partition).
     pub leaf_size: usize,
-    /// Threads over the parts.
+    /// Threads over the parts (one of them for the whole fleet's `dp` solve when `dp` takes it).
     pub threads: usize,
 }
 
