@@ -212,12 +212,13 @@ impl Decomp {
             prices: &prices,
         };
         let mut search = Search::new(problem, &tree, &least);
-        // The whole fleet, when `dp` takes it and there is a second thread, is solved on a
-        // thread of its own until the deadline: its plan and bound are the answer itself, and
-        // the parts' jobs (on the other threads) only stand in for it until it proves.
-        let whole_alone = self.threads >= 2
-            && tree.root_height() > 0
-            && fits_dp(problem, &tree.parts[tree.root].uavs);
+        let whole = if tree.root_height() == 0 || !fits_dp(problem, &tree.parts[tree.root].uavs) {
+            Whole::AtItsLevel
+        } else if self.threads >= 2 {
+            Whole::Alone
+        } else {
+            Whole::FirstJob
+        };
         // Raised when the whole fleet is proved, the parts close the gap, or the caller stops:
         // every `dp` solve inside polls it.
         let halt = Arc::new(AtomicBool::new(options.stop_requested()));
@@ -227,7 +228,7 @@ impl Decomp {
             if let Some(stop) = options.stop_flag() {
                 scope.spawn(|| relay_stop(stop, &halt, &finished));
             }
-            let whole = (whole_alone && !halt.load(Ordering::Relaxed)).then(|| {
+            let alone = (whole == Whole::Alone && !halt.load(Ordering::Relaxed)).then(|| {
                 scope.spawn(|| {
                     let left = deadline.saturating_duration_since(Instant::now());
                     let f = run_job(
@@ -244,7 +245,7 @@ impl Decomp {
                     f
                 })
             });
-            let threads = if whole_alone {
+            let threads = if whole == Whole::Alone {
                 self.threads - 1
             } else {
                 self.threads
@@ -254,7 +255,7 @@ impl Decomp {
                 &tree,
                 &relax_in,
                 &mut search,
-                (threads, whole_alone),
+                (threads, whole),
                 deadline,
                 &inner,
             );
@@ -262,7 +263,7 @@ impl Decomp {
                 // The parts proved the answer: the whole fleet's solve ends.
                 halt.store(true, Ordering::Relaxed);
             }
-            if let Some(h) = whole {
+            if let Some(h) = alone {
                 let f = h.join().expect("the whole fleet's solve does not panic");
                 search.record(f, tree.root_height());
             }
@@ -314,15 +315,28 @@ impl Decomp {
     }
 }
 
-/// Solves the tree's levels bottom up on `threads.0` threads until `deadline`, the stop
-/// flag, or a closed gap (then it returns true); `threads.1`: the whole fleet is solved
-/// elsewhere, so it is not a job here.
+/// Where the whole fleet's own `dp` solve runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Whole {
+    /// On a thread of its own until the deadline (`dp` takes the fleet, two threads or more):
+    /// its plan and bound are the answer itself, and the parts only stand in for it until it
+    /// proves.
+    Alone,
+    /// As the first job of the leaves' level with half the time left, and again at its own
+    /// level (`dp` takes the fleet, one thread).
+    FirstJob,
+    /// At its own level only (the whole fleet is one leaf, or `dp` does not take it).
+    AtItsLevel,
+}
+
+/// Solves the tree's levels bottom up on `threads` threads until `deadline`, the stop flag,
+/// or a closed gap (then it returns true), with the whole fleet's job where `whole` says.
 fn climb(
     problem: &Problem,
     tree: &Tree,
     relax_in: &RelaxIn,
     search: &mut Search,
-    (threads, whole_alone): (usize, bool),
+    (threads, whole): (usize, Whole),
     deadline: Instant,
     options: &SolveOptions,
 ) -> bool {
@@ -336,7 +350,7 @@ fn climb(
             if part.height != height {
                 continue;
             }
-            let whole = p == tree.root;
+            let root = p == tree.root;
             let sub = relax::sub_problem(problem, &part.uavs);
             let sub_work = sub.problem.as_ref().map_or(Some(0.0), dp_work);
             // A part some child of which has no plan is tried at any size dp takes.
@@ -345,8 +359,8 @@ fn climb(
                 .iter()
                 .any(|&c| combine(tree, c, &search.upper, &search.lower).0.is_none());
             // The whole fleet, when dp takes it, is solved for a plan and a bound.
-            if !(whole && whole_alone)
-                && sub_work.is_some_and(|w| w <= MAX_PART_WORK || needed || whole)
+            if !(root && whole == Whole::Alone)
+                && sub_work.is_some_and(|w| w <= MAX_PART_WORK || needed || root)
             {
                 jobs.push(Job::Upper(p));
             }
@@ -354,13 +368,8 @@ fn climb(
                 jobs.push(Job::Lower(p));
             }
         }
-        // With one thread, the whole fleet (when dp takes it) is tried first as well, with
-        // half the time: it is the answer itself, and the parts' relaxations may take long.
-        if height == 0
-            && !whole_alone
-            && tree.root_height() > 0
-            && fits_dp(problem, &tree.parts[tree.root].uavs)
-        {
+        // The parts' relaxations may take long, and the whole fleet is the answer itself.
+        if height == 0 && whole == Whole::FirstJob {
             jobs.push(Job::Upper(tree.root));
         }
         if jobs.is_empty() {

@@ -19,7 +19,7 @@ struct TypeState {
     next: Vec<Option<usize>>,
     /// Packets per interval each UAV sends.
     out: Vec<f64>,
-    /// Weighted energy of every UAV in this type, J.
+    /// Energy of every UAV in this type (unweighted), J.
     energy: Vec<f64>,
     /// Radio load of every UAV in this type, bit.
     load: Vec<f64>,

@@ -110,6 +110,8 @@ pub(crate) fn prices(problem: &Problem, leaf_of: &[usize], least: &[f64]) -> Pri
     let to_base: Vec<f64> = (0..n)
         .map(|i| w[i] * problem.tx_j_per_bit(i, Node::Base(problem.nearest_base(i))))
         .collect();
+    // The iteration's yardstick: the dearest direct link to a base, weighted J/bit.
+    let scale = to_base.iter().copied().fold(0.0, f64::max);
     // inner[k m + z]: least cost of a bit of z entering k from inside k's leaf.
     let mut inner = vec![0.0; n * m];
     let mut out = vec![0.0; n * m];
@@ -173,7 +175,6 @@ pub(crate) fn prices(problem: &Problem, leaf_of: &[usize], least: &[f64]) -> Pri
                 .map(|z| entry[j * m + z])
                 .fold(f64::INFINITY, f64::min);
         }
-        let scale = to_base.iter().copied().fold(0.0, f64::max);
         if change <= SETTLED * scale {
             break;
         }
