@@ -59,7 +59,7 @@ use std::time::{Duration, Instant};
 
 use uavflow_model::{direct_plan, Node, Plan, Problem, Routing, Sensing};
 
-use crate::dp::Dp;
+use crate::dp::{Dp, RelaxedBound};
 use crate::{CheckedPlan, Solution, SolveError, SolveOptions, SolveStats, Solver, Status};
 use parts::Tree;
 
@@ -586,14 +586,14 @@ fn run_job(
             else {
                 return Found::Lower(p, None, false);
             };
-            match Dp::default().solve(&r.problem, &o) {
-                Ok(s) => {
-                    let stopped = matches!(s.status(), Status::Feasible | Status::LimitReached);
+            match crate::dp::relaxed_bound(&r.problem, &r.own, &o) {
+                Ok(outcome) => {
                     // An infeasible relaxation would prove the whole infeasible; the backend
                     // does not claim that and keeps the part's other bound.
-                    let b = match s.status() {
-                        Status::Infeasible => None,
-                        _ => s.bound_j(),
+                    let (b, stopped) = match outcome {
+                        RelaxedBound::Optimal(b) => (Some(b), false),
+                        RelaxedBound::Stopped(b) => (Some(b), true),
+                        RelaxedBound::Infeasible => (None, false),
                     };
                     Found::Lower(p, b.map(|b| relax::part_bound(&r, b)), stopped)
                 }

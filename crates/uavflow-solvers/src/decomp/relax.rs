@@ -121,6 +121,10 @@ fn local_types(sensed: &[usize], kept: &[usize]) -> Vec<usize> {
 pub(crate) struct Relaxation {
     /// R_P: the part's UAVs, then the virtual sensors.
     pub problem: Problem,
+    /// Packets UAV i of R_P senses of its type z per interval, at `own[z][i]`: r_z = o'_z for
+    /// a real sensor, f_z for a virtual one, 0 for a non-sensor (the problem's own rates are
+    /// the real sensors').
+    pub own: Vec<Vec<f64>>,
     /// Energy the virtual sensors spend in every plan of R_P, J (subtracted from its optimum).
     pub virtual_j: f64,
     /// Weighted sensing energy the reduced rates leave out, sum w_i eps_s L (o_z - r_z) over
@@ -141,8 +145,9 @@ pub(crate) fn part_bound(relax: &Relaxation, r_bound_j: f64) -> f64 {
 ///   ((c - eps_t) / eps_rf)^(1/beta) less 1e-9 relative.
 /// - A UAV's battery raised by the most it can be charged: the dearest pi_j / w_i outside the
 ///   part times B h (what it may send at most), so a battery that holds in the whole holds here.
-/// - Sensing rate r_z of every type: o'_z = min(o_z, gamma_z (o_z + f_z)), lowered to f_z when
-///   the part has a virtual sensor of z (its rate must not exceed any stream's size).
+/// - Sensing rate of every real sensor of z: o'_z = min(o_z, gamma_z (o_z + f_z)); of a
+///   virtual sensor f_z (its rate must not exceed the stream it stands for). The model has one
+///   rate per type, so the rates are handed to `dp` per UAV (`own`).
 /// - A virtual sensor of z (weight 1, 0 m from its host, 1e9 m from every other UAV, from the
 ///   sink as far as its host's price pi_jz) for every UAV of the part that does not sense z,
 ///   when gamma_z < 1 and a sensor of z is outside the part. Its battery is exactly what it
@@ -182,20 +187,14 @@ pub(crate) fn relaxation(
     if n > max_uavs {
         return None;
     }
+    // A real sensor's rate; a virtual sensor's is f_z (it stands for a stream of at least f_z).
     let rates: Vec<f64> = problem
         .data_types()
         .iter()
         .enumerate()
-        .map(|(z, t)| {
-            let reduced = t.sensing_rate.min(t.gamma * (t.sensing_rate + least[z]));
-            if virtuals.iter().any(|&(_, y)| y == z) {
-                reduced.min(least[z])
-            } else {
-                reduced
-            }
-        })
+        .map(|(z, t)| t.sensing_rate.min(t.gamma * (t.sensing_rate + least[z])))
         .collect();
-    if rates.iter().any(|&r| r <= 0.0 || r.is_nan()) {
+    if rates.iter().chain(least).any(|&r| r <= 0.0 || r.is_nan()) {
         return None;
     }
     let mut d = vec![FAR_M; n * (n + 1)];
@@ -222,7 +221,7 @@ pub(crate) fn relaxation(
     let per_packet = PacketEnergy::new(radio);
     // What virtual sensor k spends sensing its packets and sending them to its sink.
     let virtual_energy = |k: usize| {
-        let r = rates[virtuals[k].1];
+        let r = least[virtuals[k].1];
         let tx = radio.transmit_j_per_bit_over(sink_m[k]) * per_packet.packet_bits;
         per_packet.type_energy(r, 0.0, r, tx, false).energy_j
     };
@@ -260,6 +259,21 @@ pub(crate) fn relaxation(
         uavs.push(v);
         sensors.push(local_types(&[z], &kept));
     }
+    let own: Vec<Vec<f64>> = kept
+        .iter()
+        .enumerate()
+        .map(|(local, &z)| {
+            let real =
+                sensors
+                    .iter()
+                    .take(p)
+                    .map(|l| if l.contains(&local) { rates[z] } else { 0.0 });
+            let virtual_ = virtuals
+                .iter()
+                .map(|&(_, y)| if y == z { least[z] } else { 0.0 });
+            real.chain(virtual_).collect()
+        })
+        .collect();
     let data_types: Vec<DataType> = kept
         .iter()
         .map(|&z| DataType {
@@ -290,6 +304,7 @@ pub(crate) fn relaxation(
     }
     Some(Relaxation {
         problem: relaxed,
+        own,
         virtual_j,
         sensing_j,
     })

@@ -5,6 +5,7 @@ use uavflow_model::{baseline_plan, evaluate, DataType, Node, Problem, Radio, Sen
 use uavflow_testkit::{seeded_problem, with_weights, BandwidthRegime, Family};
 
 use super::*;
+use crate::dp;
 
 /// A fleet on the x axis at `xs` (m, y = 0), base at the origin, one data type (`gamma`,
 /// 1 packet per interval) sensed by `sensors`, the paper's radio.
@@ -154,7 +155,8 @@ fn leaves_only_give_the_parts_plans_and_bound() {
     assert!(links.contains(&(3, 0, Node::Uav(2))) && links.contains(&(2, 0, Node::Base(0))));
     let b = bound.unwrap();
     let optimum = 4635e-9 * 1024.0;
-    assert!(b <= optimum && b >= optimum * (1.0 - 1e-8), "{b}");
+    // Proved to within the default relative gap 1e-7, which the bound gives away.
+    assert!(b <= optimum && b >= optimum * (1.0 - 2e-7), "{b}");
 }
 
 /// The line with sensors 1 and 3 and gamma = 0.75 (f = o = 1 packet), nJ/bit. Optimum:
@@ -414,8 +416,12 @@ fn priced_leaf_bounds_never_exceed_the_optimum() {
                 let weak = relax::weak_bound(&p, part, &least);
                 let b = relax::relaxation(&p, part, &least, &prices, 32)
                     .and_then(|r| {
-                        let s = Dp::default().solve(&r.problem, &SolveOptions::default());
-                        s.ok()?.bound_j().map(|b| relax::part_bound(&r, b))
+                        match dp::relaxed_bound(&r.problem, &r.own, &SolveOptions::default()) {
+                            Ok(RelaxedBound::Optimal(b) | RelaxedBound::Stopped(b)) => {
+                                Some(relax::part_bound(&r, b))
+                            }
+                            _ => None,
+                        }
                     })
                     .unwrap_or(weak);
                 sum += b.max(weak);

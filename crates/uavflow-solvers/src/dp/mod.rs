@@ -86,6 +86,72 @@ impl Solver for Dp {
     }
 }
 
+/// What [`relaxed_bound`] proves about a relaxation's optimum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum RelaxedBound {
+    /// Solved to within the options' gaps: its optimum (the objective sum_i w_i E_i) less
+    /// those gaps, a proven lower bound, J.
+    Optimal(f64),
+    /// Stopped by a limit: a proven lower bound on its optimum, J.
+    Stopped(f64),
+    /// No forests fit every UAV's limits.
+    Infeasible,
+}
+
+/// The optimum (or, stopped by a limit, a proven lower bound) of `problem` with fixed sensors
+/// when UAV i senses `own[z][i]` packets of type z per interval instead of the type's rate (0:
+/// not a sensor of z), the decomposition's relaxations: the model has one rate per type, so no
+/// plan of it is checked, only the DP's value is returned.
+pub(crate) fn relaxed_bound(
+    problem: &Problem,
+    own: &[Vec<f64>],
+    options: &SolveOptions,
+) -> Result<RelaxedBound, SolveError> {
+    let start = Instant::now();
+    check_size(problem, options)?;
+    let n = problem.n();
+    let costs = Costs::new(problem);
+    if costs.shared_channel || own.len() != problem.m() || own.iter().any(|o| o.len() != n) {
+        return Err(SolveError::Unsupported {
+            solver: NAME,
+            message: "a relaxation with per-UAV rates needs the per-UAV (bw) and one rate per \
+                      UAV and data type"
+                .into(),
+        });
+    }
+    let mut budget = Budget::new(options, start).in_units_of(costs.weight_unit);
+    let mut solvers: Vec<TypeSolver> = problem
+        .data_types()
+        .iter()
+        .zip(own)
+        .map(|(t, rates)| {
+            let mask = (0..n)
+                .filter(|&i| rates[i] > 0.0)
+                .fold(0, |m, i| m | 1 << i);
+            let data = TypeData {
+                own: rates.clone(),
+                gamma: t.gamma,
+                sensors: mask,
+            };
+            TypeSolver::new(&costs, data)
+        })
+        .collect();
+    let mut nodes = 0;
+    Ok(
+        match couple::solve(&costs, &mut solvers, &mut budget, &mut nodes) {
+            couple::Coupled::Optimal(sols) => {
+                let value = costs.weight_unit * sols.iter().map(|s| s.energy_j).sum::<f64>();
+                let gap = (options.relative_gap() * value).max(options.absolute_gap_j());
+                RelaxedBound::Optimal((value - gap).max(0.0))
+            }
+            couple::Coupled::Stopped { bound_j, .. } => {
+                RelaxedBound::Stopped(costs.weight_unit * bound_j.max(0.0))
+            }
+            couple::Coupled::Infeasible => RelaxedBound::Infeasible,
+        },
+    )
+}
+
 /// Refuses, before any work, instances whose sets would not fit the DP's tables, and without
 /// a time limit those whose DP alone would take more than about a minute.
 fn check_size(problem: &Problem, options: &SolveOptions) -> Result<(), SolveError> {
