@@ -150,7 +150,8 @@ pub(crate) fn part_bound(relax: &Relaxation, r_bound_j: f64) -> f64 {
 ///   rate per type, so the rates are handed to `dp` per UAV (`own`).
 /// - A virtual sensor of z (weight 1, 0 m from its host, 1e9 m from every other UAV, from the
 ///   sink as far as its host's price pi_jz) for every UAV of the part that does not sense z,
-///   when gamma_z < 1 and a sensor of z is outside the part. Its battery is exactly what it
+///   when gamma_z < 1, z has a sensor and some UAV is outside the part (its own data may
+///   leave it and return). Its battery is exactly what it
 ///   spends sensing and sending its own packets to the sink, so attaching to its host earns
 ///   pi_jz per bit and it cannot forward a stream of at least f_z (distances are symmetric:
 ///   its host is 0 m from it too).
@@ -171,12 +172,10 @@ pub(crate) fn relaxation(
     let inside = |j: usize| part.binary_search(&j).is_ok();
     // Virtual sensors: (host local index, type).
     let mut virtuals: Vec<(usize, usize)> = Vec::new();
-    for z in 0..m {
-        // No stream of z can come from outside when every sensor of z is inside.
-        let outside = (0..problem.n()).any(|j| !inside(j) && types[j].contains(&z));
-        if !outside {
-            continue;
-        }
+    // A stream of a type with a sensor may enter from outside whenever some UAV is outside,
+    // even when every sensor of the type is inside: the part's own data may leave and return.
+    let whole = p == problem.n();
+    for z in (0..m).filter(|&z| !whole && problem.max_sensors(z) > 0) {
         for (a, &i) in part.iter().enumerate() {
             if prices.virtualised(i, z) {
                 virtuals.push((a, z));
@@ -263,11 +262,10 @@ pub(crate) fn relaxation(
         .iter()
         .enumerate()
         .map(|(local, &z)| {
-            let real =
-                sensors
-                    .iter()
-                    .take(p)
-                    .map(|l| if l.contains(&local) { rates[z] } else { 0.0 });
+            let real = sensors
+                .iter()
+                .take(p)
+                .map(|l| if l.contains(&local) { rates[z] } else { 0.0 });
             let virtual_ = virtuals
                 .iter()
                 .map(|&(_, y)| if y == z { least[z] } else { 0.0 });

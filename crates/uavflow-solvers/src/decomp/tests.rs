@@ -594,3 +594,36 @@ fn the_stop_flag_ends_the_search_with_a_checked_plan() {
         }
     }
 }
+
+/// Sensors 0 (600, 0) and 1 (400, 100) and non-sensors 2 (400, 0) and 3 (500, 0), base at the
+/// origin, gamma 0.25: the optimum (`dp`) relays 0 -> 3 -> 2, so the data of the part {0, 1, 2},
+/// which holds every sensor, leaves it and comes back into 2, which aggregates it with 1's.
+/// Without it, 2 would relay 1's packet, more than the 0.5 packets it sends, so the part's
+/// relaxation still has a virtual sensor at 2, at rate f = 0.5 (g(2) = 0.25 (1 + 1)), and the
+/// real sensors keep o' = 0.25 (1 + 0.5) = 0.375 packets.
+#[test]
+fn a_part_with_every_sensor_still_has_a_virtual_sensor() {
+    let pos = [[600.0, 0.0], [400.0, 100.0], [400.0, 0.0], [500.0, 0.0]];
+    let uavs = pos.iter().map(|&x| Uav::new(x, None)).collect();
+    let p = Problem::new(
+        uavs,
+        [0.0, 0.0],
+        vec![DataType {
+            gamma: 0.25,
+            sensing_rate: 1.0,
+        }],
+        Sensing::Fixed(vec![vec![0], vec![0], vec![], vec![]]),
+        Radio::PAPER_TRACKING,
+    )
+    .unwrap();
+    let plan = proven(&p).plan().unwrap().plan().clone();
+    let to = |from: usize| plan.links.iter().find(|l| l.from == from).map(|l| l.to);
+    assert_eq!(to(0), Some(Node::Uav(3)));
+    assert_eq!(to(3), Some(Node::Uav(2)));
+    let least = relax::least_stream(&p);
+    assert!((least[0] - 0.5).abs() < 1e-12, "{least:?}");
+    let prices = prices::prices(&p, &[0, 0, 0, 1], &least);
+    let r = relax::relaxation(&p, &[0, 1, 2], &least, &prices, 32).unwrap();
+    assert_eq!(r.problem.n(), 4, "the part's 3 UAVs and one virtual sensor");
+    assert_eq!(r.own[0], vec![0.375, 0.375, 0.0, 0.5]);
+}
