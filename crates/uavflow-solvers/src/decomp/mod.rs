@@ -61,7 +61,7 @@ use uavflow_model::{direct_plan, Node, Plan, Problem, Routing, Sensing};
 
 use crate::dp::{Dp, RelaxedBound};
 use crate::{CheckedPlan, Solution, SolveError, SolveOptions, SolveStats, Solver, Status};
-use parts::Tree;
+use parts::{Split, Tree};
 
 const NAME: &str = "decomp";
 
@@ -90,6 +90,9 @@ pub struct DecompStats {
     pub weak_parts: usize,
     /// Sub-problems `dp` stopped at its time limit.
     pub stopped: usize,
+    /// Levels solved of the second tree, of sectors around the bases, which the time left
+    /// after the first goes to (0: not started).
+    pub sector_levels: usize,
     /// Whether the local search across parts lowered the parts' plan.
     pub polished: bool,
 }
@@ -212,6 +215,7 @@ impl Decomp {
             prices: &prices,
         };
         let mut search = Search::new(problem, &tree, &least);
+        let mut second: Option<(Tree, Search)> = None;
         let whole = if tree.root_height() == 0 || !fits_dp(problem, &tree.parts[tree.root].uavs) {
             Whole::AtItsLevel
         } else if self.threads >= 2 {
@@ -250,7 +254,7 @@ impl Decomp {
             } else {
                 self.threads
             };
-            let closed = climb(
+            let mut closed = climb(
                 problem,
                 &tree,
                 &relax_in,
@@ -258,7 +262,37 @@ impl Decomp {
                 (threads, whole),
                 deadline,
                 &inner,
+                (f64::INFINITY, 0.0),
             );
+            // Time left: the sectors' tree, another partition (its bound is valid too, so the
+            // larger one counts), without the whole fleet's job, which the first tree had.
+            if !closed && Instant::now() < deadline && !halt.load(Ordering::Relaxed) {
+                let (ub, lb) = combine(&tree, tree.root, &search.upper, &search.lower);
+                let known = (ub.map_or(f64::INFINITY, |u| u.0), lb.unwrap_or(0.0));
+                let sectors = Tree::build_split(
+                    problem,
+                    |i| relax::group_of(problem, i),
+                    self.leaf_size,
+                    Split::Sectors,
+                );
+                let prices = prices::prices(problem, &sectors.leaf_of(problem.n()), &least);
+                let relax_in = RelaxIn {
+                    least: &least,
+                    prices: &prices,
+                };
+                let mut other = Search::new(problem, &sectors, &least);
+                closed = climb(
+                    problem,
+                    &sectors,
+                    &relax_in,
+                    &mut other,
+                    (threads, Whole::Alone),
+                    deadline,
+                    &inner,
+                    known,
+                );
+                second = Some((sectors, other));
+            }
             if closed {
                 // The parts proved the answer: the whole fleet's solve ends.
                 halt.store(true, Ordering::Relaxed);
@@ -273,12 +307,23 @@ impl Decomp {
             upper,
             lower,
             mut stats,
-            nodes,
+            mut nodes,
             ..
         } = search;
         let (best, bound) = combine(&tree, tree.root, &upper, &lower);
-        let bound = bound.unwrap_or(0.0);
-        let Some((_, links)) = best else {
+        let mut bound = bound.unwrap_or(0.0);
+        // The plans to polish: the first tree's, then the sectors' when it differs.
+        let mut plans: Vec<PartPlan> = best.into_iter().collect();
+        if let Some((sectors, other)) = &second {
+            let (b, l) = combine(sectors, sectors.root, &other.upper, &other.lower);
+            bound = bound.max(l.unwrap_or(0.0));
+            plans.extend(b.filter(|b| plans.first().is_none_or(|a| a.1 != b.1)));
+            stats.sector_levels = other.stats.levels;
+            nodes += other.nodes;
+            stats.merges += other.stats.merges;
+            stats.stopped += other.stats.stopped;
+        }
+        if plans.is_empty() {
             let seconds = start.elapsed().as_secs_f64();
             return Ok((
                 Solution::limit_reached(
@@ -291,18 +336,34 @@ impl Decomp {
                 ),
                 stats,
             ));
-        };
-        let routing = whole_routing(problem, &links);
-        let mut checked = CheckedPlan::check(NAME, problem, plan_of(problem, &routing))?;
-        if !options.gap_closed(checked.objective_j(), bound) && !options.stop_requested() {
-            // A polished plan that the checker refused would leave the parts' plan standing.
-            let polished = polish::polish(problem, &routing, polish_deadline)
-                .and_then(|r| CheckedPlan::check(NAME, problem, plan_of(problem, &r)).ok());
-            if let Some(p) = polished.filter(|p| p.objective_j() < checked.objective_j()) {
-                stats.polished = true;
-                checked = p;
+        }
+        plans.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut checked: Option<CheckedPlan> = None;
+        for (k, (_, links)) in plans.iter().enumerate() {
+            let routing = whole_routing(problem, links);
+            let parts_plan = CheckedPlan::check(NAME, problem, plan_of(problem, &routing))?;
+            let mut candidate = parts_plan;
+            if !options.gap_closed(candidate.objective_j(), bound) && !options.stop_requested() {
+                // Each plan left gets an equal share of the time left to polish.
+                let now = Instant::now();
+                let share =
+                    polish_deadline.saturating_duration_since(now) / (plans.len() - k) as u32;
+                // A polished plan that the checker refused would leave the parts' plan standing.
+                let polished = polish::polish(problem, &routing, now + share)
+                    .and_then(|r| CheckedPlan::check(NAME, problem, plan_of(problem, &r)).ok());
+                if let Some(p) = polished.filter(|p| p.objective_j() < candidate.objective_j()) {
+                    stats.polished = true;
+                    candidate = p;
+                }
+            }
+            if checked
+                .as_ref()
+                .is_none_or(|c| candidate.objective_j() < c.objective_j())
+            {
+                checked = Some(candidate);
             }
         }
+        let checked = checked.expect("at least one plan was checked");
         let seconds = start.elapsed().as_secs_f64();
         let solve_stats = SolveStats { seconds, nodes };
         let objective = checked.objective_j();
@@ -330,7 +391,9 @@ enum Whole {
 }
 
 /// Solves the tree's levels bottom up on `threads` threads until `deadline`, the stop flag,
-/// or a closed gap (then it returns true), with the whole fleet's job where `whole` says.
+/// or a closed gap (then it returns true), with the whole fleet's job where `whole` says; the
+/// gap is that of the tree's own plan and bound with `known_ub` and `known_lb` (J) found
+/// elsewhere.
 fn climb(
     problem: &Problem,
     tree: &Tree,
@@ -339,6 +402,7 @@ fn climb(
     (threads, whole): (usize, Whole),
     deadline: Instant,
     options: &SolveOptions,
+    (known_ub, known_lb): (f64, f64),
 ) -> bool {
     let top = tree.parts.iter().map(|p| p.height).max().unwrap_or(0);
     for height in 0..=top {
@@ -381,10 +445,9 @@ fn climb(
             search.record(f, height);
         }
         let (ub, lb) = combine(tree, tree.root, &search.upper, &search.lower);
-        if let (Some(ub), Some(lb)) = (ub.as_ref().map(|u| u.0), lb) {
-            if options.gap_closed(ub, lb) {
-                return true;
-            }
+        let ub = ub.map_or(known_ub, |u| u.0.min(known_ub));
+        if options.gap_closed(ub, lb.unwrap_or(0.0).max(known_lb)) {
+            return true;
         }
     }
     false

@@ -1,5 +1,6 @@
 //! The parts of the decomposition: UAVs grouped by nearest base, each group split by recursive
-//! bisection along its wider coordinate into a tree whose leaves hold at most `leaf_size` UAVs.
+//! bisection along its wider coordinate (or into sectors around its base) into a tree whose
+//! leaves hold at most `leaf_size` UAVs.
 
 use uavflow_model::Problem;
 
@@ -12,6 +13,16 @@ pub(crate) struct Part {
     pub children: Vec<usize>,
     /// Height in the tree: 0 for a leaf, one more than the highest child otherwise.
     pub height: usize,
+}
+
+/// How a group of UAVs is split into parts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Split {
+    /// At the median of the wider coordinate (x or y extent of the set).
+    Bisect,
+    /// At the median angle around the group's base: sectors, which cut fewer of the streams
+    /// that run towards the base.
+    Sectors,
 }
 
 /// The bisection tree of a fleet: `parts[root]` holds every UAV; below it the groups of UAVs
@@ -28,6 +39,17 @@ impl Tree {
     /// Groups the UAVs by `group_of` (their nearest base) and bisects every group until its
     /// leaves hold at most `leaf_size` UAVs (at least 1).
     pub fn build(problem: &Problem, group_of: impl Fn(usize) -> usize, leaf_size: usize) -> Tree {
+        Tree::build_split(problem, group_of, leaf_size, Split::Bisect)
+    }
+
+    /// [`Tree::build`] with every group split by `split`; group k's base is base k (a group
+    /// past the bases is bisected).
+    pub fn build_split(
+        problem: &Problem,
+        group_of: impl Fn(usize) -> usize,
+        leaf_size: usize,
+        split: Split,
+    ) -> Tree {
         let leaf_size = leaf_size.max(1);
         let mut groups: Vec<Vec<usize>> = Vec::new();
         for i in 0..problem.n() {
@@ -43,8 +65,21 @@ impl Tree {
         };
         let tops: Vec<usize> = groups
             .into_iter()
-            .filter(|g| !g.is_empty())
-            .map(|g| tree.bisect(problem, g, leaf_size))
+            .enumerate()
+            .filter(|(_, g)| !g.is_empty())
+            .map(|(k, mut g)| {
+                if split == Split::Sectors && k < problem.n_bases() {
+                    let c = problem.bases()[k];
+                    let angle = |i: usize| {
+                        let q = problem.uavs()[i].position;
+                        (q[1] - c[1]).atan2(q[0] - c[0])
+                    };
+                    g.sort_by(|&a, &b| angle(a).total_cmp(&angle(b)).then(a.cmp(&b)));
+                    tree.halve(g, leaf_size)
+                } else {
+                    tree.bisect(problem, g, leaf_size)
+                }
+            })
             .collect();
         tree.root = tree.join(problem, tops);
         tree
@@ -117,13 +152,7 @@ impl Tree {
     /// the wider coordinate (x or y extent of the set).
     fn bisect(&mut self, problem: &Problem, mut uavs: Vec<usize>, leaf_size: usize) -> usize {
         if uavs.len() <= leaf_size {
-            uavs.sort_unstable();
-            self.parts.push(Part {
-                uavs,
-                children: Vec::new(),
-                height: 0,
-            });
-            return self.parts.len() - 1;
+            return self.leaf(uavs);
         }
         let pos = |i: usize, c: usize| problem.uavs()[i].position[c];
         let extent = |c: usize| {
@@ -140,6 +169,29 @@ impl Tree {
         let a = self.bisect(problem, uavs, leaf_size);
         let b = self.bisect(problem, upper, leaf_size);
         self.push(vec![a, b])
+    }
+
+    /// The subtree of `uavs` in their order (by angle: contiguous sectors): halves of the
+    /// sequence until a part holds at most `leaf_size` UAVs.
+    fn halve(&mut self, mut uavs: Vec<usize>, leaf_size: usize) -> usize {
+        if uavs.len() <= leaf_size {
+            return self.leaf(uavs);
+        }
+        let upper = uavs.split_off(uavs.len() / 2);
+        let a = self.halve(uavs, leaf_size);
+        let b = self.halve(upper, leaf_size);
+        self.push(vec![a, b])
+    }
+
+    /// A leaf holding `uavs`.
+    fn leaf(&mut self, mut uavs: Vec<usize>) -> usize {
+        uavs.sort_unstable();
+        self.parts.push(Part {
+            uavs,
+            children: Vec::new(),
+            height: 0,
+        });
+        self.parts.len() - 1
     }
 
     /// The leaves (the finest partition), in tree order.

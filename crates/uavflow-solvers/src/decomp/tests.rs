@@ -627,3 +627,42 @@ fn a_part_with_every_sensor_still_has_a_virtual_sensor() {
     assert_eq!(r.problem.n(), 4, "the part's 3 UAVs and one virtual sensor");
     assert_eq!(r.own[0], vec![0.375, 0.375, 0.0, 0.5]);
 }
+
+/// Eight UAVs 100 m from the base at the origin, UAV k at 45 k degrees (k = 0..8; UAV 4, at
+/// 180 degrees, has the angle pi, the largest): in the sectors' tree with leaves of 2 the
+/// leaves are the neighbours by angle, {5, 6}, {7, 0}, {1, 2}, {3, 4} (angles from -pi), and
+/// the halves above them {5, 6, 7, 0} and {1, 2, 3, 4}; bisection at the median x instead
+/// puts 2 and 6 (x = 0) on different sides from their neighbours.
+#[test]
+fn sectors_are_neighbours_by_angle_around_the_base() {
+    let uavs = (0..8)
+        .map(|k| {
+            let a = std::f64::consts::FRAC_PI_4 * k as f64;
+            Uav::new([100.0 * a.cos(), 100.0 * a.sin()], None)
+        })
+        .collect();
+    let p = Problem::new(
+        uavs,
+        [0.0, 0.0],
+        vec![DataType {
+            gamma: 0.5,
+            sensing_rate: 1.0,
+        }],
+        Sensing::Fixed(vec![vec![0]; 8]),
+        Radio::PAPER_TRACKING,
+    )
+    .unwrap();
+    let tree = Tree::build_split(&p, |i| relax::group_of(&p, i), 2, parts::Split::Sectors);
+    let mut leaves: Vec<Vec<usize>> = tree.leaves().map(|l| tree.parts[l].uavs.clone()).collect();
+    leaves.sort();
+    assert_eq!(leaves, vec![vec![0, 7], vec![1, 2], vec![3, 4], vec![5, 6]]);
+    let mut halves: Vec<Vec<usize>> = tree
+        .parts
+        .iter()
+        .filter(|q| q.height == 1)
+        .map(|q| q.uavs.clone())
+        .collect();
+    halves.sort();
+    assert_eq!(halves, vec![vec![0, 5, 6, 7], vec![1, 2, 3, 4]]);
+    assert_eq!(tree.parts[tree.root].uavs, (0..8).collect::<Vec<_>>());
+}
