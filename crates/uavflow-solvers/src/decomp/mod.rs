@@ -259,8 +259,7 @@ impl Decomp {
                 &tree,
                 &relax_in,
                 &mut search,
-                (threads, whole),
-                deadline,
+                (threads, whole, deadline),
                 &inner,
                 (f64::INFINITY, 0.0),
             );
@@ -286,8 +285,7 @@ impl Decomp {
                     &sectors,
                     &relax_in,
                     &mut other,
-                    (threads, Whole::Alone),
-                    deadline,
+                    (threads, Whole::Alone, deadline),
                     &inner,
                     known,
                 );
@@ -399,8 +397,7 @@ fn climb(
     tree: &Tree,
     relax_in: &RelaxIn,
     search: &mut Search,
-    (threads, whole): (usize, Whole),
-    deadline: Instant,
+    (threads, whole, deadline): (usize, Whole, Instant),
     options: &SolveOptions,
     (known_ub, known_lb): (f64, f64),
 ) -> bool {
