@@ -13,8 +13,8 @@
 //!    one level of the tree) and solved again; a node keeps the cheaper of its own plan and its
 //!    children's. The whole fleet, when `dp` takes it, is solved too (on a thread of its own
 //!    until the deadline; with one thread, first, with half the time), and `dp`'s bound on it
-//!    bounds the whole. In the last
-//!    eighth of the time a local search across parts (`polish.rs`) re-points single streams,
+//!    bounds the whole. Once the trees are done (at least the last eighth of the time is kept
+//!    for it) a local search across parts (`polish.rs`) re-points single streams,
 //!    so they may cross parts; its plan is checked again.
 //! 3. Lower bound: the sum over a partition of LB_P, LB_P a lower bound of the relaxation R_P
 //!    of part P (`relax.rs`): every stream of type z carries at least f_z packets (f_z = o_z
@@ -34,15 +34,18 @@
 //!    0 m from its host, 1e9 m from the rest and from the sink as far as its host's price
 //!    (attaching earns the price), standing for an outside stream that makes the host an
 //!    aggregator; its energy on the sink side is subtracted. It must not send more than any
-//!    stream, so with a virtual sensor of z in P (which needs gamma_z < 1) r_z is lowered
-//!    further to f_z (f_z = o_z when 2 gamma_z >= 1, so this only weakens parts with
-//!    gamma_z < 1/2);
+//!    stream, so it senses f_z packets while the real sensors keep r_z (the rates go to `dp`
+//!    per UAV, `dp::relaxed_bound`: the model has one rate per type);
 //!    (d) (bw) per UAV as in the problem, the batteries raised as in (a).
-//!    LB_P is `dp`'s proven bound on R_P plus (b) minus (c), 1e-9 relative off; a part whose
+//!    LB_P is `dp`'s proven bound on R_P (its value less the gaps when solved) plus (b) minus
+//!    (c), 1e-9 relative off; a part whose
 //!    relaxation does not fit `dp` gets `relax::weak_bound`. A node keeps the larger of its
 //!    own bound and its children's sum, so the bound is the best over the partitions tried.
 //! 4. Time: 1 s when the caller gives no limit; the levels of the tree are solved bottom up
-//!    while time remains, each job given its share of what is left.
+//!    while time remains, each job given its share of what is left. When the tree is done
+//!    before its deadline, the time left goes to a second tree, the groups split into sectors
+//!    around their base (`parts::Split::Sectors`), another set of partitions: the larger of
+//!    the two bounds counts, and both plans are polished, the cheaper kept.
 //!
 //! `docs/decomp.md` has the derivation in full and the measured gaps.
 
