@@ -10,8 +10,15 @@ use crate::dp;
 /// A fleet on the x axis at `xs` (m, y = 0), base at the origin, one data type (`gamma`,
 /// 1 packet per interval) sensed by `sensors`, the paper's radio.
 fn on_a_line(xs: &[f64], sensors: &[usize], gamma: f64) -> Problem {
-    let uavs = xs.iter().map(|&x| Uav::new([x, 0.0], None)).collect();
-    let s = (0..xs.len())
+    let at: Vec<[f64; 2]> = xs.iter().map(|&x| [x, 0.0]).collect();
+    one_type(&at, sensors, gamma)
+}
+
+/// A fleet at `at` (m), base at the origin, one data type (`gamma`, 1 packet per interval)
+/// sensed by `sensors`, the paper's radio.
+fn one_type(at: &[[f64; 2]], sensors: &[usize], gamma: f64) -> Problem {
+    let uavs = at.iter().map(|&q| Uav::new(q, None)).collect();
+    let s = (0..at.len())
         .map(|i| {
             if sensors.contains(&i) {
                 vec![0]
@@ -603,19 +610,11 @@ fn the_stop_flag_ends_the_search_with_a_checked_plan() {
 /// real sensors keep o' = 0.25 (1 + 0.5) = 0.375 packets.
 #[test]
 fn a_part_with_every_sensor_still_has_a_virtual_sensor() {
-    let pos = [[600.0, 0.0], [400.0, 100.0], [400.0, 0.0], [500.0, 0.0]];
-    let uavs = pos.iter().map(|&x| Uav::new(x, None)).collect();
-    let p = Problem::new(
-        uavs,
-        [0.0, 0.0],
-        vec![DataType {
-            gamma: 0.25,
-            sensing_rate: 1.0,
-        }],
-        Sensing::Fixed(vec![vec![0], vec![0], vec![], vec![]]),
-        Radio::PAPER_TRACKING,
-    )
-    .unwrap();
+    let p = one_type(
+        &[[600.0, 0.0], [400.0, 100.0], [400.0, 0.0], [500.0, 0.0]],
+        &[0, 1],
+        0.25,
+    );
     let plan = proven(&p).plan().unwrap().plan().clone();
     let to = |from: usize| plan.links.iter().find(|l| l.from == from).map(|l| l.to);
     assert_eq!(to(0), Some(Node::Uav(3)));
@@ -635,23 +634,13 @@ fn a_part_with_every_sensor_still_has_a_virtual_sensor() {
 /// puts 2 and 6 (x = 0) on different sides from their neighbours.
 #[test]
 fn sectors_are_neighbours_by_angle_around_the_base() {
-    let uavs = (0..8)
+    let at: Vec<[f64; 2]> = (0..8)
         .map(|k| {
             let a = std::f64::consts::FRAC_PI_4 * k as f64;
-            Uav::new([100.0 * a.cos(), 100.0 * a.sin()], None)
+            [100.0 * a.cos(), 100.0 * a.sin()]
         })
         .collect();
-    let p = Problem::new(
-        uavs,
-        [0.0, 0.0],
-        vec![DataType {
-            gamma: 0.5,
-            sensing_rate: 1.0,
-        }],
-        Sensing::Fixed(vec![vec![0]; 8]),
-        Radio::PAPER_TRACKING,
-    )
-    .unwrap();
+    let p = one_type(&at, &[0, 1, 2, 3, 4, 5, 6, 7], 0.5);
     let tree = Tree::build_split(&p, |i| relax::group_of(&p, i), 2, parts::Split::Sectors);
     let mut leaves: Vec<Vec<usize>> = tree.leaves().map(|l| tree.parts[l].uavs.clone()).collect();
     leaves.sort();
