@@ -12,7 +12,7 @@
 //!    model's evaluator on the full problem. While time remains, sibling parts are merged (up
 //!    one level of the tree) and solved again; a node keeps the cheaper of its own plan and its
 //!    children's. The whole fleet, when `dp` takes it, is solved too (on a thread of its own
-//!    until the deadline; with one thread, first, with half the time), and `dp`'s bound on it
+//!    to the end of the limit; with one thread, first, with half the time), and `dp`'s bound on it
 //!    bounds the whole. Once the trees are done (at least the last eighth of the time is kept
 //!    for it) a local search across parts (`polish.rs`) re-points single streams,
 //!    so they may cross parts; its plan is checked again.
@@ -219,6 +219,7 @@ impl Decomp {
         };
         let mut search = Search::new(problem, &tree, &least);
         let mut second: Option<(Tree, Search)> = None;
+        let mut polished = None;
         let whole = if tree.root_height() == 0 || !fits_dp(problem, &tree.parts[tree.root].uavs) {
             Whole::AtItsLevel
         } else if self.threads >= 2 {
@@ -237,7 +238,8 @@ impl Decomp {
             }
             let alone = (whole == Whole::Alone && !halt.load(Ordering::Relaxed)).then(|| {
                 scope.spawn(|| {
-                    let left = deadline.saturating_duration_since(Instant::now());
+                    // Until the end: the parts' plans are polished beside it.
+                    let left = polish_deadline.saturating_duration_since(Instant::now());
                     let f = run_job(
                         problem,
                         &tree,
@@ -298,12 +300,23 @@ impl Decomp {
                 // The parts proved the answer: the whole fleet's solve ends.
                 halt.store(true, Ordering::Relaxed);
             }
+            // The parts' plans polished, while the whole fleet's solve goes on.
+            let mut trees = vec![(&tree, &search)];
+            trees.extend(second.as_ref().map(|(t, s)| (t, s)));
+            polished = Some(polish_parts(
+                problem,
+                &trees,
+                options,
+                polish_deadline,
+                &halt,
+            ));
             if let Some(h) = alone {
                 let f = h.join().expect("the whole fleet's solve does not panic");
                 search.record(f, tree.root_height());
             }
             finished.store(true, Ordering::Relaxed);
         });
+        let (mut checked, polished_any) = polished.expect("the scope polished the plans")?;
         let Search {
             upper,
             lower,
@@ -311,20 +324,34 @@ impl Decomp {
             mut nodes,
             ..
         } = search;
+        stats.polished = polished_any;
+        // The first tree again: its root may hold the whole fleet's own plan and bound now.
         let (best, bound) = combine(&tree, tree.root, &upper, &lower);
         let mut bound = bound.unwrap_or(0.0);
-        // The plans to polish: the first tree's, then the sectors' when it differs.
-        let mut plans: Vec<PartPlan> = best.into_iter().collect();
         if let Some((sectors, other)) = &second {
-            let (b, l) = combine(sectors, sectors.root, &other.upper, &other.lower);
-            bound = bound.max(l.unwrap_or(0.0));
-            plans.extend(b.filter(|b| plans.first().is_none_or(|a| a.1 != b.1)));
+            bound = bound.max(
+                combine(sectors, sectors.root, &other.upper, &other.lower)
+                    .1
+                    .unwrap_or(0.0),
+            );
             stats.sector_levels = other.stats.levels;
             nodes += other.nodes;
             stats.merges += other.stats.merges;
             stats.stopped += other.stats.stopped;
         }
-        if plans.is_empty() {
+        // The first tree's best (the whole fleet's own plan, when it is cheaper) replaces the
+        // polished parts' plan.
+        if let Some((_, links)) =
+            best.filter(|b| checked.as_ref().is_none_or(|c| b.0 < c.objective_j()))
+        {
+            let routing = whole_routing(problem, &links);
+            checked = Some(CheckedPlan::check(
+                NAME,
+                problem,
+                plan_of(problem, &routing),
+            )?);
+        }
+        let Some(checked) = checked else {
             let seconds = start.elapsed().as_secs_f64();
             return Ok((
                 Solution::limit_reached(
@@ -337,34 +364,7 @@ impl Decomp {
                 ),
                 stats,
             ));
-        }
-        plans.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut checked: Option<CheckedPlan> = None;
-        for (k, (_, links)) in plans.iter().enumerate() {
-            let routing = whole_routing(problem, links);
-            let parts_plan = CheckedPlan::check(NAME, problem, plan_of(problem, &routing))?;
-            let mut candidate = parts_plan;
-            if !options.gap_closed(candidate.objective_j(), bound) && !options.stop_requested() {
-                // Each plan left gets an equal share of the time left to polish.
-                let now = Instant::now();
-                let share =
-                    polish_deadline.saturating_duration_since(now) / (plans.len() - k) as u32;
-                // A polished plan that the checker refused would leave the parts' plan standing.
-                let polished = polish::polish(problem, &routing, now + share)
-                    .and_then(|r| CheckedPlan::check(NAME, problem, plan_of(problem, &r)).ok());
-                if let Some(p) = polished.filter(|p| p.objective_j() < candidate.objective_j()) {
-                    stats.polished = true;
-                    candidate = p;
-                }
-            }
-            if checked
-                .as_ref()
-                .is_none_or(|c| candidate.objective_j() < c.objective_j())
-            {
-                checked = Some(candidate);
-            }
-        }
-        let checked = checked.expect("at least one plan was checked");
+        };
         let seconds = start.elapsed().as_secs_f64();
         let solve_stats = SolveStats { seconds, nodes };
         let objective = checked.objective_j();
@@ -377,10 +377,55 @@ impl Decomp {
     }
 }
 
+/// The cheapest plan of the `trees`' parts (each tree's best union, checked), each polished
+/// by the local search with an equal share of the time to `deadline` unless its gap to the
+/// trees' best bound is closed or `halt` is raised; also whether the search lowered a plan.
+fn polish_parts(
+    problem: &Problem,
+    trees: &[(&Tree, &Search)],
+    options: &SolveOptions,
+    deadline: Instant,
+    halt: &AtomicBool,
+) -> Result<(Option<CheckedPlan>, bool), SolveError> {
+    let mut bound: f64 = 0.0;
+    let mut plans: Vec<PartPlan> = Vec::new();
+    for (tree, search) in trees {
+        let (b, l) = combine(tree, tree.root, &search.upper, &search.lower);
+        bound = bound.max(l.unwrap_or(0.0));
+        plans.extend(b.filter(|b| plans.iter().all(|a| a.1 != b.1)));
+    }
+    plans.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (mut best, mut lowered): (Option<CheckedPlan>, bool) = (None, false);
+    for (k, (_, links)) in plans.iter().enumerate() {
+        let routing = whole_routing(problem, links);
+        let mut candidate = CheckedPlan::check(NAME, problem, plan_of(problem, &routing))?;
+        if !options.gap_closed(candidate.objective_j(), bound) && !halt.load(Ordering::Relaxed) {
+            // Each plan left gets an equal share of the time left.
+            let now = Instant::now();
+            let share = deadline.saturating_duration_since(now) / (plans.len() - k) as u32;
+            // A polished plan that the checker refused would leave the parts' plan standing.
+            let polished = polish::polish(problem, &routing, now + share, halt)
+                .and_then(|r| CheckedPlan::check(NAME, problem, plan_of(problem, &r)).ok());
+            if let Some(p) = polished.filter(|p| p.objective_j() < candidate.objective_j()) {
+                lowered = true;
+                candidate = p;
+            }
+        }
+        if best
+            .as_ref()
+            .is_none_or(|c| candidate.objective_j() < c.objective_j())
+        {
+            best = Some(candidate);
+        }
+    }
+    Ok((best, lowered))
+}
+
 /// Where the whole fleet's own `dp` solve runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Whole {
-    /// On a thread of its own until the deadline (`dp` takes the fleet, two threads or more):
+    /// On a thread of its own to the end of the limit, beside the trees and the local search
+    /// (`dp` takes the fleet, two threads or more):
     /// its plan and bound are the answer itself, and the parts only stand in for it until it
     /// proves.
     Alone,

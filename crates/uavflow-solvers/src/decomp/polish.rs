@@ -3,6 +3,7 @@
 //! base, while that lowers the objective and keeps (bw) and every battery, so the plan's
 //! streams may cross the parts that were solved apart.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use uavflow_model::{Node, PacketEnergy, Problem, Routing, Sensing};
@@ -217,10 +218,16 @@ impl<'a> Search<'a> {
 }
 
 /// Improves `routing` (a plan of `problem` that passes the checker) by single re-pointed
-/// streams until no move lowers the objective or `deadline` passes; the moves tried for a
-/// stream are its sender's nearest base and the `CANDIDATES` nearest UAVs (first improvement).
+/// streams until no move lowers the objective, `deadline` passes or `stop` is raised; the moves
+/// tried for a stream are its sender's nearest base and the `CANDIDATES` nearest UAVs (first
+/// improvement).
 /// Returns the improved routing, or `None` when no move was taken.
-pub(crate) fn polish(problem: &Problem, routing: &Routing, deadline: Instant) -> Option<Routing> {
+pub(crate) fn polish(
+    problem: &Problem,
+    routing: &Routing,
+    deadline: Instant,
+    stop: &AtomicBool,
+) -> Option<Routing> {
     let (n, m) = (problem.n(), problem.m());
     let mut search = Search::new(problem, routing)?;
     let near: Vec<Vec<usize>> = (0..n)
@@ -240,7 +247,7 @@ pub(crate) fn polish(problem: &Problem, routing: &Routing, deadline: Instant) ->
         let least_gain = 1e-12 * search.total_energy.iter().sum::<f64>();
         for z in 0..m {
             for (i, near_i) in near.iter().enumerate() {
-                if Instant::now() >= deadline {
+                if Instant::now() >= deadline || stop.load(Ordering::Relaxed) {
                     return moved.then(|| to_routing(problem, &search));
                 }
                 let Some(current) = search.types[z].next[i] else {

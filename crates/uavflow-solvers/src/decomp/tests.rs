@@ -456,7 +456,7 @@ fn local_search_crosses_the_parts_by_hand() {
     let before = evaluate(&p, &plan_of(&p, &routing));
     assert!((before.objective_j - 10275e-9 * 1024.0).abs() <= 1e-12);
     let far = Instant::now() + Duration::from_secs(60);
-    let polished = polish::polish(&p, &routing, far).unwrap();
+    let polished = polish::polish(&p, &routing, far, &AtomicBool::new(false)).unwrap();
     let after = evaluate(&p, &plan_of(&p, &polished));
     assert!(after.is_feasible());
     assert!(
@@ -467,7 +467,7 @@ fn local_search_crosses_the_parts_by_hand() {
     assert_eq!(polished.get(1, 0), Some(Node::Uav(0)));
     assert_eq!(polished.get(0, 0), Some(Node::Base(0)));
     // A plan no single move improves is left alone.
-    assert!(polish::polish(&p, &polished, far).is_none());
+    assert!(polish::polish(&p, &polished, far, &AtomicBool::new(false)).is_none());
 }
 
 /// From the direct plan of clustered fleets of 30-60 UAVs (tight bandwidth and binding
@@ -496,7 +496,7 @@ fn local_search_plans_pass_the_checker() {
         }
         let routing = direct.routing(p.n(), p.m());
         let far = Instant::now() + Duration::from_secs(60);
-        let Some(polished) = polish::polish(&p, &routing, far) else {
+        let Some(polished) = polish::polish(&p, &routing, far, &AtomicBool::new(false)) else {
             continue;
         };
         let after = evaluate(&p, &plan_of(&p, &polished));
