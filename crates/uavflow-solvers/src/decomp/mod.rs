@@ -12,10 +12,10 @@
 //!    model's evaluator on the full problem. While time remains, sibling parts are merged (up
 //!    one level of the tree) and solved again; a node keeps the cheaper of its own plan and its
 //!    children's. The whole fleet, when `dp` takes it, is solved too (on a thread of its own
-//!    to the end of the limit; with one thread, first, with half the time), and `dp`'s bound on it
-//!    bounds the whole. Once the trees are done (at least the last eighth of the time is kept
-//!    for it) a local search across parts (`polish.rs`) re-points single streams,
-//!    so they may cross parts; its plan is checked again.
+//!    to fifteen sixteenths of the limit; with one thread, first, with half the time), and
+//!    `dp`'s bound on it bounds the whole. Once the trees are done (at least the last eighth of
+//!    the time is kept for it) a local search across parts (`polish.rs`) re-points single
+//!    streams, so they may cross parts; its plan is checked again.
 //! 3. Lower bound: the sum over a partition of LB_P, LB_P a lower bound of the relaxation R_P
 //!    of part P (`relax.rs`): every stream of type z carries at least f_z packets (f_z = o_z
 //!    when 2 gamma_z >= 1, else the least stream size of the recursion in
@@ -210,6 +210,7 @@ impl Decomp {
         let check = Duration::from_millis(5).min(limit / 20);
         let deadline = start + limit.saturating_sub(check + limit / 8);
         let polish_deadline = start + limit.saturating_sub(check);
+        let whole_deadline = start + limit.saturating_sub(check + limit / 16);
         let tree = Tree::build(problem, |i| relax::group_of(problem, i), self.leaf_size);
         let least = relax::least_stream(problem);
         let prices = prices::prices(problem, &tree.leaf_of(problem.n()), &least);
@@ -238,8 +239,9 @@ impl Decomp {
             }
             let alone = (whole == Whole::Alone && !halt.load(Ordering::Relaxed)).then(|| {
                 scope.spawn(|| {
-                    // Until the end: the parts' plans are polished beside it.
-                    let left = polish_deadline.saturating_duration_since(Instant::now());
+                    // Nearly to the end (the parts' plans are polished beside it), less a
+                    // sixteenth of the limit for `dp`'s own overrun past its limit.
+                    let left = whole_deadline.saturating_duration_since(Instant::now());
                     let f = run_job(
                         problem,
                         &tree,
@@ -424,7 +426,8 @@ fn polish_parts(
 /// Where the whole fleet's own `dp` solve runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Whole {
-    /// On a thread of its own to the end of the limit, beside the trees and the local search
+    /// On a thread of its own to fifteen sixteenths of the limit, beside the trees and the
+    /// local search
     /// (`dp` takes the fleet, two threads or more):
     /// its plan and bound are the answer itself, and the parts only stand in for it until it
     /// proves.
