@@ -189,6 +189,12 @@ fn bad_configuration_values_name_the_field_and_exit_2() {
             "[mapping.radio]\nbandwidth_scope = \"fleet\"\n",
             "mapping.radio.bandwidth_scope",
         ),
+        (
+            // The default base written out beside a list of bases.
+            "bases.toml",
+            "[mapping]\nbase_m = [1500.0, 1500.0]\nbases_m = [[500.0, 500.0], [2500.0, 2500.0]]\n",
+            "mapping.bases_m",
+        ),
     ];
     for (name, content, field) in cases {
         let file = write(&dir, name, content);

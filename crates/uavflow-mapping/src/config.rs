@@ -128,7 +128,8 @@ pub struct MappingConfig {
     /// The surveyed region (paper 3000 m x 3000 m).
     pub region: Region,
     /// Base-station position, m (paper (1500, 1500), the middle of the region); ignored when
-    /// `bases_m` is given, which must then leave it at its default.
+    /// `bases_m` is given, which must then leave it at its default (a mission file must not
+    /// write it at all: `uavflow simulate` refuses a file that gives both).
     pub base_m: [f64; 2],
     /// Several base stations, m (exclusive with `base_m`; at least one): every stream ends at
     /// some base, and the snapshots of the run list them as `bases`.

@@ -192,9 +192,70 @@ pub fn from_path<T: DeserializeOwned>(path: &Path) -> Result<T, ConfigError> {
     }
 }
 
+/// Refuses a mission file whose table `table` gives both `a` and `b`, two fields that exclude
+/// each other (for example `base_m` and `bases_m`): a configuration cannot tell a field left
+/// at its default from one written at that value, so the file's own keys are read. A file
+/// that does not parse is left to the configuration's own parser to report.
+pub fn refuse_both(path: &Path, table: &str, a: &str, b: &str) -> Result<(), ConfigError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let json = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let both = if json {
+        serde_json::from_str::<serde_json::Value>(&text)
+            .ok()
+            .and_then(|v| v.get(table).cloned())
+            .is_some_and(|t| t.get(a).is_some() && t.get(b).is_some())
+    } else {
+        text.parse::<toml::Table>()
+            .ok()
+            .and_then(|v| v.get(table).cloned())
+            .is_some_and(|t| t.get(a).is_some() && t.get(b).is_some())
+    };
+    if both {
+        return Err(ConfigError::Invalid {
+            field: format!("{table}.{b}"),
+            problem: format!("both `{a}` and `{b}` are given: keep exactly one"),
+        });
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn both_of_two_exclusive_fields_are_refused_in_toml_and_json() {
+        let dir = std::env::temp_dir().join(format!("uavflow-refuse-both-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let toml_file = dir.join("m.toml");
+        // The default value written out still counts as given.
+        std::fs::write(
+            &toml_file,
+            "[mapping]\nbase_m = [1500.0, 1500.0]\nbases_m = [[0.0, 0.0]]\n",
+        )
+        .unwrap();
+        let e = refuse_both(&toml_file, "mapping", "base_m", "bases_m").unwrap_err();
+        assert_eq!(e.field(), Some("mapping.bases_m"));
+        assert!(e.to_string().contains("keep exactly one"), "{e}");
+        std::fs::write(&toml_file, "[mapping]\nbases_m = [[0.0, 0.0]]\n").unwrap();
+        assert!(refuse_both(&toml_file, "mapping", "base_m", "bases_m").is_ok());
+        let json_file = dir.join("m.json");
+        std::fs::write(
+            &json_file,
+            r#"{"tracking": {"base_m": [0, 0], "bases_m": [[1, 1]]}}"#,
+        )
+        .unwrap();
+        let e = refuse_both(&json_file, "tracking", "base_m", "bases_m").unwrap_err();
+        assert_eq!(e.field(), Some("tracking.bases_m"));
+        std::fs::write(&json_file, r#"{"tracking": {"base_m": [0, 0]}}"#).unwrap();
+        assert!(refuse_both(&json_file, "tracking", "base_m", "bases_m").is_ok());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     /// A mission file of the shape every mission uses: `[run]` plus the mission's table.
     #[derive(Debug, Default, PartialEq, Deserialize)]

@@ -66,7 +66,8 @@ pub struct TrackingConfig {
     /// Start positions of the UAVs, m \[(0, 100), (100, 0), (100, 100)\].
     pub uavs_m: Vec<[f64; 2]>,
     /// Base-station position, m \[(0, 0)\]; ignored when `bases_m` is given, which must then
-    /// leave it at its default.
+    /// leave it at its default (a mission file must not write it at all: `uavflow simulate`
+    /// refuses a file that gives both).
     pub base_m: [f64; 2],
     /// The base stations as a list, m (exclusive with `base_m`): the snapshots of the run then
     /// write `bases`. A tracking interval decides the UAVs' motion, which the motion search

@@ -77,6 +77,7 @@ impl MappingRun {
     /// Reads and validates `path` (JSON when it ends in `.json`, TOML otherwise).
     pub fn from_path(path: &Path) -> Result<MappingRun, ConfigError> {
         let run: MappingRun = config::from_path(path)?;
+        config::refuse_both(path, "mapping", "base_m", "bases_m")?;
         run.validate()?;
         Ok(run)
     }

@@ -90,6 +90,7 @@ impl TrackingRun {
     /// Reads and validates `path` (JSON when it ends in `.json`, TOML otherwise).
     pub fn from_path(path: &Path) -> Result<TrackingRun, ConfigError> {
         let run: TrackingRun = config::from_path(path)?;
+        config::refuse_both(path, "tracking", "base_m", "bases_m")?;
         run.validate()?;
         Ok(run)
     }
