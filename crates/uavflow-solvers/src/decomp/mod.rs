@@ -427,10 +427,8 @@ fn polish_parts(
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Whole {
     /// On a thread of its own to fifteen sixteenths of the limit, beside the trees and the
-    /// local search
-    /// (`dp` takes the fleet, two threads or more):
-    /// its plan and bound are the answer itself, and the parts only stand in for it until it
-    /// proves.
+    /// local search (`dp` takes the fleet, two threads or more): its plan and bound are the
+    /// answer itself, and the parts only stand in for it until it proves.
     Alone,
     /// As the first job of the leaves' level with half the time left, and again at its own
     /// level (`dp` takes the fleet, one thread).

@@ -151,10 +151,9 @@ pub(crate) fn part_bound(relax: &Relaxation, r_bound_j: f64) -> f64 {
 /// - A virtual sensor of z (weight 1, 0 m from its host, 1e9 m from every other UAV, from the
 ///   sink as far as its host's price pi_jz) for every UAV of the part that does not sense z,
 ///   when gamma_z < 1, z has a sensor and some UAV is outside the part (its own data may
-///   leave it and return). Its battery is exactly what it
-///   spends sensing and sending its own packets to the sink, so attaching to its host earns
-///   pi_jz per bit and it cannot forward a stream of at least f_z (distances are symmetric:
-///   its host is 0 m from it too).
+///   leave it and return). Its battery is exactly what it spends sensing and sending its own
+///   packets to the sink, so attaching to its host earns pi_jz per bit and it cannot forward
+///   a stream of at least f_z (distances are symmetric: its host is 0 m from it too).
 /// - Only the data types with a sensor (real or virtual) in the part.
 pub(crate) fn relaxation(
     problem: &Problem,

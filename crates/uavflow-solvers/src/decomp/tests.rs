@@ -630,8 +630,7 @@ fn a_part_with_every_sensor_still_has_a_virtual_sensor() {
 /// Eight UAVs 100 m from the base at the origin, UAV k at 45 k degrees (k = 0..8; UAV 4, at
 /// 180 degrees, has the angle pi, the largest): in the sectors' tree with leaves of 2 the
 /// leaves are the neighbours by angle, {5, 6}, {7, 0}, {1, 2}, {3, 4} (angles from -pi), and
-/// the halves above them {5, 6, 7, 0} and {1, 2, 3, 4}; bisection at the median x instead
-/// puts 2 and 6 (x = 0) on different sides from their neighbours.
+/// the halves above them {5, 6, 7, 0} and {1, 2, 3, 4}.
 #[test]
 fn sectors_are_neighbours_by_angle_around_the_base() {
     let at: Vec<[f64; 2]> = (0..8)
