@@ -54,6 +54,18 @@ impl Search<'_, '_, '_> {
             if !active.contains(&(z, k)) {
                 active.push((z, k));
             }
+            // The incumbent's forest, when it fits the node: with it the master LP has a
+            // feasible mix from the first round, so its prices are not the artificial's.
+            let incumbent = self.best.as_ref().map(|(_, sols)| sols[z].clone());
+            if let Some(sol) = incumbent {
+                let sc = &self.scratch;
+                if fits(&sol, &sc.load, &sc.energy, &sc.floor) {
+                    let (k, _) = self.pooled(z, &sol);
+                    if !active.contains(&(z, k)) {
+                        active.push((z, k));
+                    }
+                }
+            }
         }
         let plain_sum: f64 = plain.iter().map(|s| s.energy_j).sum();
         let big_m = 1e3 * plain_sum.max(1e-9);

@@ -390,9 +390,12 @@ pub(super) fn solve(
                 // exact sequential ones do not).
                 let _ = search.first_plans(None, true);
             }
-            // A stop that is not the budget's is a type beyond the tracking limit: the plans
-            // of this heuristic are skipped, the search goes on.
-            let halted = search.first_plans(None, false).is_err();
+            // The exact sequential plans only when the quick ones found none: the root's
+            // column generation offers its priced forests too, and on the bench's 20-UAV
+            // instances the exact plans cost more time than their incumbents save. A stop
+            // that is not the budget's is a type beyond the tracking limit: the plans of this
+            // heuristic are skipped, the search goes on.
+            let halted = search.best.is_none() && search.first_plans(None, false).is_err();
             if halted && search.budget.exhausted() {
                 return stopped(search.best, &heap, bound);
             }

@@ -32,9 +32,10 @@ impl Search<'_, '_, '_> {
             self.scratch.set(self.costs, &[], &[], z, None);
             self.scratch.load.copy_from_slice(&load);
             self.scratch.energy.copy_from_slice(&energy);
-            let probe = self.probe_from(z, current);
+            // No probing: the type's own forest fits these caps, so their optimum is at
+            // most `current`, the threshold, and runs below it mostly find nothing.
             let caps = self.scratch.caps();
-            match self.solvers[z].solve_probing(self.costs, caps, current, probe, self.budget) {
+            match self.solvers[z].solve(self.costs, caps, current, self.budget) {
                 TypeOutcome::Solved(sol) if sol.energy_j < current => {
                     let mut next: Vec<TypeSolution> =
                         self.best.as_ref().map(|b| b.1.clone()).unwrap_or_default();
