@@ -58,6 +58,10 @@ const QUICK_PLAN_SENSORS: usize = 10;
 /// (or to the solve's threshold, if less).
 const PROBE_START: f64 = 0.85;
 
+/// Relative slack above the incumbent's forest of a type when that caps the threshold of the
+/// type's solve (so that the forest itself stays below it).
+const OWN_SLACK: f64 = 1e-9;
+
 /// An open node: its constraints, a lower bound, the per-type solutions it starts from (its
 /// parent's), and the columns (type, index into the pool) its master LP starts from.
 #[derive(Debug)]
@@ -209,22 +213,34 @@ impl Search<'_, '_, '_> {
     /// it fits them). Returns the solutions or why the node ended.
     fn relax(&mut self, node: &Node) -> Result<Vec<TypeSolution>, Halt> {
         let m = self.solvers.len();
-        let mut sols: Vec<TypeSolution> = node.sols.clone();
-        for z in 0..m {
+        let mut sols: Vec<Option<TypeSolution>> =
+            (0..m).map(|z| node.sols.get(z).cloned()).collect();
+        // Types with fewer sensors first: their DPs are cheap, and their optima tighten the
+        // threshold of the larger types' solves.
+        let mut order: Vec<usize> = (0..m).collect();
+        order.sort_by_key(|&z| self.solvers[z].data.sensors.count_ones());
+        for z in order {
             self.scratch
                 .set(self.costs, &node.splits, &node.floors, z, None);
             let sc = &self.scratch;
-            if sols
-                .get(z)
+            if sols[z]
+                .as_ref()
                 .is_some_and(|s| fits(s, &sc.load, &sc.energy, &sc.floor))
             {
                 continue;
             }
-            let others: f64 = (0..m)
-                .filter(|&y| y != z)
-                .filter_map(|y| sols.get(y).map(|s| s.energy_j))
-                .sum();
+            // Every other type costs at least its parent's forest (optimal within looser
+            // caps) or, not yet solved, its own bound.
+            let others = self.others_at_least(&sols, z);
             let threshold = self.target() - others;
+            // The incumbent's forest of z, when it fits the node, bounds z's optimum there:
+            // the DP needs no threshold above it.
+            let sc = &self.scratch;
+            let own = self.best.as_ref().map(|(_, b)| &b[z]);
+            let capped = own
+                .filter(|f| fits(f, &sc.load, &sc.energy, &sc.floor))
+                .map(|f| f.energy_j * (1.0 + OWN_SLACK))
+                .filter(|&c| c < threshold);
             let recalled = self.memo[z].recall(
                 (
                     &self.scratch.load,
@@ -238,9 +254,15 @@ impl Search<'_, '_, '_> {
                 Recall::Optimum(k) => TypeOutcome::Solved(self.pool[z][k].clone()),
                 Recall::NoneBelow => TypeOutcome::NoneBelow,
                 Recall::Unknown => {
-                    let probe = self.probe_start(z, node, threshold);
+                    let at = capped.unwrap_or(threshold);
+                    let probe = self.probe_start(z, node, at);
                     let within = (&node.splits[..], &node.floors[..]);
-                    let outcome = self.solve_type(z, within, None, threshold, probe);
+                    let mut outcome = self.solve_type(z, within, None, at, probe);
+                    if capped.is_some() && matches!(outcome, TypeOutcome::NoneBelow) {
+                        // Only rounding can hide the incumbent's own forest: solve again
+                        // below the node's own threshold.
+                        outcome = self.solve_type(z, within, None, threshold, None);
+                    }
                     let found = match &outcome {
                         TypeOutcome::Solved(sol) => Some(Some(self.pooled(z, sol).0)),
                         TypeOutcome::NoneBelow => Some(None),
@@ -249,37 +271,35 @@ impl Search<'_, '_, '_> {
                     if let Some(found) = found {
                         // solve_type left the node's caps for z in the scratch.
                         let sc = &self.scratch;
-                        self.memo[z].remember((&sc.load, &sc.energy, &sc.floor), threshold, found);
+                        let used = if found.is_none() { threshold } else { at };
+                        self.memo[z].remember((&sc.load, &sc.energy, &sc.floor), used, found);
                     }
                     outcome
                 }
             };
             match outcome {
-                TypeOutcome::Solved(sol) => {
-                    if z < sols.len() {
-                        sols[z] = sol;
-                    } else {
-                        sols.push(sol);
-                    }
-                }
+                TypeOutcome::Solved(sol) => sols[z] = Some(sol),
                 TypeOutcome::NoneBelow => return Err(Halt::Dead),
                 TypeOutcome::Stopped(bound) => {
-                    // Every other type costs at least its parent's forest or its own bound.
-                    let known = bound.map(|b| {
-                        let others: f64 = (0..m)
-                            .filter(|&y| y != z)
-                            .map(|y| {
-                                sols.get(y)
-                                    .map_or(self.solvers[y].forest_bound(), |s| s.energy_j)
-                            })
-                            .sum();
-                        b + others
-                    });
+                    let known = bound.map(|b| b + others);
                     return Err(Halt::Stopped(known));
                 }
             }
         }
-        Ok(sols)
+        Ok(sols.into_iter().flatten().collect())
+    }
+
+    /// What the types other than z cost at least, J: their forest in `sols` (a parent's
+    /// forest is optimal within looser caps) or, without one, their own bound.
+    fn others_at_least(&self, sols: &[Option<TypeSolution>], z: usize) -> f64 {
+        sols.iter()
+            .enumerate()
+            .filter(|&(y, _)| y != z)
+            .map(|(y, s)| {
+                s.as_ref()
+                    .map_or(self.solvers[y].forest_bound(), |s| s.energy_j)
+            })
+            .sum()
     }
 }
 
