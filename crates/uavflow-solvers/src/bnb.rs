@@ -23,6 +23,12 @@ use crate::solver::Solver;
 
 const NAME: &str = "bnb";
 
+/// Largest fleet the backend takes, UAVs. Past it the first factorization of a relaxation
+/// (Clarabel's, which no time limit interrupts) takes seconds to minutes: on clustered fleets
+/// around 3 bases with a 1-s limit, 32 UAVs answer in 1.1-1.5 s (1-3 types), 40 UAVs in
+/// 1.5-2.3 s, 50 UAVs (2 types) in 9 s and 100 UAVs in 225 s.
+pub const MAX_UAVS: usize = 32;
+
 /// Settings of the branch-and-bound backend.
 #[derive(Debug, Clone, Default)]
 pub struct BnbSettings {
@@ -72,6 +78,18 @@ impl Solver for Bnb {
 
     fn solve(&self, problem: &Problem, options: &SolveOptions) -> Result<Solution, SolveError> {
         let start = Instant::now();
+        if problem.n() > MAX_UAVS {
+            return Err(SolveError::TooLarge {
+                solver: NAME,
+                message: format!(
+                    "the fleet has {} UAVs and this backend handles at most {MAX_UAVS}: past \
+                     that the first factorization of its relaxations alone takes seconds to \
+                     minutes and cannot be interrupted; use `decomp` (any fleet: a checked \
+                     plan with a proven gap within the time limit)",
+                    problem.n()
+                ),
+            });
+        }
         let f = build(problem, &self.settings.formulation);
         let engine = to_engine(&f)?;
         let mut seeds = Vec::new();

@@ -108,3 +108,26 @@ fn cycle_example_optimum_worked_by_hand() {
     let r = s.plan().unwrap().plan().routing(3, 1);
     assert_eq!(r.get(0, 0), Some(Node::Uav(2)));
 }
+
+#[test]
+fn a_fleet_past_its_size_is_refused_before_any_work_and_names_decomp() {
+    // 33 UAVs, one more than `MAX_UAVS`: the first factorization of such a relaxation could
+    // not be interrupted by the 1-s limit, so the backend refuses instead of overrunning it.
+    let family = Family {
+        uavs: uavflow_solvers::bnb::MAX_UAVS + 1,
+        types: 1,
+        sensor_choice: false,
+        bandwidth: BandwidthRegime::Loose,
+        binding_batteries: false,
+    };
+    let problem = seeded_problem(family, 1);
+    let options = SolveOptions::default().with_time_limit_s(1.0).unwrap();
+    match Bnb::default().solve(&problem, &options) {
+        Err(uavflow_solvers::SolveError::TooLarge { solver, message }) => {
+            assert_eq!(solver, "bnb");
+            assert!(message.contains("33 UAVs"), "{message}");
+            assert!(message.contains("decomp"), "{message}");
+        }
+        other => panic!("expected TooLarge, got {other:?}"),
+    }
+}
