@@ -156,6 +156,16 @@ fn attempt_model(
     model
 }
 
+/// Why every attempt of [`run`] failed.
+#[derive(Debug, Clone, Copy)]
+struct RunFailure {
+    /// HiGHS's status of the last attempt.
+    last: highs::HighsStatus,
+    /// Whether the time limit ran out before the attempts did (the last one may have been
+    /// cut short by it).
+    out_of_time: bool,
+}
+
 /// Solves `milp` (objective times `scale`; binaries relaxed if `relax`) with HiGHS, retrying
 /// with the tighter settings of [`ATTEMPTS`] while HiGHS ends with an error and time remains
 /// before `options`' limit, counted from `start`; the last error if every attempt fails.
@@ -166,12 +176,16 @@ fn run(
     options: &SolveOptions,
     abs_gap_scaled: f64,
     start: Instant,
-) -> Result<highs::SolvedModel, highs::HighsStatus> {
+) -> Result<highs::SolvedModel, RunFailure> {
     let mut last = highs::HighsStatus::Error;
+    let time_left = || {
+        options
+            .time_limit()
+            .map(|limit| limit.saturating_sub(start.elapsed()))
+    };
     for attempt in ATTEMPTS {
         let mut model = attempt_model(milp, scale, relax, options, abs_gap_scaled, attempt);
-        if let Some(limit) = options.time_limit() {
-            let left = limit.saturating_sub(start.elapsed());
+        if let Some(left) = time_left() {
             if left.is_zero() {
                 break;
             }
@@ -182,7 +196,10 @@ fn run(
             Err(e) => last = e,
         }
     }
-    Err(last)
+    Err(RunFailure {
+        last,
+        out_of_time: time_left().is_some_and(|left| left.is_zero()),
+    })
 }
 
 /// Optimum of the linear relaxation of `milp` (binaries in [0, 1]), J: the root bound that a
@@ -202,6 +219,31 @@ pub fn solve_relaxation(milp: &Milp) -> Option<f64> {
         .then(|| solved.objective_value() / scale + milp.objective_constant())
 }
 
+/// The answer when every attempt of [`run`] failed after `seconds`: `limit_reached` when the
+/// time limit cut them short (HiGHS may end a run it stops early with an error status, which
+/// is no failure of the backend), else the backend's error.
+fn failure_answer(failure: RunFailure, seconds: f64) -> Result<Solution, SolveError> {
+    let RunFailure { last, out_of_time } = failure;
+    if out_of_time {
+        let stats = SolveStats { seconds, nodes: 0 };
+        return Ok(Solution::limit_reached(
+            NAME,
+            None,
+            format!(
+                "the time limit ended HiGHS's attempts before it found a plan (the last ended \
+                 with {last:?})"
+            ),
+            stats,
+        ));
+    }
+    Err(SolveError::Backend {
+        solver: NAME,
+        message: format!(
+            "HiGHS ended with an error ({last:?}) at every feasibility tolerance tried"
+        ),
+    })
+}
+
 impl Solver for Highs {
     fn name(&self) -> &'static str {
         NAME
@@ -212,14 +254,10 @@ impl Solver for Highs {
         let f = build(problem, &self.settings.formulation);
         let scale = objective_scale(&f.milp);
         let abs_gap = options.absolute_gap_j() * scale;
-        let solved = run(&f.milp, scale, false, options, abs_gap, start).map_err(|e| {
-            SolveError::Backend {
-                solver: NAME,
-                message: format!(
-                    "HiGHS ended with an error ({e:?}) at every feasibility tolerance tried"
-                ),
-            }
-        })?;
+        let solved = match run(&f.milp, scale, false, options, abs_gap, start) {
+            Ok(solved) => solved,
+            Err(failure) => return failure_answer(failure, start.elapsed().as_secs_f64()),
+        };
         let status = solved.status();
         let constant = f.milp.objective_constant();
         let bound = solved
@@ -336,6 +374,26 @@ mod tests {
         assert_eq!(map_status(S::Unbounded), Mapped::Failed);
         assert_eq!(map_status(S::UnboundedOrInfeasible), Mapped::Infeasible);
         assert_eq!(map_status(S::ReachedTimeLimit), Mapped::Limit);
+        // Attempts that failed because the limit cut them short reach the limit; others fail.
+        let cut = RunFailure {
+            last: highs::HighsStatus::Error,
+            out_of_time: true,
+        };
+        let s = failure_answer(cut, 1.0).unwrap();
+        assert_eq!(s.status(), crate::Status::LimitReached);
+        assert!(
+            s.reason().unwrap().contains("time limit"),
+            "{:?}",
+            s.reason()
+        );
+        let failed = RunFailure {
+            out_of_time: false,
+            ..cut
+        };
+        assert!(matches!(
+            failure_answer(failed, 1.0),
+            Err(SolveError::Backend { .. })
+        ));
         assert_eq!(map_status(S::SolveError), Mapped::Failed);
     }
 }
