@@ -207,13 +207,15 @@ pub fn refuse_both(path: &Path, table: &str, a: &str, b: &str) -> Result<(), Con
     let both = if json {
         serde_json::from_str::<serde_json::Value>(&text)
             .ok()
-            .and_then(|v| v.get(table).cloned())
-            .is_some_and(|t| t.get(a).is_some() && t.get(b).is_some())
+            .is_some_and(|v| {
+                v.get(table)
+                    .is_some_and(|t| t.get(a).and(t.get(b)).is_some())
+            })
     } else {
-        text.parse::<toml::Table>()
-            .ok()
-            .and_then(|v| v.get(table).cloned())
-            .is_some_and(|t| t.get(a).is_some() && t.get(b).is_some())
+        text.parse::<toml::Table>().ok().is_some_and(|v| {
+            v.get(table)
+                .is_some_and(|t| t.get(a).and(t.get(b)).is_some())
+        })
     };
     if both {
         return Err(ConfigError::Invalid {

@@ -374,7 +374,11 @@ mod tests {
         assert_eq!(map_status(S::Unbounded), Mapped::Failed);
         assert_eq!(map_status(S::UnboundedOrInfeasible), Mapped::Infeasible);
         assert_eq!(map_status(S::ReachedTimeLimit), Mapped::Limit);
-        // Attempts that failed because the limit cut them short reach the limit; others fail.
+        assert_eq!(map_status(S::SolveError), Mapped::Failed);
+    }
+
+    #[test]
+    fn attempts_cut_short_by_the_limit_reach_it_and_others_fail() {
         let cut = RunFailure {
             last: highs::HighsStatus::Error,
             out_of_time: true,
@@ -394,6 +398,5 @@ mod tests {
             failure_answer(failed, 1.0),
             Err(SolveError::Backend { .. })
         ));
-        assert_eq!(map_status(S::SolveError), Mapped::Failed);
     }
 }

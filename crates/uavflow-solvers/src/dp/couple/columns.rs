@@ -5,7 +5,7 @@
 use super::super::lagrange::{self, Prices};
 use super::super::master::{self, Column};
 use super::super::single::{TypeOutcome, TypeSolution};
-use super::super::split::{fits, Split};
+use super::super::split::Split;
 use super::{Halt, Node, Search, COMBINE_STEPS, KEPT_COLUMNS};
 
 impl Search<'_, '_, '_> {
@@ -44,9 +44,7 @@ impl Search<'_, '_, '_> {
             self.scratch
                 .set(self.costs, &node.splits, &node.floors, z, None);
             for &(y, k) in &node.cols {
-                let sc = &self.scratch;
-                let fit = fits(&self.pool[y][k], &sc.load, &sc.energy, &sc.floor);
-                if y == z && fit {
+                if y == z && self.scratch.admits(&self.pool[y][k]) {
                     active.push((y, k));
                 }
             }
@@ -56,15 +54,22 @@ impl Search<'_, '_, '_> {
             }
             // The incumbent's forest, when it fits the node: with it the master LP has a
             // feasible mix from the first round, so its prices are not the artificial's.
-            let incumbent = self.best.as_ref().map(|(_, sols)| sols[z].clone());
-            if let Some(sol) = incumbent {
-                let sc = &self.scratch;
-                if fits(&sol, &sc.load, &sc.energy, &sc.floor) {
-                    let (k, _) = self.pooled(z, &sol);
-                    if !active.contains(&(z, k)) {
-                        active.push((z, k));
-                    }
+            // Copied only the first time it is pooled.
+            let fitting = self
+                .best
+                .as_ref()
+                .map(|(_, sols)| &sols[z])
+                .filter(|sol| self.scratch.admits(sol));
+            let k = match fitting.map(|sol| (self.index[z].get(&sol.parent).copied(), sol)) {
+                Some((Some(k), _)) => Some(k),
+                Some((None, sol)) => {
+                    let sol = sol.clone();
+                    Some(self.pooled(z, &sol).0)
                 }
+                None => None,
+            };
+            if let Some(k) = k.filter(|&k| !active.contains(&(z, k))) {
+                active.push((z, k));
             }
         }
         let plain_sum: f64 = plain.iter().map(|s| s.energy_j).sum();

@@ -30,7 +30,7 @@ use std::collections::{BinaryHeap, HashMap};
 use super::lagrange::Prices;
 use super::memo::{Memo, Recall};
 use super::single::{TypeOutcome, TypeSolution, TypeSolver};
-use super::split::{best_violation, branch, fits, worst_violation, Floor, Split};
+use super::split::{best_violation, branch, worst_violation, Floor, Split};
 use super::Budget;
 use crate::costs::Costs;
 use pseudo::{Origin, PseudoCosts};
@@ -222,11 +222,7 @@ impl Search<'_, '_, '_> {
         for z in order {
             self.scratch
                 .set(self.costs, &node.splits, &node.floors, z, None);
-            let sc = &self.scratch;
-            if sols[z]
-                .as_ref()
-                .is_some_and(|s| fits(s, &sc.load, &sc.energy, &sc.floor))
-            {
+            if sols[z].as_ref().is_some_and(|s| self.scratch.admits(s)) {
                 continue;
             }
             // Every other type costs at least its parent's forest (optimal within looser
@@ -235,10 +231,9 @@ impl Search<'_, '_, '_> {
             let threshold = self.target() - others;
             // The incumbent's forest of z, when it fits the node, bounds z's optimum there:
             // the DP needs no threshold above it.
-            let sc = &self.scratch;
             let own = self.best.as_ref().map(|(_, b)| &b[z]);
             let capped = own
-                .filter(|f| fits(f, &sc.load, &sc.energy, &sc.floor))
+                .filter(|f| self.scratch.admits(f))
                 .map(|f| f.energy_j * (1.0 + OWN_SLACK))
                 .filter(|&c| c < threshold);
             let recalled = self.memo[z].recall(

@@ -3,8 +3,8 @@
 //! weights of the prices.
 
 use super::super::lagrange::Prices;
-use super::super::single::TypeSolver;
-use super::super::split::{Floor, Resource, Split};
+use super::super::single::{TypeSolution, TypeSolver};
+use super::super::split::{fits, Floor, Resource, Split};
 use super::super::subset::Caps;
 use crate::costs::Costs;
 
@@ -35,6 +35,11 @@ pub(in crate::dp) struct Scratch {
 }
 
 impl Scratch {
+    /// Whether forest `sol` respects the caps and floors last set ([`Scratch::set`]).
+    pub(super) fn admits(&self, sol: &TypeSolution) -> bool {
+        fits(sol, &self.load, &self.energy, &self.floor)
+    }
+
     pub(in crate::dp) fn new(costs: &Costs, solvers: &[TypeSolver]) -> Scratch {
         let n = costs.n;
         let mut reserve_load = Vec::new();
