@@ -136,9 +136,10 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 /// The runner knows no mission: the paper's mission flown through it gives the trace the
 /// mapping-specific runner gave before the mission layer was opened, cell for cell. The digest
 /// is FNV-1a of `trace.csv` as that runner wrote it for `uavflow simulate mapping` (default
-/// setting, dp), with the `solve_s` column removed (lines joined by `\n`, final newline kept);
-/// here the same is taken of today's CSV without `solve_s` and without the survey's own
-/// columns (`uav{i}_lane`, `fallback`), which are additions.
+/// setting, dp), with the `solve_s` and `nodes` columns removed (the solver's time and work,
+/// which change with its implementation, not with its answers; lines joined by `\n`, final
+/// newline kept); here the same is taken of today's CSV without those and without the
+/// survey's own columns (`uav{i}_lane`, `fallback`), which are additions.
 #[test]
 fn the_papers_mission_gives_the_same_trace_as_before_the_mission_layer() {
     let dir = out_dir("paper_mission_identity");
@@ -153,11 +154,12 @@ fn the_papers_mission_gives_the_same_trace_as_before_the_mission_layer() {
         .filter(|&k| {
             let name = header[k];
             name != "solve_s"
+                && name != "nodes"
                 && name != "fallback"
                 && !(name.starts_with("uav") && name.ends_with("_lane"))
         })
         .collect();
-    assert_eq!(keep.len(), header.len() - 1 - 3 - 1);
+    assert_eq!(keep.len(), header.len() - 2 - 3 - 1);
     let mut old = String::new();
     for line in std::iter::once(header.join(",")).chain(lines.map(str::to_string)) {
         let cells: Vec<&str> = line.split(',').collect();
@@ -165,8 +167,8 @@ fn the_papers_mission_gives_the_same_trace_as_before_the_mission_layer() {
         old.push_str(&kept.join(","));
         old.push('\n');
     }
-    assert_eq!(old.len(), 392_962);
-    assert_eq!(fnv1a(old.as_bytes()), 0x7850_abc5_2bfb_29c6);
+    assert_eq!(old.len(), 390_799);
+    assert_eq!(fnv1a(old.as_bytes()), 0x0bca_29b8_e4c2_a54b);
     // The lanes: UAV 0 starts on lane 1, and every UAV ends its mission with no lane.
     let first = &outcome.rows[0].mission;
     assert_eq!(first.get("uav0_lane"), Some(&serde_json::json!(1)));

@@ -262,6 +262,18 @@ impl Intake {
 
 /// A most-packets limit with a relative slack of 1e-12 against rounding (a state kept in doubt
 /// is checked again by its tree).
+/// Whether bit `k` of `bits` is set.
+#[inline]
+fn has(bits: &[u64], k: usize) -> bool {
+    bits[k / 64] >> (k % 64) & 1 == 1
+}
+
+/// Sets bit `k` of `bits`.
+#[inline]
+fn mark(bits: &mut [u64], k: usize) {
+    bits[k / 64] |= 1 << (k % 64);
+}
+
 fn with_slack(max: f64) -> f64 {
     max + 1e-12 * max.abs().max(1.0)
 }
@@ -285,6 +297,10 @@ pub(super) struct SubsetDp {
     /// index, or NONE.
     attach_slot: Vec<u32>,
     hang_slot: Vec<u32>,
+    /// One bit per slot of `attach_slot` and `hang_slot`: set when the slot holds a state (a
+    /// 64th of the tables' size, so the product's lookups of absent states stay in cache).
+    attach_bits: Vec<u64>,
+    hang_bits: Vec<u64>,
     /// Slots written by the last run (reset at the start of the next one, instead of the whole
     /// tables, when the table size is unchanged).
     touched_attach: Vec<u32>,
@@ -297,6 +313,15 @@ pub(super) struct SubsetDp {
     closure: closure::Scratch,
     /// What each parent can take in under the current run's caps (the base last).
     intake: Vec<Intake>,
+    /// Per count k of sensors, the UAVs (a mask) whose intake takes the least inflow of k
+    /// sensors in any number of parts, and in two or more.
+    takes_any: Vec<u32>,
+    takes_several: Vec<u32>,
+    /// The untracked UAVs of the run, as a mask.
+    untracked_mask: u32,
+    /// Per tracked bit b, the UAVs (a mask) with an attach state on some set whose lowest bit
+    /// is b.
+    attach_ready: Vec<u32>,
     /// Most packets each untracked UAV (by position in `untracked`) can relay within its caps
     /// (load 2 L x, energy eps_r x), with [`with_slack`].
     relay_max: Vec<f64>,
@@ -396,15 +421,22 @@ impl SubsetDp {
         if self.attach_slot.len() == size {
             for &k in &self.touched_attach {
                 self.attach_slot[k as usize] = NONE;
+                self.attach_bits[k as usize / 64] = 0;
             }
             for &k in &self.touched_hang {
                 self.hang_slot[k as usize] = NONE;
+                self.hang_bits[k as usize / 64] = 0;
             }
         } else {
             self.attach_slot.clear();
             self.attach_slot.resize(size, NONE);
             self.hang_slot.clear();
             self.hang_slot.resize(size, NONE);
+            let words = size.div_ceil(64);
+            self.attach_bits.clear();
+            self.attach_bits.resize(words, 0);
+            self.hang_bits.clear();
+            self.hang_bits.resize(words, 0);
         }
         self.touched_attach.clear();
         self.touched_hang.clear();
@@ -423,7 +455,8 @@ impl SubsetDp {
         self.base_attach.clear();
         self.base_attach.resize(full, (f64::INFINITY, NONE));
         self.base_hang.clear();
-        self.base_hang.resize(full, (f64::INFINITY, NONE));
+        // NaN: not built yet (`base_hang_of`).
+        self.base_hang.resize(full, (f64::NAN, NONE));
         self.base_hang[0] = (0.0, EMPTY);
         self.base_attach_sets
             .resize_with(MAX_RELAX_TRACKED, Vec::new);
@@ -446,6 +479,7 @@ impl SubsetDp {
         }
         for p in 0..n {
             self.hang_slot[p * full] = 0;
+            mark(&mut self.hang_bits, p * full);
             self.touched_hang.push((p * full) as u32);
         }
         let run = Run {
@@ -461,6 +495,26 @@ impl SubsetDp {
         };
         self.intake.clear();
         self.intake.extend((0..=n).map(|p| Intake::of(&run, p)));
+        // Per count k of sensors, the UAVs that can take their least inflow in any number of
+        // parts (in two or more).
+        let least = &self.bounds.least_in;
+        let takes = |x: f64| {
+            (0..n)
+                .filter(|&p| !self.intake[p].refuses(x))
+                .fold(0u32, |m, p| m | 1 << p)
+        };
+        let (mut takes_any, mut takes_several) = (
+            std::mem::take(&mut self.takes_any),
+            std::mem::take(&mut self.takes_several),
+        );
+        takes_any.clear();
+        takes_any.extend(least.any.iter().map(|&x| takes(x)));
+        takes_several.clear();
+        takes_several.extend(least.several.iter().map(|&x| takes(x)));
+        (self.takes_any, self.takes_several) = (takes_any, takes_several);
+        self.untracked_mask = self.untracked.iter().fold(0, |m, &w| m | 1 << w);
+        self.attach_ready.clear();
+        self.attach_ready.resize(MAX_RELAX_TRACKED, 0);
         self.relay_max.clear();
         self.relay_max.extend(self.untracked.iter().map(|&w| {
             let w = usize::from(w);
@@ -477,6 +531,9 @@ impl SubsetDp {
         self.hang_fronts = fronts;
         if !finished {
             return RunOutcome::Stopped;
+        }
+        if !run.by_sent {
+            self.build_base_answers(&run);
         }
         self.entries += (self.trees.len() + self.attach.len() + self.hang.len()) as u64;
         match self.best {
@@ -497,28 +554,37 @@ impl SubsetDp {
         let n = run.costs.n;
         for set in 1..run.full as u32 {
             // The parts below a parent cover the set's k sensors: a parent that cannot take
-            // their least inflow (two or more parts for an untracked parent) has no state here.
+            // their least inflow (two or more parts for an untracked parent) has no state here,
+            // nor one without an attach state on a subset holding the set's lowest bit (the
+            // lists are increasing, and a subset is no larger than the set).
             let k = (set & run.sensor_bits).count_ones() as usize;
-            let (any, several) = (self.bounds.least_in.any[k], self.bounds.least_in.several[k]);
-            for wi in 0..self.untracked.len() {
-                let w = usize::from(self.untracked[wi]);
-                if !self.intake[w].refuses(several) {
-                    self.build_hang(run, set, w, true, fronts);
-                }
+            let low = set.trailing_zeros() as usize;
+            let mut hang_under =
+                self.attach_ready[low] & self.untracked_mask & self.takes_several[k];
+            while hang_under != 0 {
+                let w = hang_under.trailing_zeros() as usize;
+                hang_under &= hang_under - 1;
+                self.build_hang(run, set, w, true, fronts);
             }
             self.build_trees(run, set);
             if !self.set_trees.is_empty() {
                 self.close(run, set, closure);
                 self.attach_set(run, set, closure);
             }
-            for p in 0..n {
-                let bit = self.uav_bit[p];
-                // Untracked: several parts above, one part = its attach state.
-                if bit != NO_BIT && set >> bit & 1 == 0 && !self.intake[p].refuses(any) {
+            // Untracked: several parts above, one part = its attach state. The attach states
+            // of the set itself are built by now, so a parent with any attach state on a set
+            // holding the set's lowest bit has one on a subset of the set.
+            let mut hang_under = self.attach_ready[low] & !self.untracked_mask & self.takes_any[k];
+            while hang_under != 0 {
+                let p = hang_under.trailing_zeros() as usize;
+                hang_under &= hang_under - 1;
+                if set >> self.uav_bit[p] & 1 == 0 {
                     self.build_hang(run, set, p, false, fronts);
                 }
             }
-            self.build_base_hang(run, set);
+            if run.by_sent {
+                self.build_base_hang_by_sent(run, set);
+            }
             // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
             let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;
             if budget.tick_many(units) {
@@ -588,17 +654,17 @@ impl SubsetDp {
             let below = set & !(1 << b);
             if below != 0 {
                 let v = usize::from(self.bit_uav[b as usize]);
-                let slot = self.hang_slot[v * run.full + below as usize];
-                if slot != NONE {
-                    self.tree_over(run, v, set, slot);
+                let k = v * run.full + below as usize;
+                if has(&self.hang_bits, k) {
+                    self.tree_over(run, v, set, self.hang_slot[k]);
                 }
             }
         }
         for wi in 0..self.untracked.len() {
             let w = usize::from(self.untracked[wi]);
-            let slot = self.hang_slot[w * run.full + set as usize];
-            if slot != NONE {
-                self.tree_over(run, w, set, slot);
+            let k = w * run.full + set as usize;
+            if has(&self.hang_bits, k) {
+                self.tree_over(run, w, set, self.hang_slot[k]);
             }
         }
     }

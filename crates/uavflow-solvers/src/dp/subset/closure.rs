@@ -3,7 +3,8 @@
 //! and then the attach states of the set under every parent.
 
 use super::{
-    AttachEntry, BySent, Range, Run, SubsetDp, TreeEntry, MAX_RELAX_TRACKED, NONE, NO_BIT, SINGLE,
+    mark, AttachEntry, BySent, Range, Run, SubsetDp, TreeEntry, MAX_RELAX_TRACKED, NONE, NO_BIT,
+    SINGLE,
 };
 use crate::dp::front::{insert, insert_sent, pareto, Point};
 
@@ -200,7 +201,7 @@ impl SubsetDp {
     }
 
     /// The attach state of `set` under the base: its states all have inflow 0, so only the
-    /// cheapest tree with its transmission counts (`base_attach`, read by `build_base_hang`).
+    /// cheapest tree with its transmission counts (`base_attach`, read by `base_hang_of`).
     fn attach_base(&mut self, run: &Run<'_>, set: u32, s: &Scratch) {
         if run.by_sent {
             self.attach_base_by_sent(run, set, s);
@@ -238,7 +239,7 @@ impl SubsetDp {
 
     /// The attach state of `set` under the base under a total cap on the sent packets: every
     /// inflow there is 0, so the front of (cost, sent packets) over its trees
-    /// (`base_attach_front`, read by `build_base_hang`).
+    /// (`base_attach_front`, read by `build_base_hang_by_sent`).
     fn attach_base_by_sent(&mut self, run: &Run<'_>, set: u32, s: &Scratch) {
         let (costs, caps) = (run.costs, run.caps);
         let n = costs.n;
@@ -346,8 +347,11 @@ impl SubsetDp {
             }
             let k = p * run.full + set as usize;
             self.attach_slot[k] = self.ranges.len() as u32;
+            mark(&mut self.attach_bits, k);
             self.touched_attach.push(k as u32);
-            self.attach_sets[p * MAX_RELAX_TRACKED + set.trailing_zeros() as usize].push(set);
+            let low = set.trailing_zeros() as usize;
+            self.attach_sets[p * MAX_RELAX_TRACKED + low].push(set);
+            self.attach_ready[low] |= 1 << p;
             self.ranges.push(Range {
                 start: start as u32,
                 len: kept as u32,

@@ -2,13 +2,14 @@
 //! part with the set's lowest bit) plus the hang state of the rest; and the answers, the hang
 //! states of the base that cover every sensor.
 
+use super::{has, mark};
 use super::{
     BySent, HangEntry, Range, Run, SubsetDp, EMPTY, MAX_RELAX_TRACKED, NONE, NO_BIT, SINGLE,
 };
 use crate::dp::front::{insert, insert_sent};
 
 impl SubsetDp {
-    /// Builds the hang state of `set` under UAV `p` (the base's are `build_base_hang`'s), which
+    /// Builds the hang state of `set` under UAV `p` (the base's are `base_hang_of`'s), which
     /// the caller has checked can take the least inflow of the set's sensors. With
     /// `multi_only` (an untracked parent) only partitions into two or more parts: its one-part
     /// states are its attach states, read directly where needed.
@@ -21,7 +22,7 @@ impl SubsetDp {
         fronts: &mut [Vec<HangEntry>; 3],
     ) {
         let (costs, t) = (run.costs, run.t);
-        debug_assert!(p < costs.n, "the base's hang states are build_base_hang's");
+        debug_assert!(p < costs.n, "the base's hang states are base_hang_of's");
         let full = run.full;
         let untracked = self.uav_bit[p] == NO_BIT;
         let sensor = t.own[p] > 0.0;
@@ -72,17 +73,24 @@ impl SubsetDp {
                 low | sub
             };
             let rest = set ^ part;
-            let a_slot = self.attach_slot[p * full + part as usize];
-            if a_slot != NONE && !(multi_only && rest == 0) {
-                let a_range = self.ranges[a_slot as usize];
-                // The rest: its hang entries, and for an untracked parent its attach entries as
-                // one-part states.
-                let h_slot = self.hang_slot[p * full + rest as usize];
-                let single = if untracked && rest != 0 {
-                    self.attach_slot[p * full + rest as usize]
-                } else {
-                    NONE
-                };
+            // The rest: its hang entries, and for an untracked parent its attach entries as
+            // one-part states; looked up first (most rests have neither), in the bitmaps.
+            let (rest_k, part_k) = (p * full + rest as usize, p * full + part as usize);
+            let h_slot = if has(&self.hang_bits, rest_k) {
+                self.hang_slot[rest_k]
+            } else {
+                NONE
+            };
+            let single = if untracked && rest != 0 && has(&self.attach_bits, rest_k) {
+                self.attach_slot[rest_k]
+            } else {
+                NONE
+            };
+            if (h_slot != NONE || single != NONE)
+                && !(multi_only && rest == 0)
+                && has(&self.attach_bits, part_k)
+            {
+                let a_range = self.ranges[self.attach_slot[part_k] as usize];
                 // The rest's parts send at least their least inflow.
                 let rest_k = (rest & run.sensor_bits).count_ones() as usize;
                 let rest_least = self.bounds.least_in.any[rest_k];
@@ -163,44 +171,74 @@ impl SubsetDp {
         }
     }
 
-    /// Builds the hang state of `set` under the base: the cheapest split into the part with
-    /// the set's lowest bit (its cheapest attach entry) and the rest (its hang entry), a
-    /// min-plus product over the dense per-set values.
-    pub(super) fn build_base_hang(&mut self, run: &Run<'_>, set: u32) {
-        if run.by_sent {
-            self.build_base_hang_by_sent(run, set);
-            return;
+    /// Finds the run's answer without a total cap on the sent packets: the cheapest split of a
+    /// set holding every sensor into trees under the base, over the base's hang states, each
+    /// the cheapest split of its set into the part with the set's lowest bit (its cheapest
+    /// attach entry) and the rest (its hang state). Those states are built on first use, from
+    /// the complete sets down (`base_hang_of`), so only the rests that some split of a complete
+    /// set reaches are built; in increasing order of the complete sets, the first of equal
+    /// costs is kept.
+    pub(super) fn build_base_answers(&mut self, run: &Run<'_>) {
+        let extra = (run.full as u32 - 1) & !run.sensor_bits;
+        let mut sub = 0u32;
+        loop {
+            let set = run.sensor_bits | sub;
+            let cost = self.base_hang_of(run, set);
+            if cost < f64::INFINITY && self.best.is_none_or(|(b, _)| cost < b) {
+                self.best = Some((cost, self.base_hang[set as usize].1));
+            }
+            if sub == extra {
+                break;
+            }
+            sub = (sub.wrapping_sub(extra)) & extra; // the next submask in increasing order
         }
+    }
+
+    /// The base's hang state of `set`: its cost (infinite when there is none, or when even the
+    /// sensors outside the set would take it past the threshold) and its entry, built from the
+    /// dense per-set values on first use (NaN marks a state not built yet). A min-plus product:
+    /// the parts with the set's lowest bit either from every submask or, when they are fewer,
+    /// from the list of sets with that bit that have an attach state, in decreasing order; a
+    /// part is skipped when its cost plus the least the rest's sensors spend is no better than
+    /// the best split so far, since the first of equal costs is kept.
+    fn base_hang_of(&mut self, run: &Run<'_>, set: u32) -> f64 {
+        let known = self.base_hang[set as usize].0;
+        if !known.is_nan() {
+            return known;
+        }
+        let all = run.full as u32 - 1;
         let low = set & set.wrapping_neg();
         let others = set ^ low;
-        let (attach, hang) = (&self.base_attach, &self.base_hang);
+        let l = low.trailing_zeros() as usize;
         let mut best = f64::INFINITY;
-        let mut best_sub = 0;
-        let parts = &self.base_attach_sets[low.trailing_zeros() as usize];
-        if parts.len() < 1usize << others.count_ones() {
-            // The parts that have an attach state, in decreasing order as below: only they
-            // can give a finite cost.
+        let mut best_part = 0;
+        let mut try_part = |dp: &mut Self, part: u32| {
+            let attach = dp.base_attach[part as usize].0;
+            let rest = set ^ part;
+            // The rest's sensors spend at least what the sensors outside its complement do.
+            if attach == f64::INFINITY || attach + dp.rest(all & !rest) >= best {
+                return;
+            }
+            let cost = attach + dp.base_hang_of(run, rest);
+            if cost < best {
+                best = cost;
+                best_part = part;
+            }
+        };
+        let sparse = self.base_attach_sets[l].len() < 1usize << others.count_ones();
+        if sparse {
             // A subset of the set is no larger than it as a number.
-            let end = parts.partition_point(|&a| a <= set);
-            for &part in parts[..end].iter().rev() {
-                if part & !set != 0 {
-                    continue;
-                }
-                let cost = attach[part as usize].0 + hang[(set ^ part) as usize].0;
-                if cost < best {
-                    best = cost;
-                    best_sub = part ^ low;
+            let end = self.base_attach_sets[l].partition_point(|&a| a <= set);
+            for i in (0..end).rev() {
+                let part = self.base_attach_sets[l][i];
+                if part & !set == 0 {
+                    try_part(self, part);
                 }
             }
         } else {
             let mut sub = others;
             loop {
-                // Submasks in decreasing order; the first of equal costs is kept.
-                let cost = attach[(low | sub) as usize].0 + hang[(others & !sub) as usize].0;
-                if cost < best {
-                    best = cost;
-                    best_sub = sub;
-                }
+                try_part(self, low | sub); // submasks in decreasing order
                 if sub == 0 {
                     break;
                 }
@@ -208,11 +246,12 @@ impl SubsetDp {
             }
         }
         if best == f64::INFINITY || best + self.rest(set) > run.thr {
-            return;
+            self.base_hang[set as usize] = (f64::INFINITY, NONE);
+            return f64::INFINITY;
         }
         let (a, h) = (
-            attach[(low | best_sub) as usize].1,
-            hang[(others & !best_sub) as usize].1,
+            self.base_attach[best_part as usize].1,
+            self.base_hang[(set ^ best_part) as usize].1,
         );
         let entry = HangEntry {
             cost: best,
@@ -222,17 +261,9 @@ impl SubsetDp {
             attach: a,
             prev: h,
         };
-        let start = self.hang.len() as u32;
+        self.base_hang[set as usize] = (best, self.hang.len() as u32);
         self.hang.push(entry);
-        if set & run.sensor_bits == run.sensor_bits {
-            // A complete forest: nothing can be added to it (a tree without a sensor has no
-            // leaf), so it is an answer, not a state.
-            if self.best.is_none_or(|(b, _)| best < b) {
-                self.best = Some((best, start));
-            }
-        } else {
-            self.base_hang[set as usize] = (best, start);
-        }
+        best
     }
 
     /// The hang state of `set` under the base under a total cap on the sent packets: the front
@@ -240,7 +271,7 @@ impl SubsetDp {
     /// attach front) and the rest (its hang front), entries above the cap dropped (the sent
     /// packets only grow as parts join). At the set of every sensor the cheapest entry is the
     /// answer.
-    fn build_base_hang_by_sent(&mut self, run: &Run<'_>, set: u32) {
+    pub(super) fn build_base_hang_by_sent(&mut self, run: &Run<'_>, set: u32) {
         let low = set & set.wrapping_neg();
         let others = set ^ low;
         let rest_bound = self.rest(set);
@@ -278,7 +309,7 @@ impl SubsetDp {
             let start = self.hang.len() as u32;
             self.hang.extend(front.iter().map(|b| b.0));
             if set & run.sensor_bits == run.sensor_bits {
-                // A complete forest (see `build_base_hang`): the front's last entry, the most
+                // A complete forest (see `build_base_answers`): the front's last entry, the most
                 // packets and the least cost, is the answer.
                 let last = start + front.len() as u32 - 1;
                 self.answers.extend(start..=last);
@@ -305,6 +336,7 @@ impl SubsetDp {
         let len = self.hang.len() as u32 - start;
         let k = p * run.full + set as usize;
         self.hang_slot[k] = self.ranges.len() as u32;
+        mark(&mut self.hang_bits, k);
         self.touched_hang.push(k as u32);
         self.ranges.push(Range { start, len });
         debug_assert!(start != EMPTY);
