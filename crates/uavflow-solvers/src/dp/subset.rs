@@ -262,6 +262,13 @@ impl Intake {
 
 /// A most-packets limit with a relative slack of 1e-12 against rounding (a state kept in doubt
 /// is checked again by its tree).
+/// Budget units for `steps` steps of the products (parts scanned or submasks visited): one
+/// per 64, at least one.
+#[inline]
+fn units_of(steps: u64) -> u32 {
+    (steps / 64).min(u64::from(u32::MAX - 1)) as u32 + 1
+}
+
 /// Whether bit `k` of `bits` is set.
 #[inline]
 fn has(bits: &[u64], k: usize) -> bool {
@@ -322,6 +329,9 @@ pub(super) struct SubsetDp {
     /// Per tracked bit b, the UAVs (a mask) with an attach state on some set whose lowest bit
     /// is b.
     attach_ready: Vec<u32>,
+    /// Per set, the tracked bits b (a mask) whose UAV has a hang state on the set less b: the
+    /// roots of the set's trees over hang states.
+    root_ready: Vec<u32>,
     /// Most packets each untracked UAV (by position in `untracked`) can relay within its caps
     /// (load 2 L x, energy eps_r x), with [`with_slack`].
     relay_max: Vec<f64>,
@@ -352,6 +362,11 @@ pub(super) struct SubsetDp {
     uses: Vec<u8>,
     /// Entries created over all runs (the search-node count reported in the statistics).
     pub entries: u64,
+    /// Steps of the products over all runs (parts scanned or submasks visited), counted
+    /// against the budget.
+    steps: u64,
+    /// Whether the budget ran out while the base's hang states were built.
+    out_of_budget: bool,
 }
 
 impl SubsetDp {
@@ -515,6 +530,8 @@ impl SubsetDp {
         self.untracked_mask = self.untracked.iter().fold(0, |m, &w| m | 1 << w);
         self.attach_ready.clear();
         self.attach_ready.resize(MAX_RELAX_TRACKED, 0);
+        self.root_ready.clear();
+        self.root_ready.resize(full, 0);
         self.relay_max.clear();
         self.relay_max.extend(self.untracked.iter().map(|&w| {
             let w = usize::from(w);
@@ -532,8 +549,8 @@ impl SubsetDp {
         if !finished {
             return RunOutcome::Stopped;
         }
-        if !run.by_sent {
-            self.build_base_answers(&run);
+        if !run.by_sent && !self.build_base_answers(&run, budget) {
+            return RunOutcome::Stopped;
         }
         self.entries += (self.trees.len() + self.attach.len() + self.hang.len()) as u64;
         match self.best {
@@ -551,22 +568,22 @@ impl SubsetDp {
         fronts: &mut [Vec<HangEntry>; 3],
         budget: &mut Budget<'_>,
     ) -> bool {
-        let n = run.costs.n;
         for set in 1..run.full as u32 {
+            let steps = self.steps;
             // The parts below a parent cover the set's k sensors: a parent that cannot take
             // their least inflow (two or more parts for an untracked parent) has no state here,
             // nor one without an attach state on a subset holding the set's lowest bit (the
             // lists are increasing, and a subset is no larger than the set).
             let k = (set & run.sensor_bits).count_ones() as usize;
             let low = set.trailing_zeros() as usize;
-            let mut hang_under =
-                self.attach_ready[low] & self.untracked_mask & self.takes_several[k];
+            let hung = self.attach_ready[low] & self.untracked_mask & self.takes_several[k];
+            let mut hang_under = hung;
             while hang_under != 0 {
                 let w = hang_under.trailing_zeros() as usize;
                 hang_under &= hang_under - 1;
                 self.build_hang(run, set, w, true, fronts);
             }
-            self.build_trees(run, set);
+            self.build_trees(run, set, hung);
             if !self.set_trees.is_empty() {
                 self.close(run, set, closure);
                 self.attach_set(run, set, closure);
@@ -585,9 +602,7 @@ impl SubsetDp {
             if run.by_sent {
                 self.build_base_hang_by_sent(run, set);
             }
-            // Work on a set grows with its submasks: about one unit per 64 (parent, submask).
-            let units = ((n as u32 + 1) << (set.count_ones() - 1)) / 64 + 1;
-            if budget.tick_many(units) {
+            if budget.tick_many(units_of(self.steps - steps)) {
                 return false;
             }
         }
@@ -615,8 +630,8 @@ impl SubsetDp {
 
     /// The trees on `set` before relaying, into `set_trees`: a leaf (a sensor alone), tracked
     /// roots over their hang states of the set without them, untracked roots over their
-    /// several-part hang states of the set.
-    fn build_trees(&mut self, run: &Run<'_>, set: u32) {
+    /// several-part hang states of the set (built for the untracked UAVs of `hung`, a mask).
+    fn build_trees(&mut self, run: &Run<'_>, set: u32, hung: u32) {
         let (costs, t, caps) = (run.costs, run.t, run.caps);
         self.set_trees.clear();
         if set.is_power_of_two() {
@@ -647,21 +662,20 @@ impl SubsetDp {
                 self.set_trees.push((s as u8, Range { start, len: 1 }));
             }
         }
-        let mut rest = set;
-        while rest != 0 {
-            let b = rest.trailing_zeros();
-            rest &= rest - 1;
-            let below = set & !(1 << b);
-            if below != 0 {
-                let v = usize::from(self.bit_uav[b as usize]);
-                let k = v * run.full + below as usize;
-                if has(&self.hang_bits, k) {
-                    self.tree_over(run, v, set, self.hang_slot[k]);
-                }
-            }
+        // Tracked roots with a hang state on the set less their bit, by increasing bit.
+        let mut roots = self.root_ready[set as usize];
+        while roots != 0 {
+            let b = roots.trailing_zeros();
+            roots &= roots - 1;
+            let v = usize::from(self.bit_uav[b as usize]);
+            let slot = self.hang_slot[v * run.full + (set & !(1 << b)) as usize];
+            self.tree_over(run, v, set, slot);
         }
-        for wi in 0..self.untracked.len() {
-            let w = usize::from(self.untracked[wi]);
+        // Untracked roots, by increasing index, among those a hang state was tried for.
+        let mut roots = hung;
+        while roots != 0 {
+            let w = roots.trailing_zeros() as usize;
+            roots &= roots - 1;
             let k = w * run.full + set as usize;
             if has(&self.hang_bits, k) {
                 self.tree_over(run, w, set, self.hang_slot[k]);

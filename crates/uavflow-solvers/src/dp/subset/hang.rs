@@ -2,10 +2,11 @@
 //! part with the set's lowest bit) plus the hang state of the rest; and the answers, the hang
 //! states of the base that cover every sensor.
 
-use super::{has, mark};
+use super::{has, mark, units_of};
 use super::{
     BySent, HangEntry, Range, Run, SubsetDp, EMPTY, MAX_RELAX_TRACKED, NONE, NO_BIT, SINGLE,
 };
+use crate::budget::Budget;
 use crate::dp::front::{insert, insert_sent};
 
 impl SubsetDp {
@@ -58,6 +59,14 @@ impl SubsetDp {
             parts.partition_point(|&a| a <= set)
         } else {
             0
+        };
+        // Work for the budget: the parts scanned (or the submasks visited).
+        self.steps += if sparse {
+            next as u64
+        } else if one_part {
+            1
+        } else {
+            1 << others.count_ones()
         };
         let mut sub = others;
         loop {
@@ -177,18 +186,22 @@ impl SubsetDp {
     /// attach entry) and the rest (its hang state). Those states are built on first use, from
     /// the complete sets down (`base_hang_of`), so only the rests that some split of a complete
     /// set reaches are built; in increasing order of the complete sets, the first of equal
-    /// costs is kept.
-    pub(super) fn build_base_answers(&mut self, run: &Run<'_>) {
+    /// costs is kept. False when the budget ran out (the run's answer is then unknown).
+    pub(super) fn build_base_answers(&mut self, run: &Run<'_>, budget: &mut Budget<'_>) -> bool {
         let extra = (run.full as u32 - 1) & !run.sensor_bits;
         let mut sub = 0u32;
+        self.out_of_budget = false;
         loop {
             let set = run.sensor_bits | sub;
-            let cost = self.base_hang_of(run, set);
+            let cost = self.base_hang_of(run, set, budget);
+            if self.out_of_budget {
+                return false;
+            }
             if cost < f64::INFINITY && self.best.is_none_or(|(b, _)| cost < b) {
                 self.best = Some((cost, self.base_hang[set as usize].1));
             }
             if sub == extra {
-                break;
+                return true;
             }
             sub = (sub.wrapping_sub(extra)) & extra; // the next submask in increasing order
         }
@@ -200,11 +213,15 @@ impl SubsetDp {
     /// the parts with the set's lowest bit either from every submask or, when they are fewer,
     /// from the list of sets with that bit that have an attach state, in decreasing order; a
     /// part is skipped when its cost plus the least the rest's sensors spend is no better than
-    /// the best split so far, since the first of equal costs is kept.
-    fn base_hang_of(&mut self, run: &Run<'_>, set: u32) -> f64 {
+    /// the best split so far, since the first of equal costs is kept. Once the budget has run
+    /// out (`out_of_budget`) every state reads as infinite and the run is abandoned.
+    fn base_hang_of(&mut self, run: &Run<'_>, set: u32, budget: &mut Budget<'_>) -> f64 {
         let known = self.base_hang[set as usize].0;
         if !known.is_nan() {
             return known;
+        }
+        if self.out_of_budget {
+            return f64::INFINITY;
         }
         let all = run.full as u32 - 1;
         let low = set & set.wrapping_neg();
@@ -212,6 +229,20 @@ impl SubsetDp {
         let l = low.trailing_zeros() as usize;
         let mut best = f64::INFINITY;
         let mut best_part = 0;
+        let sparse = self.base_attach_sets[l].len() < 1usize << others.count_ones();
+        // A subset of the set is no larger than it as a number.
+        let end = if sparse {
+            self.base_attach_sets[l].partition_point(|&a| a <= set)
+        } else {
+            0
+        };
+        // This state's own steps (the states below count theirs): the list scanned or the
+        // submasks visited, and the rests looked up.
+        let mut own: u64 = if sparse {
+            end as u64
+        } else {
+            1 << others.count_ones()
+        };
         let mut try_part = |dp: &mut Self, part: u32| {
             let attach = dp.base_attach[part as usize].0;
             let rest = set ^ part;
@@ -219,16 +250,14 @@ impl SubsetDp {
             if attach == f64::INFINITY || attach + dp.rest(all & !rest) >= best {
                 return;
             }
-            let cost = attach + dp.base_hang_of(run, rest);
+            own += 1;
+            let cost = attach + dp.base_hang_of(run, rest, budget);
             if cost < best {
                 best = cost;
                 best_part = part;
             }
         };
-        let sparse = self.base_attach_sets[l].len() < 1usize << others.count_ones();
         if sparse {
-            // A subset of the set is no larger than it as a number.
-            let end = self.base_attach_sets[l].partition_point(|&a| a <= set);
             for i in (0..end).rev() {
                 let part = self.base_attach_sets[l][i];
                 if part & !set == 0 {
@@ -244,6 +273,10 @@ impl SubsetDp {
                 }
                 sub = (sub - 1) & others;
             }
+        }
+        self.steps += own;
+        if budget.tick_many(units_of(own)) {
+            self.out_of_budget = true;
         }
         if best == f64::INFINITY || best + self.rest(set) > run.thr {
             self.base_hang[set as usize] = (f64::INFINITY, NONE);
@@ -339,6 +372,11 @@ impl SubsetDp {
         mark(&mut self.hang_bits, k);
         self.touched_hang.push(k as u32);
         self.ranges.push(Range { start, len });
+        if self.uav_bit[p] != NO_BIT {
+            // A tracked parent is outside the set: the root of a tree on the set with its bit.
+            let bit = 1u32 << self.uav_bit[p];
+            self.root_ready[(set | bit) as usize] |= bit;
+        }
         debug_assert!(start != EMPTY);
     }
 }
