@@ -260,8 +260,6 @@ impl Intake {
     }
 }
 
-/// A most-packets limit with a relative slack of 1e-12 against rounding (a state kept in doubt
-/// is checked again by its tree).
 /// Budget units for `steps` steps of the products (parts scanned or submasks visited): one
 /// per 64, at least one.
 #[inline]
@@ -281,6 +279,8 @@ fn mark(bits: &mut [u64], k: usize) {
     bits[k / 64] |= 1 << (k % 64);
 }
 
+/// A most-packets limit with a relative slack of 1e-12 against rounding (a state kept in doubt
+/// is checked again by its tree).
 fn with_slack(max: f64) -> f64 {
     max + 1e-12 * max.abs().max(1.0)
 }
@@ -571,9 +571,9 @@ impl SubsetDp {
         for set in 1..run.full as u32 {
             let steps = self.steps;
             // The parts below a parent cover the set's k sensors: a parent that cannot take
-            // their least inflow (two or more parts for an untracked parent) has no state here,
-            // nor one without an attach state on a subset holding the set's lowest bit (the
-            // lists are increasing, and a subset is no larger than the set).
+            // their least inflow (two or more parts for an untracked parent) has no state here
+            // (`takes_any`, `takes_several`), nor one without an attach state on a set with the
+            // set's lowest bit (`attach_ready`).
             let k = (set & run.sensor_bits).count_ones() as usize;
             let low = set.trailing_zeros() as usize;
             let hung = self.attach_ready[low] & self.untracked_mask & self.takes_several[k];
@@ -588,9 +588,8 @@ impl SubsetDp {
                 self.close(run, set, closure);
                 self.attach_set(run, set, closure);
             }
-            // Untracked: several parts above, one part = its attach state. The attach states
-            // of the set itself are built by now, so a parent with any attach state on a set
-            // holding the set's lowest bit has one on a subset of the set.
+            // Untracked: several parts above, one part = its attach state. The masks only
+            // filter: a parent they keep may still have no part that is a subset of the set.
             let mut hang_under = self.attach_ready[low] & !self.untracked_mask & self.takes_any[k];
             while hang_under != 0 {
                 let p = hang_under.trailing_zeros() as usize;
