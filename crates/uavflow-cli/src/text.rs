@@ -453,6 +453,12 @@ fn render_with(
             baseline_violates.join(", ")
         )
     };
+    // With several bases the baseline sends to each sender's nearest one.
+    let baseline_note = if problem.n_bases() > 1 {
+        baseline_note.replace("straight to the base", "straight to its nearest base")
+    } else {
+        baseline_note.to_string()
+    };
     let _ = writeln!(
         out,
         "baseline energy:  {} ({baseline_note}{violates})",

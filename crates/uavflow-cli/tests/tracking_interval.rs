@@ -104,6 +104,65 @@ fn the_contract_example_is_answered_with_motion_and_information() {
 }
 
 #[test]
+fn with_two_bases_the_sensor_flies_towards_the_base_it_can_get_nearest_to() {
+    // The contract example with a second base b1 = (20, 50) beside b0 = (0, 0). Each UAV ends
+    // at least |q_i - b| - 30 m from a base b: UAV 0 at (0, 100) sqrt(2900) - 30 = 23.85 m
+    // from b1 (70 m from b0); UAV 1 at (100, 0) and UAV 2 at (100, 100) sqrt(80^2 + 50^2) -
+    // 30 = 64.34 m from b1 (70 m and 111.4 m from b0). B h = 7000 bit
+    // allows no relay, so one sensor sends straight to a base: UAV 0, flying at 30 m/s
+    // straight at b1 (heading atan2(-50, 20)), ends at (0, 100) + 30 (20, -50) / sqrt(2900),
+    // 41.7 m from the target (pi = 2 ln(1e6 / 41.7^2) = 13.2 >= 6):
+    //   d^2 = (sqrt(2900) - 30)^2 = 3800 - 60 sqrt(2900) = 568.90 m^2,
+    //   E = 5120 * (95e-9 + 0.1e-9 d^2) = 0.77768 mJ,
+    // proven by the relaxation at the closest reachable positions (the same 23.85 m).
+    let json = solve_json(&tracking().join("two_bases.json"), 0);
+    assert_eq!(json["status"], "optimal", "{json}");
+    let d2 = 3800.0 - 60.0 * 2900f64.sqrt();
+    let energy = num(&json["energy_j"], "energy_j");
+    assert!((energy - direct_j(d2.sqrt())).abs() < 1e-12, "{energy}");
+    assert!((direct_j(d2.sqrt()) - 0.77768e-3).abs() < 1e-8);
+    assert!((num(&json["bound_j"], "bound_j") - energy).abs() < 1e-12);
+    let links = json["links"].as_array().unwrap();
+    assert_eq!(links.len(), 1, "{json}");
+    assert_eq!(links[0]["from"], 0, "{json}");
+    assert_eq!(links[0]["to"], serde_json::json!({"base": 1}), "{json}");
+    let m = &json["motion"][0];
+    assert!(
+        (num(&m["speed_mps"], "speed_mps") - 30.0).abs() < 1e-6,
+        "{m}"
+    );
+    let heading = (-50.0f64).atan2(20.0);
+    assert!(
+        (num(&m["heading_rad"], "heading_rad") - heading).abs() < 1e-6,
+        "{m}"
+    );
+    // Baseline: every UAV within r_s of the target at the end positions senses and sends
+    // straight to its nearest base.
+    let bases = [[0.0, 0.0], [20.0, 50.0]];
+    let baseline: f64 = json["motion"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| point(&m["end_position"], "end_position"))
+        .filter(|&p| dist(p, [30.0, 35.0]) <= 200.0)
+        .map(|p| direct_j(dist(p, bases[0]).min(dist(p, bases[1]))))
+        .sum();
+    let reported = num(&json["baseline_energy_j"], "baseline_energy_j");
+    assert!(
+        (reported - baseline).abs() < 1e-12,
+        "{reported} != {baseline}"
+    );
+    let out = solve(&tracking().join("two_bases.json"), &[]);
+    let text = stdout(&out);
+    for needle in [
+        "UAV 0 -> base 1  type 0  5.000 packets  (23.9 m)",
+        "senses and sends straight to its nearest base",
+    ] {
+        assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+    }
+}
+
+#[test]
 fn the_text_answer_shows_each_uavs_motion_and_the_information() {
     let out = solve(&tracking().join("contract_example.json"), &[]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));

@@ -282,16 +282,6 @@ impl MotionProblem {
                     .into(),
             });
         }
-        if start.n_bases() > 1 {
-            return Err(SnapshotError::Invalid {
-                field: "bases".into(),
-                problem: format!(
-                    "an interval that decides the UAVs' motion has one base station, the file \
-                     lists {}: give one base, or drop `motion` to plan at fixed positions",
-                    start.n_bases()
-                ),
-            });
-        }
         limits.validate()?;
         let start = start.with_target(target)?;
         Ok(MotionProblem {

@@ -69,9 +69,8 @@ pub struct TrackingConfig {
     /// leave it at its default (a mission file must not write it at all: `uavflow simulate`
     /// refuses a file that gives both).
     pub base_m: [f64; 2],
-    /// The base stations as a list, m (exclusive with `base_m`): the snapshots of the run then
-    /// write `bases`. A tracking interval decides the UAVs' motion, which the motion search
-    /// solves for one base, so the list holds exactly one station.
+    /// The base stations as a list, m (exclusive with `base_m`; at least one): every stream
+    /// ends at some base, and the snapshots of the run write `bases`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub bases_m: Option<Vec<[f64; 2]>>,
     /// Initial energy e_i(0) of every UAV, J \[10\]; absent: no battery limit.
@@ -183,12 +182,9 @@ fn paper_radio_with<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Radio, D::
 }
 
 impl TrackingConfig {
-    /// The mission's base station, m: the one entry of `bases_m`, or `base_m`.
-    pub fn base_position(&self) -> [f64; 2] {
-        self.bases_m
-            .as_ref()
-            .and_then(|b| b.first().copied())
-            .unwrap_or(self.base_m)
+    /// The mission's base stations, m: `bases_m`, or `base_m` alone.
+    pub fn base_positions(&self) -> Vec<[f64; 2]> {
+        self.bases_m.clone().unwrap_or_else(|| vec![self.base_m])
     }
 }
 
@@ -236,18 +232,19 @@ impl TrackingConfig {
                     "both `base_m` and `bases_m` are given: keep exactly one",
                 ));
             }
-            if bases.len() != 1 {
+            if bases.is_empty() {
                 return Err(invalid(
                     "bases_m",
-                    format!(
-                        "lists {} base stations: a tracking interval decides the UAVs' motion, \
-                         which is solved for exactly one base; give one station",
-                        bases.len()
-                    ),
+                    "the list is empty: give at least one base station, such as [[0.0, 0.0]]",
                 ));
             }
-            if !bases[0].iter().all(|c| c.is_finite()) {
-                return Err(invalid("bases_m[0]", "must be finite numbers, m"));
+            for (k, b) in bases.iter().enumerate() {
+                if !b.iter().all(|c| c.is_finite()) {
+                    return Err(invalid(
+                        &format!("bases_m[{k}]"),
+                        "must be finite numbers, m",
+                    ));
+                }
             }
         }
         if self.intervals == 0 {

@@ -42,8 +42,9 @@ impl TrackingConfig {
             r#"[tracking]
 # Start positions of the UAVs (x, y), m [(0, 100), (100, 0), (100, 100)].
 uavs_m = [{uavs}]
-# Base-station position, m [(0, 0)]; or bases_m = [[x, y]] (one station, exactly one of the
-# two fields): the snapshots then list `bases`.
+# Base-station position, m [(0, 0)]; or bases_m = [[x0, y0], [x1, y1], ...] (one or more
+# stations, exactly one of the two fields; every stream ends at some base): the snapshots then
+# list `bases`.
 {base}
 # Initial energy e_i(0) of every UAV, J [10]; absent: no battery limit.
 {battery}

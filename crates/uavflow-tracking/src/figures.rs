@@ -114,7 +114,7 @@ pub fn trajectories_svg(path: &Path, history: &History, label: &str) -> Result<(
         .iter()
         .filter_map(|h| finite(h.predicted_m))
         .collect();
-    let base = finite(history.base_m);
+    let bases: Vec<(f64, f64)> = history.bases_m.iter().filter_map(|&b| finite(b)).collect();
     let ((x0, x1), (y0, y1)) = square_window(
         paths
             .iter()
@@ -122,8 +122,8 @@ pub fn trajectories_svg(path: &Path, history: &History, label: &str) -> Result<(
             .chain(&truth)
             .chain(&estimates)
             .chain(&predictions)
-            .copied()
-            .chain(base),
+            .chain(&bases)
+            .copied(),
     );
     let root = SVGBackend::new(path, (800, 820)).into_drawing_area();
     root.fill(&WHITE).map_err(&err)?;
@@ -143,11 +143,19 @@ pub fn trajectories_svg(path: &Path, history: &History, label: &str) -> Result<(
         .y_desc("y (m)")
         .draw()
         .map_err(&err)?;
-    if let Some(b) = base {
+    if !bases.is_empty() {
         chart
-            .draw_series(std::iter::once(TriangleMarker::new(b, 9, BLACK.filled())))
+            .draw_series(
+                bases
+                    .iter()
+                    .map(|&b| TriangleMarker::new(b, 9, BLACK.filled())),
+            )
             .map_err(&err)?
-            .label("base station")
+            .label(if bases.len() == 1 {
+                "base station"
+            } else {
+                "base stations"
+            })
             .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, BLACK.filled()));
     }
     let grey = RGBColor(150, 150, 150);
@@ -360,7 +368,7 @@ mod tests {
     fn history(batteries: bool) -> History {
         let battery = |b: f64| batteries.then_some(b);
         let mut h = History::new(
-            [0.0, 0.0],
+            vec![[0.0, 0.0]],
             vec![[0.0, 100.0], [100.0, 0.0]],
             vec![battery(10.0), battery(10.0)],
             1.0,
@@ -436,7 +444,7 @@ mod tests {
     #[test]
     fn empty_and_unlimited_histories_still_draw() {
         let dir = out_dir("empty");
-        let empty = History::new([0.0, 0.0], vec![[0.0, 100.0]], vec![Some(10.0)], 1.0);
+        let empty = History::new(vec![[0.0, 0.0]], vec![[0.0, 100.0]], vec![Some(10.0)], 1.0);
         trajectories_svg(&dir.join("t.svg"), &empty, "").unwrap();
         position_error_svg(&dir.join("e.svg"), &empty, "").unwrap();
         batteries_svg(&dir.join("b.svg"), &empty, "").unwrap();
@@ -446,6 +454,11 @@ mod tests {
         batteries_svg(&dir.join("u.svg"), &history(false), "").unwrap();
         let text = whole_svg(&dir.join("u.svg"));
         assert!(text.contains("energy drawn since the start (J)"));
+        let mut two = history(true);
+        two.bases_m.push([150.0, 150.0]);
+        trajectories_svg(&dir.join("2.svg"), &two, "").unwrap();
+        let text = whole_svg(&dir.join("2.svg"));
+        assert!(text.contains("base stations"), "{text}");
         let nobody = History::default();
         trajectories_svg(&dir.join("n.svg"), &nobody, "").unwrap();
         batteries_svg(&dir.join("n2.svg"), &nobody, "").unwrap();

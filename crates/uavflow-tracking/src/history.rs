@@ -50,12 +50,12 @@ impl IntervalHistory {
 }
 
 /// The tracker's record of a whole mission so far, one [`IntervalHistory`] per finished
-/// interval, with the fixed points of the mission (the base, the UAVs' start positions and
+/// interval, with the fixed points of the mission (the bases, the UAVs' start positions and
 /// batteries).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct History {
-    /// Base-station position, m.
-    pub base_m: [f64; 2],
+    /// Base-station positions, m (at least one in a mission's history).
+    pub bases_m: Vec<[f64; 2]>,
     /// The UAVs' start positions at interval 0, m.
     pub start_m: Vec<[f64; 2]>,
     /// The UAVs' initial energies e_i(0), J (`None`: no battery limit).
@@ -68,15 +68,15 @@ pub struct History {
 
 impl History {
     /// An empty history of a mission that starts with UAVs at `start_m` (m) and batteries
-    /// `initial_batteries_j` (J), base at `base_m` (m), interval `interval_s` (s).
+    /// `initial_batteries_j` (J), bases at `bases_m` (m), interval `interval_s` (s).
     pub fn new(
-        base_m: [f64; 2],
+        bases_m: Vec<[f64; 2]>,
         start_m: Vec<[f64; 2]>,
         initial_batteries_j: Vec<Option<f64>>,
         interval_s: f64,
     ) -> History {
         History {
-            base_m,
+            bases_m,
             start_m,
             initial_batteries_j,
             interval_s,
@@ -159,7 +159,7 @@ mod tests {
     #[test]
     fn paths_batteries_and_errors_follow_the_intervals() {
         let mut h = History::new(
-            [0.0, 0.0],
+            vec![[0.0, 0.0]],
             vec![[0.0, 100.0], [100.0, 0.0]],
             vec![Some(10.0), Some(10.0)],
             1.0,
@@ -191,7 +191,7 @@ mod tests {
 
     #[test]
     fn no_battery_limit_gives_no_battery_series() {
-        let h = History::new([0.0, 0.0], vec![[0.0, 0.0]], vec![None], 1.0);
+        let h = History::new(vec![[0.0, 0.0]], vec![[0.0, 0.0]], vec![None], 1.0);
         assert_eq!(h.battery_j(0), None);
         assert_eq!(h.cumulative_energy_j(0), vec![0.0]);
     }

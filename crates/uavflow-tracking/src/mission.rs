@@ -87,7 +87,7 @@ impl Tracker {
         };
         let truth = TargetTruth::new(State::from(config.target_start), noise)?;
         let history = History::new(
-            config.base_position(),
+            config.base_positions(),
             config.uavs_m.clone(),
             vec![config.battery_j; config.uavs_m.len()],
             h,
@@ -284,7 +284,7 @@ impl Mission for Tracker {
             ("sensors", "UAVs that sensed"),
             (
                 "baseline_b_j",
-                "the plan's own sensors straight to the base, same positions, J",
+                "the plan's own sensors straight to the nearest base, same positions, J",
             ),
             (
                 "fallback",

@@ -2,15 +2,11 @@
 //! values worked out by hand.
 
 use uavflow_mission::{Mission, Step};
-use uavflow_model::{evaluate, Interval};
+use uavflow_model::{evaluate, Interval, Node, Plan};
 use uavflow_tracking::{Strategy, Tracker, TrackingConfig};
 
-#[test]
-fn one_pursuit_interval_is_kept_with_its_positions_sensors_and_batteries() {
-    let config = TrackingConfig {
-        strategy: Strategy::Direct,
-        ..TrackingConfig::default()
-    };
+/// The tracker of `config` after its first interval, with that interval's plan.
+fn first_interval(config: TrackingConfig) -> (Tracker, Plan) {
     let mut tracker = Tracker::new(config).unwrap();
     tracker.start(0).unwrap();
     assert!(tracker.history().is_empty());
@@ -37,10 +33,19 @@ fn one_pursuit_interval_is_kept_with_its_positions_sensors_and_batteries() {
             evaluation: &evaluation,
         })
         .unwrap();
+    (tracker, decision.plan)
+}
 
+#[test]
+fn one_pursuit_interval_is_kept_with_its_positions_sensors_and_batteries() {
+    let config = TrackingConfig {
+        strategy: Strategy::Direct,
+        ..TrackingConfig::default()
+    };
+    let (tracker, _) = first_interval(config);
     let h = tracker.history();
     assert_eq!(h.len(), 1);
-    assert_eq!(h.base_m, [0.0, 0.0]);
+    assert_eq!(h.bases_m, vec![[0.0, 0.0]]);
     assert_eq!(h.start_m, vec![[0.0, 100.0], [100.0, 0.0], [100.0, 100.0]]);
     let k = &h.intervals[0];
     // The paper's start: planned against the origin, truth at (20, 20) m.
@@ -84,4 +89,37 @@ fn one_pursuit_interval_is_kept_with_its_positions_sensors_and_batteries() {
         k.position_covariance_m2[0][1],
         k.position_covariance_m2[1][0]
     );
+}
+
+#[test]
+fn with_two_bases_the_pursuit_rule_sends_each_sensor_to_its_nearest_base() {
+    // The interval above with a second base at (150, 150). The ends are the same (the pursuit
+    // rule does not look at the bases): UAV 0 at (-10, 100) and UAV 1 at (100, 10) are
+    // 10100 m^2 from b0 (squared distance) against 160^2 + 50^2 = 28100 and 50^2 + 140^2 =
+    // 22100 m^2 from b1; UAV 2 at (d, d), d = 100 - 30 / sqrt(2) = 78.787 m, is
+    // 2 (150 - d)^2 = 10142.6 m^2 from b1 against 2 d^2 = 12414.8 m^2 from b0. So UAVs 0 and 1
+    // send to base 0 and UAV 2 to base 1, each 5 x 1024 bit at 50 nJ/bit sensing and
+    // 45 nJ/bit + 0.1 nJ/bit/m^2 d^2 transmitting.
+    let config = TrackingConfig {
+        strategy: Strategy::Direct,
+        bases_m: Some(vec![[0.0, 0.0], [150.0, 150.0]]),
+        ..TrackingConfig::default()
+    };
+    let (tracker, plan) = first_interval(config);
+    let h = tracker.history();
+    assert_eq!(h.bases_m, vec![[0.0, 0.0], [150.0, 150.0]]);
+    let mut to: Vec<(usize, Node)> = plan.links.iter().map(|l| (l.from, l.to)).collect();
+    to.sort();
+    assert_eq!(
+        to,
+        vec![(0, Node::Base(0)), (1, Node::Base(0)), (2, Node::Base(1))]
+    );
+    let d = 100.0 - 30.0 / 2f64.sqrt();
+    let d2 = [10100.0, 10100.0, 2.0 * (150.0 - d) * (150.0 - d)];
+    assert!((d2[2] - 10142.6).abs() < 0.1);
+    let k = &h.intervals[0];
+    for (i, d2) in d2.iter().enumerate() {
+        let energy = 5120.0 * (50e-9 + 45e-9 + 0.1e-9 * d2);
+        assert!((k.energy_j[i] - energy).abs() < 1e-12, "UAV {i}");
+    }
 }

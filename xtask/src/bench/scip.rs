@@ -46,7 +46,7 @@ def read_motion(m, path):
     px = [m.addVar("px%d" % i, lb=q[0] - reach, ub=q[0] + reach) for i, q in enumerate(d["starts"])]
     py = [m.addVar("py%d" % i, lb=q[1] - reach, ub=q[1] + reach) for i, q in enumerate(d["starts"])]
     def sq(i, j):
-        bx, by = (d["base"] if j < 0 else (px[j], py[j]))
+        bx, by = (d["bases"][-1 - j] if j < 0 else (px[j], py[j]))
         return (px[i] - bx) ** 2 + (py[i] - by) ** 2
     def far(i, pt):
         q = d["starts"][i]
@@ -66,8 +66,8 @@ def read_motion(m, path):
     dist = {}
     def dvar(i, j):
         if (i, j) not in dist:
-            hi = far(i, d["base"]) if j < 0 else 4 * reach * reach + far(i, d["starts"][j])
-            v = m.addVar("dsq_u%d_%s" % (i, "base" if j < 0 else "u%d" % j), lb=0.0, ub=hi)
+            hi = far(i, d["bases"][-1 - j]) if j < 0 else 4 * reach * reach + far(i, d["starts"][j])
+            v = m.addVar("dsq_u%d_%s" % (i, "base%d" % (-1 - j) if j < 0 else "u%d" % j), lb=0.0, ub=hi)
             m.addCons(v == sq(i, j))
             dist[(i, j)] = v
         return dist[(i, j)]
@@ -238,7 +238,7 @@ impl Workdir {
 
 /// The motion interval's MINLP as the script's `read_motion` reads it: the position-free MILP
 /// (variables `[name, "B" | "C", lower, upper or null, cost]`, rows `[name, [[var, coef]],
-/// lower or null, upper or null]`), the amplifier terms `[flow, from, to (-1: base), weight, objective weight]`,
+/// lower or null, upper or null]`), the amplifier terms `[flow, from, to (-1 - k: base k), weight, objective weight]`,
 /// the sensor variables, the (infocon) and battery rows, pi's coefficients and the geometry.
 fn motion_json(problem: &MotionProblem) -> Value {
     let minlp = build_motion(problem, &FormulationOptions::default());
@@ -270,7 +270,7 @@ fn motion_json(problem: &MotionProblem) -> Value {
         .map(|t| {
             let to = match t.to {
                 Node::Uav(j) => j as i64,
-                Node::Base(_) => -1,
+                Node::Base(k) => -1 - k as i64,
             };
             json!([t.flow.0, t.from, to, t.weight, t.objective_weight])
         })
@@ -292,7 +292,7 @@ fn motion_json(problem: &MotionProblem) -> Value {
         "safety_m": limits.safety_m,
         "comm_range_m": limits.comm_range_m,
         "starts": start.uavs().iter().map(|u| u.position).collect::<Vec<_>>(),
-        "base": start.bases()[0],
+        "bases": start.bases(),
         "target": problem.target().position,
         "sensing_range_m": problem.target().sensing_range_m,
     })

@@ -13,7 +13,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use uavflow_model::BandwidthScope;
 use uavflow_sim::figures::{aggregator_timeline_svg, normalised_energy_svg, ratio_per_cycle_svg};
-use uavflow_sim::record::{UavRow, RULE};
+use uavflow_sim::record::{LinkTarget, UavRow, RULE};
 use uavflow_sim::{Outcome, RunOptions, Runner, StopReason, TraceRow};
 use uavflow_solvers::Backend;
 use uavflow_tracking::{Information, Strategy, Tracker, TrackingConfig};
@@ -150,18 +150,20 @@ fn show(v: Option<f64>, digits: usize) -> String {
 }
 
 /// Flies the default mission at `b_kbps` with `information` and `strategy`, the bandwidth
-/// counted per `scope`.
+/// counted per `scope`, at the paper's base or at `bases_m`.
 fn fly(
     backend: Backend,
     b_kbps: f64,
     information: Information,
     strategy: Strategy,
     scope: BandwidthScope,
+    bases_m: Option<Vec<[f64; 2]>>,
 ) -> Result<Flown> {
     let solver = backend.solver()?;
     let mut config = TrackingConfig {
         information,
         strategy,
+        bases_m,
         ..TrackingConfig::default()
     };
     config.radio.bandwidth_bps = b_kbps * 1e3;
@@ -241,7 +243,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
         .flat_map(|(i, b)| [(i, b, Strategy::Optimal), (i, b, Strategy::Direct)])
         .collect();
     let flown = sweep::map("tracking", &cases, ctx.jobs, |&(i, b, s)| {
-        fly(backend, b, i, s, BandwidthScope::PerUav)
+        fly(backend, b, i, s, BandwidthScope::PerUav, None)
     })?;
     for pair in flown.chunks(2) {
         let [optimised, pursuit] = pair else {
@@ -379,6 +381,7 @@ pub fn run(ctx: &Ctx, q: &mut Quotes) -> Result<()> {
     println!("wrote {}", path.display());
     figures(out_dir, &flown)?;
     shared(ctx, backend, &flown, q)?;
+    second_base(backend, &flown, q)?;
     println!(
         "tracking: {} missions in {:.1} s (docs/tracking.md discusses the differences)",
         flown.len(),
@@ -398,6 +401,7 @@ fn shared(ctx: &Ctx, backend: Backend, flown: &[Flown], q: &mut Quotes) -> Resul
             Information::Ln,
             Strategy::Optimal,
             BandwidthScope::Shared,
+            None,
         )
     })?;
     println!(
@@ -436,6 +440,51 @@ fn shared(ctx: &Ctx, backend: Backend, flown: &[Flown], q: &mut Quotes) -> Resul
             show(n, 4)
         );
     }
+    Ok(())
+}
+
+/// The second base station of the extra run, m: on the target's way, which it passes about
+/// 28 s into the mission.
+pub const SECOND_BASE_M: [f64; 2] = [300.0, 450.0];
+
+/// Flies the optimised mission (ln, 20 kbit/s, per UAV) with a second base at
+/// [`SECOND_BASE_M`], prints it beside the one-base mission of `flown`, and records
+/// `tracking.ln.b20.bases2.*` in `q`.
+fn second_base(backend: Backend, flown: &[Flown], q: &mut Quotes) -> Result<()> {
+    let f = fly(
+        backend,
+        20.0,
+        Information::Ln,
+        Strategy::Optimal,
+        BandwidthScope::PerUav,
+        Some(vec![[0.0, 0.0], SECOND_BASE_M]),
+    )?;
+    let s = &f.outcome.summary;
+    let optimal = f.rows().iter().filter(|r| r.status == "optimal").count();
+    let second = f
+        .rows()
+        .iter()
+        .filter(|r| r.links.iter().any(|l| l.to == LinkTarget::ListedBase(1)))
+        .count();
+    let name = "tracking.ln.b20.bases2";
+    q.value(format!("{name}.intervals"), s.intervals as f64);
+    q.value(format!("{name}.optimal_intervals"), optimal as f64);
+    q.value(format!("{name}.second_base_intervals"), second as f64);
+    if s.intervals > 0 {
+        q.value(format!("{name}.energy_j"), s.energy_j);
+    }
+    let one = flown.iter().find(|p| {
+        p.b_kbps == 20.0 && p.information == Information::Ln && p.strategy == Strategy::Optimal
+    });
+    println!(
+        "
+a second base at ({}, {}) m (ln, optimised, 20 kbit/s): {} intervals, {optimal} proven optimal, {second} with a link into it; E = {:.4} J against {} J with one base",
+        SECOND_BASE_M[0],
+        SECOND_BASE_M[1],
+        s.intervals,
+        s.energy_j,
+        one.map_or("-".into(), |p| format!("{:.4}", p.outcome.summary.energy_j)),
+    );
     Ok(())
 }
 

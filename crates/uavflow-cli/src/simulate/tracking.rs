@@ -209,8 +209,8 @@ fn summary_table(config: &TrackingRun, s: &Summary, out: &Path) -> String {
             },
         );
     t.push_str(&format!(
-        "baseline (a) every UAV in range straight to the base: energy/baseline {:.4}\n\
-         baseline (b) the plan's own sensors straight to the base: energy/baseline {}\n\
+        "baseline (a) every UAV in range straight to the nearest base: energy/baseline {:.4}\n\
+         baseline (b) the plan's own sensors straight to the nearest base: energy/baseline {}\n\
          position RMSE {} m; average NEES {} (95 % band [{band}]); intervals meeting pi_min {}\n",
         s.normalised,
         field(s, "normalised_b", 4),

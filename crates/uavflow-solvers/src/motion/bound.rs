@@ -57,8 +57,8 @@ pub(crate) fn separation_conflict(problem: &MotionProblem) -> Option<String> {
 /// The relaxation of `problem` at the closest reachable positions: UAV i may sense when some
 /// reachable point is within r_s of the target (|q_i - t| - h v_max <= r_s), with the largest
 /// reachable gain pi(max(0, |q_i - t| - h v_max)); every distance is the least the motion
-/// allows, max(0, |q_i - q_j| - 2 h v_max) between UAVs and max(0, |q_i - b| - h v_max) to the
-/// base; batteries, data type and radio as given.
+/// allows, max(0, |q_i - q_j| - 2 h v_max) between UAVs and max(0, |q_i - b_k| - h v_max) to
+/// every base k; batteries, data type and radio as given.
 pub(crate) fn relaxation(problem: &MotionProblem) -> Result<Problem, SolveError> {
     let start = problem.start();
     let target = problem.target();
@@ -81,14 +81,17 @@ pub(crate) fn relaxation(problem: &MotionProblem) -> Result<Problem, SolveError>
             .map(|&d| d <= target.sensing_range_m * (1.0 + 1e-12))
             .collect(),
     };
-    let mut distance_m = vec![0.0; n * (n + 1)];
+    let width = n + start.n_bases();
+    let mut distance_m = vec![0.0; n * width];
     for i in 0..n {
         for j in i + 1..n {
             let d = (dist(positions[i], positions[j]) - 2.0 * reach).max(0.0);
-            distance_m[i * (n + 1) + j] = d;
-            distance_m[j * (n + 1) + i] = d;
+            distance_m[i * width + j] = d;
+            distance_m[j * width + i] = d;
         }
-        distance_m[i * (n + 1) + n] = (dist(positions[i], start.bases()[0]) - reach).max(0.0);
+        for (k, &b) in start.bases().iter().enumerate() {
+            distance_m[i * width + n + k] = (dist(positions[i], b) - reach).max(0.0);
+        }
     }
     let internal = |e: uavflow_model::SnapshotError| SolveError::Backend {
         solver: "motion",

@@ -7,8 +7,8 @@ use uavflow_model::{Motion, MotionProblem};
 
 use crate::motion::bound::dist;
 
-/// Headings of the lattice besides those towards the target and the base: 16, 22.5 degrees
-/// apart.
+/// Headings of the lattice besides those towards the target and the nearest base: 16, 22.5
+/// degrees apart.
 const HEADINGS: usize = 16;
 
 /// `heading` (rad) wrapped into (-pi, pi].
@@ -34,8 +34,8 @@ fn speed_to(from: [f64; 2], to: [f64; 2], h_s: f64, speeds: [f64; 2]) -> f64 {
 
 /// Per UAV, the (speed m/s, heading rad) pairs the coordinate descent tries: speeds
 /// {v_min, (v_min + v_max) / 2, v_max} times the 16 lattice headings and the headings towards
-/// the target and the base, plus flying towards the target and towards the base at the speed
-/// that gets as near to it as the limits allow.
+/// the target and the UAV's nearest base (at its start position), plus flying towards the
+/// target and towards that base at the speed that gets as near to it as the limits allow.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Lattice {
     per_uav: Vec<Vec<(f64, f64)>>,
@@ -49,13 +49,14 @@ impl Lattice {
         speeds.dedup();
         let h = problem.interval_s();
         let t = problem.target().position;
-        let b = problem.start().bases()[0];
-        let per_uav = problem
-            .start()
+        let start = problem.start();
+        let per_uav = start
             .uavs()
             .iter()
-            .map(|u| {
+            .enumerate()
+            .map(|(i, u)| {
                 let q = u.position;
+                let b = start.bases()[start.nearest_base(i)];
                 let mut headings: Vec<f64> = (0..HEADINGS)
                     .map(|k| wrap(k as f64 * TAU / HEADINGS as f64))
                     .collect();
@@ -79,29 +80,30 @@ impl Lattice {
     }
 }
 
-/// The starting motions of the descent: every UAV towards the target, every UAV towards the
-/// base (each at the speed that gets as near as the limits allow), every UAV at v_min with
-/// heading 0.
+/// The starting motions of the descent: every UAV towards the target, every UAV towards its
+/// nearest base (each at the speed that gets as near as the limits allow), every UAV at v_min
+/// with heading 0.
 pub(crate) fn starts(problem: &MotionProblem) -> [Vec<Motion>; 3] {
     let speeds = problem.limits().speed_mps;
     let h = problem.interval_s();
     let t = problem.target().position;
-    let b = problem.start().bases()[0];
-    let fleet = |aim: &dyn Fn([f64; 2]) -> (f64, f64)| -> Vec<Motion> {
-        problem
-            .start()
+    let start = problem.start();
+    let fleet = |aim: &dyn Fn(usize, [f64; 2]) -> (f64, f64)| -> Vec<Motion> {
+        start
             .uavs()
             .iter()
-            .map(|u| {
-                let (v, psi) = aim(u.position);
+            .enumerate()
+            .map(|(i, u)| {
+                let (v, psi) = aim(i, u.position);
                 Motion::fly(u.position, v, psi, h)
             })
             .collect()
     };
+    let base = |i: usize| start.bases()[start.nearest_base(i)];
     [
-        fleet(&|q| (speed_to(q, t, h, speeds), towards(q, t))),
-        fleet(&|q| (speed_to(q, b, h, speeds), towards(q, b))),
-        fleet(&|_| (speeds[0], 0.0)),
+        fleet(&|_, q| (speed_to(q, t, h, speeds), towards(q, t))),
+        fleet(&|i, q| (speed_to(q, base(i), h, speeds), towards(q, base(i)))),
+        fleet(&|_, _| (speeds[0], 0.0)),
     ]
 }
 

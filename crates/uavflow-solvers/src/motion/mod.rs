@@ -9,7 +9,8 @@
 //!    interval is infeasible.
 //! 2. **Lower bound** (`bound.rs`): the fixed-position problem at the closest reachable
 //!    positions, solved exactly by the backend. Its distances are the least the motion allows
-//!    (max(0, |q_i - q_j| - 2 h v_max) between UAVs, max(0, |q_i - b| - h v_max) to the base),
+//!    (max(0, |q_i - q_j| - 2 h v_max) between UAVs, max(0, |q_i - b_k| - h v_max) to every
+//!    base k),
 //!    UAV i is eligible when some reachable point is within r_s of the target
 //!    (|q_i - t| - h v_max <= r_s) and its gain is the largest reachable one,
 //!    pi(max(0, |q_i - t| - h v_max)). Every decision of the interval (end positions p and a
@@ -25,11 +26,11 @@
 //! 3. **Incumbent** (`search.rs`, `lattice.rs`; without the exact search below): a local search
 //!    over end positions. Each UAV
 //!    has a lattice of candidate motions: speeds {v_min, (v_min + v_max) / 2, v_max} times 16
-//!    headings 22.5 degrees apart plus the headings towards the target and the base, and the
-//!    flights towards the target and the base at the speed that gets nearest. Coordinate
+//!    headings 22.5 degrees apart plus the headings towards the target and its nearest base,
+//!    and the flights towards the target and that base at the speed that gets nearest. Coordinate
 //!    descent moves one UAV at a time to its best candidate, the others fixed, and repeats
 //!    while some UAV improves, from three starts (all towards the target, all towards the
-//!    base, all at v_min with heading 0). Fleet motions are compared first by how far they
+//!    nearest base, all at v_min with heading 0). Fleet motions are compared first by how far they
 //!    break (colcons), then by how far the end positions are from (srange) and (infocon), then
 //!    by the energy of the backend's plan at the end positions ([`MotionProblem::at`]), which
 //!    is solved only for motions that keep the first two. The best motion found is then
@@ -43,11 +44,14 @@
 //!    the bound (infeasibility is not proven then). The plan is checked by the model at the end
 //!    positions and the motion against the interval's limits before it is returned.
 //!
-//! **The exact search** (`exact/`, with the `clarabel` feature, fleets of up to six UAVs and
-//! v_max > 0; steps 3 and 4 above are then replaced, and the bound of step 2 is kept as a floor):
+//! **The exact search** (`exact/`, with the `clarabel` feature, fleets of up to six UAVs, up
+//! to 64 bases and v_max > 0; steps 3 and 4 above are then replaced, and the bound of step 2
+//! is kept as a floor):
 //! - Every routing structure (a sensor set S and a forest F, `structure.rs`) fixes every flow,
 //!   load and energy term but the amplifier one: E(p) = C(S, F) + sum over links of
-//!   w_e |p_i - p_j|^beta with w_e = eps_rf L f_e. Structures whose loads break (bw), whose
+//!   w_e |p_i - p_j|^beta with w_e = eps_rf L f_e. A link into a base names its base: every
+//!   base but those some other base beats from every reachable end position
+//!   (|q_i - b_j| + h v_max < |q_i - b_k| - h v_max drops b_k). Structures whose loads break (bw), whose
 //!   sensors cannot reach the sensing range or pi_min, or whose batteries cannot hold, are
 //!   dropped; each of the others starts with the bound from the least distances its links can
 //!   have.

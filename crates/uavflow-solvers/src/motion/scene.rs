@@ -1,11 +1,17 @@
-//! The constants of one motion interval as the exact search reads them: start positions, base,
+//! The constants of one motion interval as the exact search reads them: start positions, bases,
 //! target, motion limits, and the information contribution written as
 //! pi(d) = c0 - kappa ln max(d, 1 m).
 
 use uavflow_model::{InfoBase, MotionProblem, Target, REL_TOL};
 
+use crate::motion::bound::dist;
+
 /// Largest fleet the exact search takes (n = 6 has 245 235 routing structures before (bw)).
 pub(crate) const MAX_N: usize = 6;
+
+/// Most base stations the exact search takes: a structure's parent code of a UAV is one byte,
+/// n + k for base k.
+pub(crate) const MAX_BASES: usize = 64;
 
 /// The information contribution of one sensor as pi(d) = c0 - kappa ln max(d, 1 m): c0 =
 /// dims ln(1/K) / ln b, kappa = dims kexp / ln b (the model's pi_i, written with the natural
@@ -72,8 +78,8 @@ pub(crate) struct Scene {
     pub n: usize,
     /// Start positions q_i, m.
     pub q: Vec<[f64; 2]>,
-    /// Base station b, m (a motion interval has one, see `MotionProblem::new`).
-    pub base: [f64; 2],
+    /// Base stations b_k, m, indexed as in the problem (at least one).
+    pub bases: Vec<[f64; 2]>,
     /// The target (position t, sensing range r_s, information).
     pub target: Target,
     /// Least distance flown, h v_min, m.
@@ -103,7 +109,7 @@ impl Scene {
         Scene {
             n: problem.n(),
             q: problem.start().uavs().iter().map(|u| u.position).collect(),
-            base: problem.start().bases()[0],
+            bases: problem.start().bases().to_vec(),
             target: *problem.target(),
             r_min,
             r_max,
@@ -130,6 +136,27 @@ impl Scene {
     #[cfg(test)]
     pub fn pairs(&self) -> usize {
         self.n * (self.n - 1) / 2
+    }
+
+    /// The base station that parent code `code` (n + k for base k, see `Structure::parent`)
+    /// stands for, m.
+    pub fn base_of(&self, code: usize) -> [f64; 2] {
+        self.bases[code - self.n]
+    }
+
+    /// The bases UAV `i` may send to in some optimal decision, as parent codes n + k: every
+    /// base but those that some other base beats from every reachable end position
+    /// (|q_i - b_j| + h v_max < |q_i - b_k| - h v_max: b_j is then nearer wherever the UAV
+    /// ends, and a base link costs its sender eps_t + eps_rf d^beta and nothing else, so
+    /// sending to b_j instead costs no more and keeps every constraint).
+    pub fn base_codes(&self, i: usize) -> Vec<u8> {
+        let d: Vec<f64> = self.bases.iter().map(|&b| dist(self.q[i], b)).collect();
+        let nearest_far = d.iter().fold(f64::INFINITY, |m, &x| m.min(x + self.r_max));
+        // 1e-12 relative keeps a base whose margin rounding could have made.
+        (0..self.bases.len())
+            .filter(|&k| nearest_far >= (d[k] - self.r_max) * (1.0 - 1e-12))
+            .map(|k| (self.n + k) as u8)
+            .collect()
     }
 
     /// Index of the pair (i, j), i < j, among the pairs in lexicographic order.
@@ -185,7 +212,7 @@ mod tests {
         let scene = Scene {
             n: 4,
             q: vec![[0.0; 2]; 4],
-            base: [0.0; 2],
+            bases: vec![[0.0; 2]],
             target,
             r_min: 0.0,
             r_max: 1.0,

@@ -1,5 +1,5 @@
 //! The routing structures of a motion interval: a sensor set S and a routing forest F (each
-//! UAV's parent: the base, another UAV, or none). Fixing one fixes every flow and load, and
+//! UAV's parent: a base, another UAV, or none). Fixing one fixes every flow and load, and
 //! every energy term but the amplifier one: the energy is
 //! E(p) = C(S, F) + sum over links e = (i -> j) of w_e |p_i - p_j|^beta, w_e = eps_rf L f_e.
 //! This module lists the structures whose loads keep (bw), whose sensors can reach the sensing
@@ -15,8 +15,8 @@ use crate::motion::scene::{Scene, MAX_N};
 /// One sensor set and routing forest with its constants.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Structure {
-    /// Parent code of every UAV: a UAV index, n for the base, [`NO_LINK`] when the UAV holds no
-    /// data (it neither senses nor relays).
+    /// Parent code of every UAV: a UAV index, n + k for base k, [`NO_LINK`] when the UAV holds
+    /// no data (it neither senses nor relays).
     pub parent: [u8; MAX_N],
     /// Bit i set when UAV i senses.
     pub sensors: u8,
@@ -55,14 +55,19 @@ impl Structure {
         self.sensors.count_ones() as usize
     }
 
-    /// The parent of UAV `i` in a fleet of `n` (`None`: no link; code n is the base, the
-    /// only one: a motion interval has one base station, see `MotionProblem::new`).
+    /// The parent of UAV `i` in a fleet of `n` (`None`: no link; code n + k is base k).
     pub fn parent_node(&self, i: usize, n: usize) -> Option<Node> {
         match usize::from(self.parent[i]) {
             _ if self.parent[i] == NO_LINK => None,
-            c if c == n => Some(Node::Base(0)),
+            c if c >= n => Some(Node::Base(c - n)),
             c => Some(Node::Uav(c)),
         }
+    }
+
+    /// The parent code (n + k) of the base where the stream of active UAV `i` ends.
+    pub fn root_base(&self, i: usize, n: usize) -> usize {
+        let last = self.path(i, n).last().unwrap_or(i);
+        usize::from(self.parent[last])
     }
 
     /// The structure's sensor lists (`[0]` for a sensor) and routing, as a plan states them.
@@ -75,7 +80,7 @@ impl Structure {
         (sensors, routing)
     }
 
-    /// The UAVs on the way from UAV `i` to the base, `i` first (the links i -> parent(i), ...).
+    /// The UAVs on the way from UAV `i` to its base, `i` first (the links i -> parent(i), ...).
     pub fn path(&self, i: usize, n: usize) -> impl Iterator<Item = usize> + '_ {
         let mut at = Some(i);
         std::iter::from_fn(move || {
@@ -163,16 +168,22 @@ pub(crate) fn structures(scene: &Scene, start: &Problem) -> Vec<Structure> {
 
     let mut out = Vec::new();
     let mut parent = [NO_LINK; MAX_N];
-    let choices: Vec<u8> = std::iter::once(NO_LINK)
-        .chain(std::iter::once(n as u8))
-        .chain(0..n as u8)
+    // Per UAV: no link, the bases it may send to in some optimal decision, or a UAV (itself
+    // included, which `forest` rejects: with one base the order of the single-base search).
+    let choices: Vec<Vec<u8>> = (0..n)
+        .map(|i| {
+            std::iter::once(NO_LINK)
+                .chain(scene.base_codes(i))
+                .chain(0..n as u8)
+                .collect()
+        })
         .collect();
-    let total = choices.len().pow(n as u32);
+    let total: usize = choices.iter().map(Vec::len).product();
     for code in 0..total {
         let mut c = code;
-        for p in parent.iter_mut().take(n) {
-            *p = choices[c % choices.len()];
-            c /= choices.len();
+        for (p, options) in parent.iter_mut().zip(&choices) {
+            *p = options[c % options.len()];
+            c /= options.len();
         }
         let Some(children) = forest(&parent, n) else {
             continue;
@@ -228,7 +239,7 @@ pub(crate) fn structures(scene: &Scene, start: &Problem) -> Vec<Structure> {
     out
 }
 
-/// Number of children of every UAV when `parent` is a forest rooted at the base whose UAVs
+/// Number of children of every UAV when `parent` is a forest rooted at the bases whose UAVs
 /// with children all have a link; `None` for a cycle, a self link, a link to a UAV without a
 /// link, or no link at all.
 fn forest(parent: &[u8; MAX_N], n: usize) -> Option<[u8; MAX_N]> {
@@ -254,7 +265,7 @@ fn forest(parent: &[u8; MAX_N], n: usize) -> Option<[u8; MAX_N]> {
     if !any {
         return None;
     }
-    // Every walk up must reach the base within n steps.
+    // Every walk up must reach a base within n steps.
     for i in 0..n {
         let mut k = i;
         let mut steps = 0;
@@ -367,7 +378,7 @@ fn constants(
         let least = if p < n {
             regions[i].gap_to(&regions[p]).max(scene.safety)
         } else {
-            regions[i].gap_to_point(scene.base)
+            regions[i].gap_to_point(scene.base_of(p))
         };
         if p < n && least > scene.comm * (1.0 + 1e-12) {
             return None;

@@ -109,7 +109,7 @@ pub(crate) fn motions(set: &Setting, st: &Structure, ends: &[[f64; 2]]) -> Optio
                 continue;
             }
             let to = usize::from(st.parent[i]);
-            let c = if to < n { p[to] } else { scene.base };
+            let c = if to < n { p[to] } else { scene.base_of(to) };
             if dist(p[i], c) > max {
                 fine = false;
                 p[i] = at_distance(p[i], c, st.link_max_kept[i], [1.0, 0.0]);

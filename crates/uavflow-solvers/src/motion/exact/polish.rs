@@ -82,14 +82,14 @@ impl Local<'_> {
         }
     }
 
-    /// The end of UAV `i`'s link (its parent's point or the base).
+    /// The end of UAV `i`'s link (its parent's point or its base).
     fn parent(&self, i: usize) -> Pt {
         let n = self.set.scene.n;
         let p = usize::from(self.st.parent[i]);
         if p < n {
             self.of(p)
         } else {
-            Pt::Fixed(self.set.frame.to(self.set.scene.base))
+            Pt::Fixed(self.set.frame.to(self.set.scene.base_of(p)))
         }
     }
 

@@ -252,7 +252,6 @@ fn sector_cuts(c: &mut Conic, a: usize, from: From, s: &Sector, r: f64) {
 fn links(set: &Setting, st: &Structure, c: &mut Conic) -> [usize; MAX_N] {
     let scene = &set.scene;
     let n = scene.n;
-    let base = set.frame.to(scene.base);
     let mut link = [NONE; MAX_N];
     for (i, slot) in link.iter_mut().enumerate().take(n) {
         if !st.active(i) {
@@ -266,6 +265,7 @@ fn links(set: &Setting, st: &Structure, c: &mut Conic) -> [usize; MAX_N] {
             let (x, y) = (diff(i, Some(p), 0), diff(i, Some(p), 1));
             c.soc((&head, 0.0), &[(&x, 0.0), (&y, 0.0)]);
         } else {
+            let base = set.frame.to(scene.base_of(p));
             let (x, y) = (diff(i, None, 0), diff(i, None, 1));
             c.soc((&head, 0.0), &[(&x, -base[0]), (&y, -base[1])]);
         }
@@ -400,7 +400,7 @@ pub(crate) fn relaxation(
         let least = if p < n {
             region[i].gap_to(&region[p]).max(lim.safety)
         } else {
-            region[i].gap_to_point(scene.base)
+            region[i].gap_to_point(scene.base_of(p))
         };
         if least > st.link_max[i] || (p < n && least > lim.comm) {
             return None;
@@ -409,7 +409,7 @@ pub(crate) fn relaxation(
         if st.link_max[i].is_finite() {
             c.le0((&[(link[i], 1.0)], -st.link_max[i] / u));
         }
-        // The way to the base is at least as long as the straight line.
+        // The way to its base is at least as long as the straight line.
         let mut terms = [(0usize, 0.0); MAX_N];
         let mut len = 0;
         for k in st.path(i, n) {
@@ -417,7 +417,7 @@ pub(crate) fn relaxation(
             len += 1;
         }
         if len > 1 {
-            let far = region[i].gap_to_point(scene.base);
+            let far = region[i].gap_to_point(scene.base_of(st.root_base(i, n)));
             c.ge0((&terms[..len], -far / u));
         }
     }

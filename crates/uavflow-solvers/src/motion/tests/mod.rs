@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use uavflow_model::{
     evaluate, evaluate_decision, DataType, InfoBase, Interval, Motion, MotionLimits, MotionProblem,
-    Problem, Radio, Sensing, SensorChoice, Target, Uav,
+    Node, Problem, Radio, Sensing, SensorChoice, Target, Uav,
 };
 use uavflow_testkit::{plan_from_choices, SplitMix64};
 
@@ -131,6 +131,72 @@ fn one_uav_ends_where_the_sensing_range_meets_its_reach() {
     assert_eq!(answer.solution().status(), Status::Optimal);
     assert_eq!(answer.solution().bound_j(), Some(energy));
     assert_checked(&p, &answer);
+}
+
+/// `p` with its bases replaced by `bases` (m): the same fleet, data type, radio, target and
+/// limits.
+fn with_bases(p: &MotionProblem, bases: Vec<[f64; 2]>) -> MotionProblem {
+    let s = p.start();
+    let start = Problem::new_with_bases(
+        s.uavs().to_vec(),
+        bases,
+        s.data_types().to_vec(),
+        s.sensing().clone(),
+        *s.radio(),
+    )
+    .unwrap();
+    MotionProblem::new(start, *p.target(), *p.limits()).unwrap()
+}
+
+#[test]
+fn one_uav_sends_to_the_base_its_motion_makes_nearest() {
+    // The interval of `one_uav_ends_where_the_sensing_range_meets_its_reach` (q = (100, 0),
+    // target (100, 100), r_s = 80 m, reach 10..30 m) with a second base b1 = (100, 110) beside
+    // b0 = (0, 0). At the start b0 is the nearer (100 m against 110 m), but the motion may
+    // change that: over the lens |p - q| <= 30, |p - t| <= 80, the nearest point to b0 is
+    // p0 = (80.157, 22.5), 83.25 m away (that test), and the nearest point to b1 is the
+    // reach disk's point on the segment from q to b1, (100, 30), 80 m from b1 and 70 m from t
+    // (inside the sensing disk; pi = 2 ln(1 / (1e-6 * 4900)) = 10.63 >= 6). So the UAV flies
+    // north at 30 m/s (heading pi/2) and sends to b1 from 80 m:
+    //   E* = 5120 * (95e-9 + 0.1e-9 * 6400) = 5120 * 735e-9 = 3.7632e-3 J,
+    // against 4.0353e-3 J with b0 alone. Both bases stay candidates (100 + 30 > 110 - 30),
+    // and the relaxation of the structure that sends to b1 is the lens, so the search proves
+    // the optimum.
+    let one = interval(
+        &[[100.0, 0.0]],
+        Radio::PAPER_TRACKING,
+        target([100.0, 100.0], 80.0, 6.0),
+        PAPER_LIMITS,
+    );
+    let p = with_bases(&one, vec![[0.0, 0.0], [100.0, 110.0]]);
+    let expected = 5120.0 * 735e-9;
+    for backend in [&Dp::default() as &dyn Solver, &Enumerate::default()] {
+        let answer = solve(backend, &p, &SolveOptions::default()).unwrap();
+        assert_eq!(answer.solution().status(), Status::Optimal);
+        let energy = answer.solution().energy_j().unwrap();
+        assert!(
+            (energy - expected).abs() <= 1e-9 * expected,
+            "{}: energy {energy} J, by hand {expected} J",
+            backend.name()
+        );
+        let m = answer.motion().unwrap()[0];
+        assert!((m.end_position[0] - 100.0).abs() < 1e-6, "{m:?}");
+        assert!((m.end_position[1] - 30.0).abs() < 1e-6, "{m:?}");
+        let decision = answer.decision().unwrap();
+        let links = &decision.plan.links;
+        assert!(
+            links.len() == 1 && links[0].to == Node::Base(1),
+            "{links:?}"
+        );
+        assert_checked(&p, &answer);
+    }
+    // With b1 far away (100 + 30 < 1000 - 30) only b0 is a candidate: the answer of the
+    // single-base interval.
+    let far = with_bases(&one, vec![[0.0, 0.0], [100.0, 1000.0]]);
+    let answer = solve(&Dp::default(), &far, &SolveOptions::default()).unwrap();
+    let energy = answer.solution().energy_j().unwrap();
+    let single = 5120.0 * (95e-9 + 0.1e-9 * (10900.0 - 200.0 * 393.75f64.sqrt()));
+    assert!((energy - single).abs() <= 1e-6 * single, "{energy}");
 }
 
 #[test]
@@ -374,14 +440,19 @@ fn random_motion(rng: &mut SplitMix64, p: &MotionProblem) -> Vec<Motion> {
         .collect()
 }
 
-#[test]
-fn the_bound_never_exceeds_a_sampled_feasible_decision() {
-    let mut rng = SplitMix64::new(0x6d6f_7469_6f6e);
+/// Solves `cases` intervals drawn by `draw` and checks the relaxation's bound and the reported
+/// bound against 150 random motions each (the backend's optimum and 20 random plans at every
+/// motion that keeps the motion limits); returns (feasible samples, intervals with one).
+fn bound_never_exceeds_samples(
+    rng: &mut SplitMix64,
+    cases: usize,
+    mut draw: impl FnMut(&mut SplitMix64) -> MotionProblem,
+) -> (usize, usize) {
     let options = SolveOptions::default();
     let reference = Enumerate::default();
     let (mut feasible_samples, mut intervals_with_samples) = (0, 0);
-    for case in 0..40 {
-        let p = random_interval(&mut rng);
+    for case in 0..cases {
+        let p = draw(rng);
         let relaxed = relaxation(&p).unwrap();
         let clock = Clock::new(&options, std::time::Instant::now());
         let bound = lower_bound(&reference, &relaxed, &clock, &mut 0).unwrap();
@@ -390,7 +461,7 @@ fn the_bound_never_exceeds_a_sampled_feasible_decision() {
         let mut found = false;
         let mut best_sample = f64::INFINITY;
         for _ in 0..150 {
-            let motion = random_motion(&mut rng, &p);
+            let motion = random_motion(rng, &p);
             if !p.check_motion(&motion).is_empty() {
                 continue;
             }
@@ -452,12 +523,49 @@ fn the_bound_never_exceeds_a_sampled_feasible_decision() {
             assert_checked(&p, &answer);
         }
     }
+    (feasible_samples, intervals_with_samples)
+}
+
+#[test]
+fn the_bound_never_exceeds_a_sampled_feasible_decision() {
+    let mut rng = SplitMix64::new(0x6d6f_7469_6f6e);
+    let (feasible_samples, intervals_with_samples) =
+        bound_never_exceeds_samples(&mut rng, 40, random_interval);
     // The sampler is not vacuous.
     assert!(
         intervals_with_samples >= 20,
         "{intervals_with_samples} of 40"
     );
     assert!(feasible_samples >= 5000, "{feasible_samples}");
+}
+
+/// A random interval of [`random_interval`] with 2 or 3 bases: b0 at (0, 0) and the others
+/// within 250 m of UAV 0's start, so that which base is nearest can depend on the motion.
+fn random_interval_with_bases(rng: &mut SplitMix64) -> MotionProblem {
+    let p = random_interval(rng);
+    let q = p.start().uavs()[0].position;
+    let extra = 1 + (rng.next_u64() % 2) as usize;
+    let bases = std::iter::once([0.0, 0.0])
+        .chain((0..extra).map(|_| {
+            [
+                q[0] + rng.uniform(-250.0, 250.0),
+                q[1] + rng.uniform(-250.0, 250.0),
+            ]
+        }))
+        .collect();
+    with_bases(&p, bases)
+}
+
+#[test]
+fn with_several_bases_the_bound_never_exceeds_a_sampled_feasible_decision() {
+    let mut rng = SplitMix64::new(0x6261_7365_7331);
+    let (feasible_samples, intervals_with_samples) =
+        bound_never_exceeds_samples(&mut rng, 24, random_interval_with_bases);
+    assert!(
+        intervals_with_samples >= 12,
+        "{intervals_with_samples} of 24"
+    );
+    assert!(feasible_samples >= 3000, "{feasible_samples}");
 }
 
 /// Solves `cases` intervals drawn by `draw` exactly and checks that neither the objective
@@ -508,6 +616,13 @@ fn never_beaten_by_the_reference(
 fn the_exact_search_is_never_beaten_by_the_reference() {
     let mut rng = SplitMix64::new(0x7265_6665_7265_6e63);
     let compared = never_beaten_by_the_reference(&mut rng, 24, random_interval);
+    assert!(compared >= 12, "{compared} of 24");
+}
+
+#[test]
+fn with_several_bases_the_exact_search_is_never_beaten_by_the_reference() {
+    let mut rng = SplitMix64::new(0x6261_7365_7332);
+    let compared = never_beaten_by_the_reference(&mut rng, 24, random_interval_with_bases);
     assert!(compared >= 12, "{compared} of 24");
 }
 
