@@ -11,7 +11,7 @@ mod seeded;
 
 pub use clustered::{clustered_problem, ClusterFamily};
 
-pub use motion::{seeded_motion_problem, MotionFamily};
+pub use motion::{motion_with_bases, seeded_motion_problem, MotionFamily};
 pub use seeded::{seeded_problem, BandwidthRegime, Family, SplitMix64};
 
 use proptest::prelude::*;

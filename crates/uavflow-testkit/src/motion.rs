@@ -88,6 +88,21 @@ pub fn seeded_motion_problem(family: MotionFamily, seed: u64) -> MotionProblem {
     MotionProblem::new(start, target, limits).expect("seeded motion intervals are valid")
 }
 
+/// The motion interval `p` with its bases replaced by `bases` (m; at least one): the same
+/// fleet, data type, radio, target and limits.
+pub fn motion_with_bases(p: &MotionProblem, bases: Vec<[f64; 2]>) -> MotionProblem {
+    let s = p.start();
+    let start = Problem::new_with_bases(
+        s.uavs().to_vec(),
+        bases,
+        s.data_types().to_vec(),
+        s.sensing().clone(),
+        *s.radio(),
+    )
+    .expect("the interval with finite bases is valid");
+    MotionProblem::new(start, *p.target(), *p.limits()).expect("still a motion interval")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

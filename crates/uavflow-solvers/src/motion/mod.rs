@@ -45,8 +45,10 @@
 //!    positions and the motion against the interval's limits before it is returned.
 //!
 //! **The exact search** (`exact/`, with the `clarabel` feature, fleets of up to six UAVs, up
-//! to 64 bases and v_max > 0; steps 3 and 4 above are then replaced, and the bound of step 2
-//! is kept as a floor):
+//! to 64 bases, at most 2^20 combinations of the UAVs' link choices (no link, a UAV, or a
+//! candidate base below: every fleet of six with one base, or with three candidate bases
+//! each), and v_max > 0; steps 3 and 4 above are then replaced, and the bound of step 2 is
+//! kept as a floor):
 //! - Every routing structure (a sensor set S and a forest F, `structure.rs`) fixes every flow,
 //!   load and energy term but the amplifier one: E(p) = C(S, F) + sum over links of
 //!   w_e |p_i - p_j|^beta with w_e = eps_rf L f_e. A link into a base names its base: every

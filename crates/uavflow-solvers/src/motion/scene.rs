@@ -13,6 +13,11 @@ pub(crate) const MAX_N: usize = 6;
 /// n + k for base k.
 pub(crate) const MAX_BASES: usize = 64;
 
+/// Most parent combinations the exact search enumerates (the product over the UAVs of their
+/// choices: no link, a candidate base, a UAV): 8^6 = 262 144 for six UAVs and one base,
+/// 10^6 for six UAVs that each have three candidate bases.
+pub(crate) const MAX_CODES: usize = 1 << 20;
+
 /// The information contribution of one sensor as pi(d) = c0 - kappa ln max(d, 1 m): c0 =
 /// dims ln(1/K) / ln b, kappa = dims kexp / ln b (the model's pi_i, written with the natural
 /// logarithm), and the threshold pi_min of (infocon).
@@ -157,6 +162,14 @@ impl Scene {
             .filter(|&k| nearest_far >= (d[k] - self.r_max) * (1.0 - 1e-12))
             .map(|k| (self.n + k) as u8)
             .collect()
+    }
+
+    /// Number of parent combinations of the structure enumeration: the product over the UAVs
+    /// of 1 + (candidate bases) + n, saturating.
+    pub fn parent_codes(&self) -> usize {
+        (0..self.n)
+            .map(|i| 1 + self.base_codes(i).len() + self.n)
+            .fold(1usize, usize::saturating_mul)
     }
 
     /// Index of the pair (i, j), i < j, among the pairs in lexicographic order.

@@ -353,9 +353,11 @@ fn constants(
         link_max_kept: [f64::INFINITY; MAX_N],
         cheap_j: 0.0,
     };
-    let regions: Vec<Region> = (0..n)
-        .map(|i| base_region(scene, i, (sensors >> i & 1 == 1).then_some(rho[i])))
-        .collect();
+    // On the stack: this runs for every candidate sensor set of every forest.
+    let mut regions = [base_region(scene, 0, None); MAX_N];
+    for (i, region) in regions.iter_mut().enumerate().take(n) {
+        *region = base_region(scene, i, (sensors >> i & 1 == 1).then_some(rho[i]));
+    }
     // With the shared scope (bw) limits the bits the whole fleet sends, not each UAV's load.
     let shared = radio.shared_channel();
     let mut channel_bits = 0.0;

@@ -16,7 +16,7 @@ use uavflow_model::{evaluate, Motion, MotionProblem, Plan, Problem};
 use crate::motion::bound::dist;
 use crate::motion::clock::Clock;
 use crate::motion::geometry::angle;
-use crate::motion::scene::{Scene, MAX_BASES, MAX_N};
+use crate::motion::scene::{Scene, MAX_BASES, MAX_CODES, MAX_N};
 use crate::motion::structure::{structures, Structure};
 use conic::{Accuracy, Conic, Outcome};
 use node::{children, Node, Queued, Split};
@@ -81,11 +81,13 @@ pub(crate) struct Answer {
 }
 
 /// Whether the exact search takes `problem`: at most [`MAX_N`] UAVs and [`MAX_BASES`] bases,
-/// and some motion (v_max > 0; without motion the interval is a fixed-position one).
+/// at most [`MAX_CODES`] parent combinations, and some motion (v_max > 0; without motion the
+/// interval is a fixed-position one).
 pub(crate) fn applies(problem: &MotionProblem) -> bool {
     problem.n() <= MAX_N
         && problem.start().n_bases() <= MAX_BASES
         && problem.limits().speed_mps[1] * problem.interval_s() > 0.0
+        && Scene::new(problem).parent_codes() <= MAX_CODES
 }
 
 /// One violated nonconvex constraint of a relaxed point, and how to split for it.

@@ -9,7 +9,7 @@ use uavflow_model::{
     evaluate, evaluate_decision, DataType, InfoBase, Interval, Motion, MotionLimits, MotionProblem,
     Node, Problem, Radio, Sensing, SensorChoice, Target, Uav,
 };
-use uavflow_testkit::{plan_from_choices, SplitMix64};
+use uavflow_testkit::{motion_with_bases, plan_from_choices, SplitMix64};
 
 mod exact;
 mod reference;
@@ -133,21 +133,6 @@ fn one_uav_ends_where_the_sensing_range_meets_its_reach() {
     assert_checked(&p, &answer);
 }
 
-/// `p` with its bases replaced by `bases` (m): the same fleet, data type, radio, target and
-/// limits.
-fn with_bases(p: &MotionProblem, bases: Vec<[f64; 2]>) -> MotionProblem {
-    let s = p.start();
-    let start = Problem::new_with_bases(
-        s.uavs().to_vec(),
-        bases,
-        s.data_types().to_vec(),
-        s.sensing().clone(),
-        *s.radio(),
-    )
-    .unwrap();
-    MotionProblem::new(start, *p.target(), *p.limits()).unwrap()
-}
-
 #[test]
 fn one_uav_sends_to_the_base_its_motion_makes_nearest() {
     // The interval of `one_uav_ends_where_the_sensing_range_meets_its_reach` (q = (100, 0),
@@ -168,7 +153,7 @@ fn one_uav_sends_to_the_base_its_motion_makes_nearest() {
         target([100.0, 100.0], 80.0, 6.0),
         PAPER_LIMITS,
     );
-    let p = with_bases(&one, vec![[0.0, 0.0], [100.0, 110.0]]);
+    let p = motion_with_bases(&one, vec![[0.0, 0.0], [100.0, 110.0]]);
     let expected = 5120.0 * 735e-9;
     for backend in [&Dp::default() as &dyn Solver, &Enumerate::default()] {
         let answer = solve(backend, &p, &SolveOptions::default()).unwrap();
@@ -192,11 +177,45 @@ fn one_uav_sends_to_the_base_its_motion_makes_nearest() {
     }
     // With b1 far away (100 + 30 < 1000 - 30) only b0 is a candidate: the answer of the
     // single-base interval.
-    let far = with_bases(&one, vec![[0.0, 0.0], [100.0, 1000.0]]);
+    let far = motion_with_bases(&one, vec![[0.0, 0.0], [100.0, 1000.0]]);
     let answer = solve(&Dp::default(), &far, &SolveOptions::default()).unwrap();
     let energy = answer.solution().energy_j().unwrap();
     let single = 5120.0 * (95e-9 + 0.1e-9 * (10900.0 - 200.0 * 393.75f64.sqrt()));
     assert!((energy - single).abs() <= 1e-6 * single, "{energy}");
+}
+
+/// Eight bases at one point are the one base there: with six UAVs every base is a candidate
+/// of every UAV, (1 + 8 + 6)^6 = 11.4 million link combinations, past what the exact search
+/// enumerates, so the local search answers, with a checked plan no cheaper than the one-base
+/// interval's proven optimum and a bound no higher.
+#[cfg(feature = "clarabel")]
+#[test]
+fn too_many_candidate_bases_leave_the_interval_to_the_local_search() {
+    let one = interval(
+        &[
+            [0.0, 100.0],
+            [100.0, 0.0],
+            [100.0, 100.0],
+            [-100.0, 0.0],
+            [0.0, -100.0],
+            [-100.0, -100.0],
+        ],
+        Radio::PAPER_TRACKING,
+        target([30.0, 35.0], 200.0, 6.0),
+        PAPER_LIMITS,
+    );
+    let eight = motion_with_bases(&one, vec![[0.0, 0.0]; 8]);
+    assert!(super::exact::applies(&one));
+    assert!(!super::exact::applies(&eight));
+    let proved = solve(&Dp::default(), &one, &SolveOptions::default()).unwrap();
+    assert_eq!(proved.solution().status(), Status::Optimal);
+    let optimum = proved.solution().energy_j().unwrap();
+    let answer = solve(&Dp::default(), &eight, &SolveOptions::default()).unwrap();
+    assert_checked(&eight, &answer);
+    let energy = answer.solution().energy_j().unwrap();
+    let bound = answer.solution().bound_j().unwrap();
+    assert!(energy >= optimum * (1.0 - 1e-9), "{energy} < {optimum}");
+    assert!(bound <= optimum * (1.0 + 1e-9), "{bound} > {optimum}");
 }
 
 #[test]
@@ -553,7 +572,7 @@ fn random_interval_with_bases(rng: &mut SplitMix64) -> MotionProblem {
             ]
         }))
         .collect();
-    with_bases(&p, bases)
+    motion_with_bases(&p, bases)
 }
 
 #[test]
