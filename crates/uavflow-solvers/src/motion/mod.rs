@@ -57,7 +57,8 @@
 //!   sensors cannot reach the sensing range or pi_min, or whose batteries cannot hold, are
 //!   dropped; each of the others starts with the bound from the least distances its links can
 //!   have.
-//! - All structures share one queue of nodes ordered by lower bound (`node.rs`): a node is one
+//! - All structures share one queue of nodes ordered by lower bound (`node.rs`; the roots,
+//!   sorted by their bounds, join it one at a time as they come first): a node is one
 //!   structure and a part of the continuous decisions (a sector of headings per UAV, a sector
 //!   of directions per pair, an interval of distances to the target per sensor). Its
 //!   relaxation (`program.rs`, solved by Clarabel in `conic.rs` with a bound that allows for

@@ -125,11 +125,7 @@ pub(crate) fn search(problem: &MotionProblem, clock: &Clock<'_>) -> Answer {
         problem,
         clock,
         set: Setting::new(scene),
-        queue: structures
-            .iter()
-            .enumerate()
-            .map(|(k, st)| Queued(Node::root(k, st.cheap_j)))
-            .collect(),
+        queue: BinaryHeap::new(),
         structures,
         conic: Conic::default(),
         best: None,
@@ -139,7 +135,11 @@ pub(crate) fn search(problem: &MotionProblem, clock: &Clock<'_>) -> Answer {
     };
     let mut open_j = f64::INFINITY;
     let mut limited = false;
-    while let Some(Queued(node)) = s.queue.pop() {
+    // The structures' roots come sorted by bound, so they join the queue one at a time, as
+    // the next one would be popped: the queue holds the nodes split so far and never every
+    // root (hundreds of thousands of nodes with six UAVs).
+    let mut next_root = 0;
+    while let Some(Queued(node)) = s.next_node(&mut next_root) {
         if s.closes(node.bound_j) {
             open_j = node.bound_j;
             break;
@@ -165,6 +165,24 @@ pub(crate) fn search(problem: &MotionProblem, clock: &Clock<'_>) -> Answer {
 }
 
 impl Search<'_> {
+    /// The next node to process: the queue's best, or the root of structure `*next_root`
+    /// when it comes first in the queue's order (it is then consumed); `None` when both are
+    /// exhausted.
+    fn next_node(&mut self, next_root: &mut usize) -> Option<Queued> {
+        let root = self
+            .structures
+            .get(*next_root)
+            .map(|st| Queued(Node::root(*next_root, st.cheap_j)));
+        match (root, self.queue.peek()) {
+            (Some(root), Some(top)) if root <= *top => self.queue.pop(),
+            (Some(root), _) => {
+                *next_root += 1;
+                Some(root)
+            }
+            (None, _) => self.queue.pop(),
+        }
+    }
+
     /// Whether a node bounded by `bound_j` cannot hold a decision better than the incumbent by
     /// more than the options' gap.
     fn closes(&self, bound_j: f64) -> bool {
