@@ -421,21 +421,24 @@ fn render_with(
             t.target.min_info
         );
     }
-    let baseline_note = match (problem.sensing(), tracking, motion) {
-        (Sensing::Fixed(_), _, _) => "every sensor sends its own data straight to the base",
+    let who = match (problem.sensing(), tracking, motion) {
+        (Sensing::Fixed(_), _, _) => "every sensor sends its own data",
         (Sensing::Choice(_), Some(_), Some(m)) if m.motions.is_some() => {
-            "every UAV within sensing range at the end positions senses and sends straight to \
-             the base"
+            "every UAV within sensing range at the end positions senses and sends"
         }
         (Sensing::Choice(_), Some(_), Some(_)) => {
-            "every UAV within sensing range at the start positions senses and sends straight \
-             to the base"
+            "every UAV within sensing range at the start positions senses and sends"
         }
-        (Sensing::Choice(_), Some(_), None) => {
-            "every UAV within sensing range senses and sends straight to the base"
-        }
-        (Sensing::Choice(_), None, _) => "every eligible UAV senses and sends straight to the base",
+        (Sensing::Choice(_), Some(_), None) => "every UAV within sensing range senses and sends",
+        (Sensing::Choice(_), None, _) => "every eligible UAV senses and sends",
     };
+    // With several bases the baseline sends to each sender's nearest one.
+    let to = if problem.n_bases() > 1 {
+        "its nearest base"
+    } else {
+        "the base"
+    };
+    let baseline_note = format!("{who} straight to {to}");
     let baseline_violates: Vec<&str> = {
         let mut labels: Vec<&str> = baseline
             .violations
@@ -452,12 +455,6 @@ fn render_with(
             "; that plan itself violates {}",
             baseline_violates.join(", ")
         )
-    };
-    // With several bases the baseline sends to each sender's nearest one.
-    let baseline_note = if problem.n_bases() > 1 {
-        baseline_note.replace("straight to the base", "straight to its nearest base")
-    } else {
-        baseline_note.to_string()
     };
     let _ = writeln!(
         out,

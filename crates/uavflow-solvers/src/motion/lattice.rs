@@ -3,7 +3,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use uavflow_model::{Motion, MotionProblem};
+use uavflow_model::{Motion, MotionProblem, Problem};
 
 use crate::motion::bound::dist;
 
@@ -24,6 +24,11 @@ pub(crate) fn wrap(heading: f64) -> f64 {
 /// Heading from `from` to `to` (rad), or 0 when they coincide.
 fn towards(from: [f64; 2], to: [f64; 2]) -> f64 {
     (to[1] - from[1]).atan2(to[0] - from[0])
+}
+
+/// Position of UAV `i`'s nearest base at its start position, m.
+fn nearest_base(start: &Problem, i: usize) -> [f64; 2] {
+    start.bases()[start.nearest_base(i)]
 }
 
 /// The speed (m/s) within [v_min, v_max] that covers the distance from `from` to `to` in `h_s`
@@ -56,7 +61,7 @@ impl Lattice {
             .enumerate()
             .map(|(i, u)| {
                 let q = u.position;
-                let b = start.bases()[start.nearest_base(i)];
+                let b = nearest_base(start, i);
                 let mut headings: Vec<f64> = (0..HEADINGS)
                     .map(|k| wrap(k as f64 * TAU / HEADINGS as f64))
                     .collect();
@@ -99,10 +104,12 @@ pub(crate) fn starts(problem: &MotionProblem) -> [Vec<Motion>; 3] {
             })
             .collect()
     };
-    let base = |i: usize| start.bases()[start.nearest_base(i)];
     [
         fleet(&|_, q| (speed_to(q, t, h, speeds), towards(q, t))),
-        fleet(&|i, q| (speed_to(q, base(i), h, speeds), towards(q, base(i)))),
+        fleet(&|i, q| {
+            let b = nearest_base(start, i);
+            (speed_to(q, b, h, speeds), towards(q, b))
+        }),
         fleet(&|_, _| (speeds[0], 0.0)),
     ]
 }
